@@ -1,0 +1,74 @@
+cmake_minimum_required(VERSION 3.24)
+project(Tessera VERSION 0.1 LANGUAGES C CXX)
+
+# Host build by default: robot code, simulator, apps, tests and benchmarks.
+# TESSERA_ROBOT_ONLY builds what the NAO runs (no ODE, OSMesa or OpenCV), for the cross-build.
+option(TESSERA_ROBOT_ONLY "Build only the robot code (no simulator, ODE, OSMesa, OpenCV)" OFF)
+option(TESSERA_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(TESSERA_BUILD_BENCHMARKS "Build the Google Benchmark target 'bench'" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_compile_options(-Wall -Wextra)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/Make/cmake)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)
+if(NOT TESSERA_ROBOT_ONLY)
+  find_package(PkgConfig REQUIRED)
+  find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+  pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+endif()
+
+# One library a source folder; its sources are globbed so that adding a file or a
+# module folder needs no edit here. A folder without sources becomes an INTERFACE library.
+function(tessera_library name folder)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${folder}/*.cpp)
+  if(sources)
+    add_library(${name} STATIC ${sources})
+    target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/Src)
+    target_link_libraries(${name} PUBLIC ${ARGN})
+  else()
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE ${CMAKE_SOURCE_DIR}/Src)
+    target_link_libraries(${name} INTERFACE ${ARGN})
+  endif()
+endfunction()
+
+tessera_library(TesseraFramework Src/Framework Eigen3::Eigen nlohmann_json::nlohmann_json)
+tessera_library(TesseraTools Src/Tools TesseraFramework)
+tessera_library(TesseraRepresentations Src/Representations TesseraTools)
+tessera_library(TesseraModulesLib Src/Modules TesseraRepresentations)
+tessera_library(TesseraPlatformLog Src/Platform/Log TesseraRepresentations)
+tessera_library(TesseraPlatformNao Src/Platform/Nao TesseraRepresentations)
+
+# Modules register themselves from static objects in their own source files; nothing
+# references those objects, so the archive is linked whole or the linker would drop them.
+add_library(TesseraModules INTERFACE)
+get_target_property(modules_type TesseraModulesLib TYPE)
+if(modules_type STREQUAL "STATIC_LIBRARY")
+  target_link_libraries(TesseraModules INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,TesseraModulesLib>")
+else()
+  target_link_libraries(TesseraModules INTERFACE TesseraModulesLib)
+endif()
+
+if(NOT TESSERA_ROBOT_ONLY)
+  tessera_library(TesseraSimulator Src/Simulator TesseraRepresentations
+                  PkgConfig::ODE PkgConfig::OSMESA opencv_core opencv_imgproc opencv_imgcodecs)
+  tessera_library(TesseraPlatformSim Src/Platform/Sim TesseraSimulator TesseraModules)
+endif()
+
+add_subdirectory(Src/Apps)
+
+if(TESSERA_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(Tests)
+endif()

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Installs what Tessera needs on a Debian 12 machine, fetches the backdrop photos,
+# then configures and builds into Build/Release. Safe to re-run: a warm re-run only
+# checks the packages and lets CMake rebuild what changed.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+
+mapfile -t packages < <(grep -v '^\s*#' "$TESSERA_ROOT/Make/packages.txt" | grep -v '^\s*$')
+apt_install "${packages[@]}"
+
+if [ -x "$TESSERA_ROOT/Util/fetchBackdrops.sh" ]; then
+  "$TESSERA_ROOT/Util/fetchBackdrops.sh"
+fi
+
+cmake -S "$TESSERA_ROOT" -B "$TESSERA_BUILD" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+cmake --build "$TESSERA_BUILD" -j "$TESSERA_JOBS"

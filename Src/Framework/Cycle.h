@@ -1,0 +1,45 @@
+// One robot's cycle: its blackboard, its module instances in execution order, and one
+// call of run() per camera frame. Two cycles in one process share nothing.
+#pragma once
+
+#include "Framework/Blackboard.h"
+#include "Framework/Config.h"
+#include "Framework/ModuleGraph.h"
+
+#include <map>
+#include <memory>
+#include <string>
+
+namespace tessera
+{
+class Cycle
+{
+public:
+  /** The cycle that `config`'s modules.json describes. */
+  explicit Cycle(Config config);
+  /** The cycle of an explicit module selection (tests, replay). */
+  Cycle(Config config, const ModulesConfig& modules);
+
+  Cycle(const Cycle&) = delete;
+  Cycle& operator=(const Cycle&) = delete;
+
+  /** Runs every module once, in order. The platform has written its representations before. */
+  void run();
+
+  Blackboard& blackboard() { return blackboard_; }
+  const Blackboard& blackboard() const { return blackboard_; }
+  const ModuleGraph& graph() const { return graph_; }
+  const Config& config() const { return config_; }
+
+  /** Where each module's parameters came from (a file, an override, or the defaults). */
+  const std::map<std::string, std::string>& parameterSources() const { return parameterSources_; }
+
+private:
+  Config config_;
+  ModuleGraph graph_;
+  Blackboard blackboard_;
+  // A module selected for only some of what it provides writes the rest here, unseen.
+  std::vector<std::unique_ptr<AnyRepresentation>> unselectedOutputs;
+  std::map<std::string, std::string> parameterSources_;
+};
+} // namespace tessera

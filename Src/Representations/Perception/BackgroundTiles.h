@@ -1,0 +1,35 @@
+// The wall tiles visible in this frame (Bader et al. 2012, Sec. 4.1): those wholly in
+// the image and in front of the camera, projected with the camera matrix at the
+// estimated robot pose. Tiles partly in view are dropped.
+#pragma once
+
+#include "Framework/Representation.h"
+#include "Representations/Infrastructure/CameraInfo.h"
+#include "Tools/Math/Pose2f.h"
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+namespace tessera
+{
+struct VisibleTile
+{
+  int index = 0; // the wall tile (BackgroundWall::tiles[index]) expected at this place
+  int row = 0;
+  int column = 0;
+  std::array<Eigen::Vector2f, 4> quad{}; // image corners (pixels), in the wall tile's corner order
+  float bearing = 0.f;  // of the tile centre in the robot frame (rad, left positive)
+  float distance = 0.f; // of the tile centre from the robot, on the ground plane (m)
+};
+TESSERA_SERIALIZE(VisibleTile, index, row, column, quad, bearing, distance)
+
+struct BackgroundTiles
+{
+  bool isValid = false; // false when the pose or the camera matrix was unknown
+  CameraId camera = CameraId::upper;
+  Pose2f robotPose; // the pose estimate the tiles were projected from
+  std::vector<VisibleTile> tiles; // ordered by bearing, increasing (right to left in the image)
+};
+TESSERA_REPRESENTATION(BackgroundTiles, isValid, camera, robotPose, tiles)
+} // namespace tessera
