@@ -1,14 +1,15 @@
 include(GoogleTest)
 
 # One test executable a folder under Tests/ (mirroring Src/); its *.cpp are globbed.
+# The executable is named after the folder: Tests/Platform/Log -> testPlatformLog.
 function(tessera_test folder)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   if(NOT sources)
     return()
   endif()
-  set(name test${folder})
+  string(REPLACE "/" "" name "test${folder}")
   add_executable(${name} ${sources})
-  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main GTest::gmock ${ARGN})
   target_compile_definitions(${name} PRIVATE
     TESSERA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TESSERA_BINARY_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
@@ -17,9 +18,10 @@ endfunction()
 tessera_test(Framework TesseraFramework)
 tessera_test(Tools TesseraTools)
 tessera_test(Modules TesseraModules)
+tessera_test(Platform/Log TesseraPlatformLog TesseraModules)
 if(NOT TESSERA_ROBOT_ONLY)
   tessera_test(Simulator TesseraSimulator)
-  tessera_test(Platform TesseraPlatformSim TesseraPlatformLog)
+  tessera_test(Platform/Sim TesseraPlatformSim TesseraPlatformLog)
 endif()
 
 if(TESSERA_BUILD_BENCHMARKS)  # Tests/Benchmarks/*.cpp -> bench (not part of ctest)
