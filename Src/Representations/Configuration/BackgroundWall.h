@@ -20,7 +20,8 @@ struct WallTile
   int column = 0; // around the wall, counter-clockwise seen from above
   // Field-frame corners, counter-clockwise seen from the field side (for a ceiling
   // tile: seen from below): bottom-left, bottom-right, top-right, top-left.
-  std::array<Eigen::Vector3f, 4> corners{};
+  std::array<Eigen::Vector3f, 4> corners{Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero(),
+                                         Eigen::Vector3f::Zero()};
   Eigen::Vector3f centre = Eigen::Vector3f::Zero();
 };
 TESSERA_SERIALIZE(WallTile, index, row, column, corners, centre)

@@ -18,7 +18,9 @@ struct VisibleTile
   int index = 0; // the wall tile (BackgroundWall::tiles[index]) expected at this place
   int row = 0;
   int column = 0;
-  std::array<Eigen::Vector2f, 4> quad{}; // image corners (pixels), in the wall tile's corner order
+  // Eigen leaves its vectors uninitialized unless told, so the zeros are explicit.
+  std::array<Eigen::Vector2f, 4> quad{Eigen::Vector2f::Zero(), Eigen::Vector2f::Zero(), Eigen::Vector2f::Zero(),
+                                      Eigen::Vector2f::Zero()}; // image corners (pixels), in the wall tile's corner order
   float bearing = 0.f;  // of the tile centre in the robot frame (rad, left positive)
   float distance = 0.f; // of the tile centre from the robot, on the ground plane (m)
 };
