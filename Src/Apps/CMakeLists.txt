@@ -6,7 +6,10 @@ function(tessera_app name)
 endfunction()
 
 tessera_app(tessera-graph TesseraModules)
+tessera_app(replay TesseraPlatformLog TesseraModules)
 
 if(NOT TESSERA_ROBOT_ONLY)
-  # Simulator apps go here.
+  # Apps that need OpenCV, ODE or OSMesa.
+  tessera_app(logtool TesseraPlatformLog opencv_imgproc opencv_imgcodecs)
+  tessera_app(simshot TesseraSimulator)
 endif()

@@ -1,0 +1,292 @@
+#include "Simulator/Scene.h"
+
+#include "Framework/Config.h"
+#include "Framework/ConfigError.h"
+
+#include <set>
+
+namespace tessera
+{
+TESSERA_SERIALIZE(WalkModel, maxForward, maxBackward, maxSideways, maxTurn, acceleration, turnAcceleration,
+                  speedNoise, noiseTime, odometryNoise, standHipHeight)
+TESSERA_SERIALIZE(FallModel, fallSpeed, fallProbability, lyingTime, standUpTime, headingNoise)
+TESSERA_SERIALIZE(KickModel, speed, directionNoise, speedNoise, reach, duration)
+
+FieldDimensions fieldDimensionsForRules(const std::string& rules)
+{
+  FieldDimensions f; // the defaults are the 2012 field
+  if(rules == "spl2012")
+    return f;
+  if(rules != "current")
+    throw ConfigError("unknown field rules '" + rules + "' (expected \"spl2012\" or \"current\")");
+  f.fieldLength = 9.f;
+  f.fieldWidth = 6.f;
+  f.borderStripWidth = 0.7f;
+  f.lineWidth = 0.05f;
+  f.centreCircleRadius = 0.75f;
+  f.penaltyAreaLength = 1.65f;
+  f.penaltyAreaWidth = 4.f;
+  f.goalAreaLength = 0.6f;
+  f.goalAreaWidth = 2.2f;
+  f.penaltyMarkDistance = 1.3f;
+  f.goalInnerWidth = 1.5f;
+  f.goalHeight = 0.8f;
+  f.goalDepth = 0.5f;
+  f.goalPostRadius = 0.05f;
+  f.goalColour = "white";
+  f.ballRadius = 0.05f;
+  f.ballColour = "blackWhite";
+  return f;
+}
+
+namespace
+{
+/** One JSON object of the scene: typed access by key, errors naming file and key path, unknown keys rejected. */
+class Reader
+{
+public:
+  Reader(const nlohmann::json& j, std::string file, std::string path) : j(j), file(std::move(file)), path(std::move(path))
+  {
+    if(!j.is_object())
+      fail("", "expected an object");
+  }
+
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const
+  {
+    throw ConfigError(file + ": key '" + keyPath(key) + "': " + message);
+  }
+  std::string keyPath(const std::string& key) const { return path.empty() ? key : key.empty() ? path : path + "." + key; }
+  bool has(const std::string& key) { known.insert(key); return j.contains(key); }
+
+  template <typename T> T get(const std::string& key, T fallback)
+  {
+    if(!has(key))
+      return fallback;
+    try
+    {
+      return j.at(key).get<T>();
+    }
+    catch(const nlohmann::json::exception&)
+    {
+      fail(key, "expected " + std::string(typeName<T>()) + ", got " + j.at(key).dump());
+    }
+  }
+  template <typename T> T require(const std::string& key)
+  {
+    if(!has(key))
+      fail(key, "missing");
+    return get<T>(key, T{});
+  }
+  Reader child(const std::string& key)
+  {
+    has(key);
+    static const nlohmann::json empty = nlohmann::json::object();
+    return Reader(j.contains(key) ? j.at(key) : empty, file, keyPath(key));
+  }
+  const nlohmann::json& raw(const std::string& key)
+  {
+    has(key);
+    return j.at(key);
+  }
+  /** Strictly merges the object under `key` over `value`'s current contents. */
+  template <typename T> void into(const std::string& key, T& value)
+  {
+    if(!has(key))
+      return;
+    try
+    {
+      value = mergeStrict(nlohmann::json(value), j.at(key), file + ": key '" + keyPath(key) + "'").template get<T>();
+    }
+    catch(const nlohmann::json::exception& e)
+    {
+      fail(key, e.what());
+    }
+  }
+  void finish() const
+  {
+    for(const auto& [key, value] : j.items())
+      if(!known.count(key))
+      {
+        std::vector<std::string> candidates(known.begin(), known.end());
+        const std::string guess = closestName(key, candidates);
+        fail(key, "unknown key" + (guess.empty() ? std::string() : " (did you mean '" + guess + "'?)"));
+      }
+  }
+
+private:
+  template <typename T> static const char* typeName()
+  {
+    if constexpr(std::is_same_v<T, std::string>)
+      return "a string";
+    else if constexpr(std::is_same_v<T, bool>)
+      return "true or false";
+    else if constexpr(std::is_integral_v<T>)
+      return "an integer";
+    else if constexpr(std::is_floating_point_v<T>)
+      return "a number";
+    else
+      return "a value of another shape";
+  }
+
+  const nlohmann::json& j;
+  std::string file, path;
+  std::set<std::string> known;
+};
+
+std::filesystem::path photoFile(const Reader& r, const std::string& key, const std::string& photo,
+                                const std::filesystem::path& directory)
+{
+  const std::filesystem::path file = directory / (photo + ".png");
+  if(!std::filesystem::is_regular_file(file))
+    r.fail(key, "backdrop photo '" + photo + "' not found at " + file.string() +
+                    "; run Make/setup.sh (it runs Util/fetchBackdrops.sh) to fetch and convert the backdrop photos");
+  return file;
+}
+
+Eigen::Vector2f vector2(Reader& r, const std::string& key, Eigen::Vector2f fallback)
+{
+  if(!r.has(key))
+    return fallback;
+  const nlohmann::json& v = r.raw(key);
+  if(!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
+    r.fail(key, "expected [x, y] in metres, got " + v.dump());
+  return {v[0].get<float>(), v[1].get<float>()};
+}
+} // namespace
+
+Scene loadScene(const std::filesystem::path& file, const std::filesystem::path& backdropDirectory)
+{
+  const std::string origin = file.string();
+  const nlohmann::json j = readJsonFile(file);
+  Reader r(j, origin, "");
+  Scene scene;
+  scene.file = file;
+  scene.name = r.get<std::string>("name", file.stem().string());
+  scene.seed = r.get<std::uint32_t>("seed", 1);
+
+  {
+    Reader field = r.child("field");
+    scene.rules = field.get<std::string>("rules", "spl2012");
+    if(scene.rules != "spl2012" && scene.rules != "current")
+      field.fail("rules", "expected \"spl2012\" or \"current\", got \"" + scene.rules + "\"");
+    scene.field = fieldDimensionsForRules(scene.rules);
+    field.into("dimensions", scene.field);
+    if(scene.field.goalColour != "yellow" && scene.field.goalColour != "white")
+      field.fail("dimensions.goalColour", "expected \"yellow\" or \"white\"");
+    if(scene.field.ballColour != "orange" && scene.field.ballColour != "blackWhite")
+      field.fail("dimensions.ballColour", "expected \"orange\" or \"blackWhite\"");
+    field.finish();
+  }
+
+  const std::filesystem::path photos =
+      backdropDirectory.empty() ? file.parent_path().parent_path() / "Assets" / "Backdrops" : backdropDirectory;
+  {
+    Reader b = r.child("backdrop");
+    BackdropSpec& spec = scene.backdrop;
+    spec.photo = b.require<std::string>("photo");
+    spec.file = photoFile(b, "photo", spec.photo, photos);
+    const std::string shape = b.get<std::string>("shape", "sphere");
+    if(shape == "sphere")
+      spec.shape = BackdropShape::sphere;
+    else if(shape == "cylinder")
+      spec.shape = BackdropShape::cylinder;
+    else
+      b.fail("shape", "expected \"sphere\" or \"cylinder\", got \"" + shape + "\"");
+    spec.radius = b.get<float>("radius", spec.radius);
+    if(!(spec.radius > scene.field.carpetHalfLength()))
+      b.fail("radius", "must be larger than half the carpet's length (" + std::to_string(scene.field.carpetHalfLength()) + " m)");
+    spec.centreHeight = b.get<float>("centreHeight", spec.centreHeight);
+    spec.rotation = b.get<float>("rotation", spec.rotation);
+    if(b.has("changes"))
+    {
+      const nlohmann::json& list = b.raw("changes");
+      if(!list.is_array())
+        b.fail("changes", "expected an array");
+      for(std::size_t i = 0; i < list.size(); ++i)
+      {
+        Reader c(list[i], origin, b.keyPath("changes[" + std::to_string(i) + "]"));
+        BackdropChange change;
+        change.photo = c.require<std::string>("photo");
+        spec.changeFiles.push_back(photoFile(c, "photo", change.photo, photos));
+        change.from = c.require<float>("from");
+        change.to = c.require<float>("to");
+        if(!(change.to > change.from))
+          c.fail("to", "must be later than 'from'");
+        change.azimuth = c.require<float>("azimuth");
+        change.width = c.get<float>("width", change.width);
+        change.elevationLow = c.get<float>("elevationLow", change.elevationLow);
+        change.elevationHigh = c.get<float>("elevationHigh", change.elevationHigh);
+        change.sourceAzimuth = c.get<float>("sourceAzimuth", change.azimuth);
+        if(!(change.width > 0.f && change.width < 6.2832f))
+          c.fail("width", "expected (0, 2 pi) radians");
+        if(!(change.elevationHigh > change.elevationLow))
+          c.fail("elevationHigh", "must be above elevationLow");
+        c.finish();
+        spec.changes.push_back(change);
+      }
+    }
+    b.finish();
+  }
+
+  {
+    Reader l = r.child("light");
+    scene.light.ambient = l.get<float>("ambient", scene.light.ambient);
+    scene.light.diffuse = l.get<float>("diffuse", scene.light.diffuse);
+    if(l.has("direction"))
+    {
+      const nlohmann::json& d = l.raw("direction");
+      if(!d.is_array() || d.size() != 3 || !d[0].is_number() || !d[1].is_number() || !d[2].is_number())
+        l.fail("direction", "expected [x, y, z]");
+      scene.light.direction = Eigen::Vector3f(d[0].get<float>(), d[1].get<float>(), d[2].get<float>());
+      if(scene.light.direction.norm() < 1e-6f)
+        l.fail("direction", "must not be zero");
+    }
+    l.finish();
+  }
+
+  if(r.has("robots"))
+  {
+    const nlohmann::json& list = r.raw("robots");
+    if(!list.is_array())
+      r.fail("robots", "expected an array");
+    for(std::size_t i = 0; i < list.size(); ++i)
+    {
+      Reader rr(list[i], origin, "robots[" + std::to_string(i) + "]");
+      SceneRobot robot;
+      robot.team = rr.require<int>("team");
+      if(robot.team != 1 && robot.team != 2)
+        rr.fail("team", "expected 1 or 2");
+      robot.number = rr.require<int>("number");
+      if(robot.number < 1 || robot.number > 6)
+        rr.fail("number", "expected 1..6");
+      for(const SceneRobot& other : scene.robots)
+        if(other.team == robot.team && other.number == robot.number)
+          rr.fail("number", "team " + std::to_string(robot.team) + " already has a robot number " + std::to_string(robot.number));
+      robot.pose.translation = vector2(rr, "position", robot.pose.translation);
+      robot.pose.rotation = normalizeAngle(rr.get<float>("rotation", 0.f));
+      robot.headYaw = rr.get<float>("headYaw", 0.f);
+      robot.headPitch = rr.get<float>("headPitch", 0.f);
+      rr.finish();
+      scene.robots.push_back(robot);
+    }
+  }
+
+  {
+    Reader ball = r.child("ball");
+    scene.ball = vector2(ball, "position", scene.ball);
+    scene.ballMass = ball.get<float>("mass", scene.field.ballColour == "orange" ? 0.055f : 0.045f);
+    if(!(scene.ballMass > 0.f))
+      ball.fail("mass", "must be positive");
+    scene.ballDeceleration = ball.get<float>("deceleration", scene.ballDeceleration);
+    if(!(scene.ballDeceleration >= 0.f))
+      ball.fail("deceleration", "must not be negative");
+    ball.finish();
+  }
+
+  r.into("walk", scene.walk);
+  r.into("fall", scene.fall);
+  r.into("kick", scene.kick);
+  r.finish();
+  return scene;
+}
+} // namespace tessera

@@ -1,0 +1,127 @@
+// A simulated world as `Scenes/*.json` describes it: field rules and dimensions, the
+// backdrop photo and its geometry, light, robots with their start poses, the ball,
+// scheduled backdrop changes, the robots' walk/fall model and the random seed.
+// Global frame = team 1's field frame (team 1 plays towards +x).
+#pragma once
+
+#include "Representations/Configuration/FieldDimensions.h"
+#include "Tools/Math/Pose2f.h"
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace tessera
+{
+/** The SPL field of 2012 (6 x 4 m, yellow goals, orange ball) or of the current rules (9 x 6 m, white). */
+FieldDimensions fieldDimensionsForRules(const std::string& rules);
+
+/** x of the goal posts' centres: their field-side faces flush with the goal line's field-side edge. */
+inline float goalPostX(const FieldDimensions& f) { return f.halfLength() - f.lineWidth + f.goalPostRadius; }
+
+enum class BackdropShape
+{
+  sphere,  // equirectangular photo on a sphere: each pixel at its true direction
+  cylinder // the same photo on a vertical cylinder (elevation through tan), so walls stay upright
+};
+
+/** A region of the panorama covered by a crop of another photo from time `from` to `to` (s). */
+struct BackdropChange
+{
+  std::string photo;      // name in the backdrop directory, without ".png"
+  float from = 0.f;       // seconds since the start
+  float to = 0.f;
+  float azimuth = 0.f;    // centre of the region, global frame, radians (0: +x, pi/2: +y)
+  float width = 0.5f;     // azimuth extent, radians
+  float elevationLow = -0.2f;  // radians above the horizon of the panorama's centre
+  float elevationHigh = 0.3f;
+  float sourceAzimuth = 0.f; // where the crop is taken from in `photo`
+};
+
+struct BackdropSpec
+{
+  std::string photo;     // name without ".png"
+  std::filesystem::path file; // resolved photo file
+  BackdropShape shape = BackdropShape::sphere;
+  float radius = 8.f;        // m, around the field centre
+  float centreHeight = 1.2f; // m, the height the photo was taken at
+  float rotation = 0.f;      // rad: azimuth of the photo's centre column in the global frame
+  std::vector<BackdropChange> changes;
+  std::vector<std::filesystem::path> changeFiles; // resolved, parallel to changes
+};
+
+struct LightSpec
+{
+  float ambient = 0.55f; // fraction of full brightness on shaded objects
+  float diffuse = 0.55f;
+  Eigen::Vector3f direction{0.3f, 0.2f, -1.f}; // towards which the light shines
+};
+
+struct SceneRobot
+{
+  int team = 1;   // 1 or 2
+  int number = 1; // 1..6 (jersey)
+  Pose2f pose;    // global frame
+  float headYaw = 0.f;
+  float headPitch = 0.f;
+};
+
+struct WalkModel
+{
+  float maxForward = 0.25f;  // m/s
+  float maxBackward = 0.1f;  // m/s
+  float maxSideways = 0.15f; // m/s
+  float maxTurn = 1.0f;      // rad/s
+  float acceleration = 0.5f; // m/s^2, towards the requested speed
+  float turnAcceleration = 3.f; // rad/s^2
+  float speedNoise = 0.05f;  // relative std dev of the true speed around the walked one (slowly varying)
+  float noiseTime = 1.0f;    // s, correlation time of that deviation
+  float odometryNoise = 0.02f; // relative std dev per step of the reported motion
+  float standHipHeight = 0.235f; // m, hip centre above the ground while walking
+};
+
+struct FallModel
+{
+  float fallSpeed = 0.15f;      // m/s approach speed in a collision above which a fall can happen
+  float fallProbability = 0.7f; // per such collision
+  float lyingTime = 3.f;        // s on the ground
+  float standUpTime = 2.f;      // s to get up
+  float headingNoise = 0.4f;    // rad, std dev of the heading change when it is up again
+};
+
+struct KickModel
+{
+  float speed = 2.5f;       // m/s given to the ball
+  float directionNoise = 0.08f; // rad
+  float speedNoise = 0.1f;  // relative
+  float reach = 0.28f;      // m from the hip centre forward within which the ball is hit
+  float duration = 0.8f;    // s the kick takes; the ball is hit half-way
+};
+
+struct Scene
+{
+  std::string name;
+  std::filesystem::path file;
+  std::string rules = "spl2012";
+  FieldDimensions field;
+  BackdropSpec backdrop;
+  LightSpec light;
+  std::vector<SceneRobot> robots;
+  Eigen::Vector2f ball = Eigen::Vector2f::Zero();
+  float ballMass = 0.055f; // kg
+  float ballDeceleration = 0.7f; // m/s^2 of a ball rolling freely on the carpet (rolling friction)
+  WalkModel walk;
+  FallModel fall;
+  KickModel kick;
+  std::uint32_t seed = 1;
+};
+
+/**
+ * Loads a scene. A bad value or an unknown key throws ConfigError naming the file and key;
+ * a missing backdrop photo throws one that says to run Make/setup.sh. Photos are looked up
+ * in `backdropDirectory`, or, when it is empty, in `<scene's folder>/../Assets/Backdrops`.
+ */
+Scene loadScene(const std::filesystem::path& file, const std::filesystem::path& backdropDirectory = {});
+} // namespace tessera

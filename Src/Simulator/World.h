@@ -1,0 +1,134 @@
+// The simulated world: an ODE world stepped at a fixed 10 ms with the carpet, the goals
+// (posts, crossbar, frame and net as collision shapes), the ball (rolling friction) and
+// simulated NAOs. A NAO is a kinematic ODE body (torso, legs and head as collision shapes
+// that push the ball) moved by a walk model with noise; against posts, nets and other
+// robots it is blocked by its circular footprint, and a hard enough collision can make
+// it fall. Deterministic: everything random comes from the world's own generator, seeded
+// by the scene.
+#pragma once
+
+#include "Representations/Configuration/RobotDimensions.h"
+#include "Simulator/Renderer.h"
+#include "Simulator/Scene.h"
+#include "Tools/Math/Pose2f.h"
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <random>
+#include <vector>
+
+namespace tessera
+{
+/** What a robot is asked to do; applied from the next step on. */
+struct NaoCommand
+{
+  Pose2f walkSpeed;       // rotation: rad/s; translation: m/s, robot frame (x forward, y left)
+  bool kick = false;      // starts a kick if none is running and the robot is up
+  float headYaw = 0.f;    // rad, targets, clipped to the NAO's limits
+  float headPitch = 0.f;  // positive: down
+  float headSpeed = 4.f;  // rad/s, at most the NAO's joint speeds
+};
+
+enum class NaoPosture
+{
+  upright,
+  lying,     // fallen, waiting
+  standingUp // getting up
+};
+
+/** A simulated NAO's state; the world owns it, tests and the platform read it. */
+struct SimulatedNao
+{
+  int team = 1;
+  int number = 1;
+  NaoCommand command;
+
+  // Ground truth
+  Pose2f pose;                 // global frame, the ground point below the hip centre
+  Pose2f walkedSpeed;          // what the walk engine currently executes (after limits and acceleration)
+  float headYaw = 0.f, headPitch = 0.f;
+  NaoPosture posture = NaoPosture::upright;
+  float fallPitch = 0.f;       // rad the torso is tipped about its y axis (+pi/2: face down)
+  float fallRoll = 0.f;        // rad about its x axis
+  double postureTime = 0.0;    // s in the current fall phase
+  double kickTime = -1.0;      // s since the kick started, negative: not kicking
+  int falls = 0;
+
+  // Sensors
+  Pose2f odometry;             // accumulated odometry (noisy), in the odometry's own frame
+
+  /** Torso frame (origin: hip centre) -> global. */
+  Eigen::Isometry3f torso(float standHipHeight) const;
+};
+
+struct BallState
+{
+  Eigen::Vector3f position = Eigen::Vector3f::Zero();
+  Eigen::Vector3f velocity = Eigen::Vector3f::Zero();
+  Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
+};
+
+/** NAO head joint limits and speeds (Aldebaran's data for the V4 and later). */
+struct NaoHeadLimits
+{
+  static constexpr float minYaw = -2.0857f, maxYaw = 2.0857f;
+  static constexpr float minPitch = -0.6720f, maxPitch = 0.5149f; // up, down
+  static constexpr float maxYawSpeed = 8.26f, maxPitchSpeed = 7.19f;
+};
+
+class World
+{
+public:
+  static constexpr double stepSize = 0.01; // s
+  static constexpr float footprintRadius = 0.11f; // m, a NAO's extent on the ground when blocked
+
+  explicit World(const Scene& scene, const RobotDimensions& dimensions = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /** Advances the world by one fixed step. */
+  void step();
+
+  double time() const { return time_; }
+  std::int64_t steps() const { return steps_; }
+  const Scene& scene() const { return scene_; }
+  const RobotDimensions& dimensions() const { return dimensions_; }
+
+  std::vector<SimulatedNao>& robots() { return robots_; }
+  const std::vector<SimulatedNao>& robots() const { return robots_; }
+  /** Index of the robot with that team and number, -1 if there is none. */
+  int findRobot(int team, int number) const;
+  /** Puts a robot at a pose, upright and standing still (placement by a referee or a test). */
+  void placeRobot(int index, const Pose2f& pose);
+
+  BallState ball() const;
+  void setBall(const Eigen::Vector2f& position, const Eigen::Vector2f& velocity = Eigen::Vector2f::Zero());
+
+  /** Torso frame -> global of robot `index`. */
+  Eigen::Isometry3f torsoPose(int index) const;
+  /** Camera frame (NAO convention) -> global of robot `index`. */
+  Eigen::Isometry3f cameraPose(int index, bool upper) const;
+  /** Everything the renderer draws, as it is now. */
+  RenderState renderState() const;
+
+  /** The generator all noise comes from (exposed for the platform's sensor noise). */
+  std::mt19937& random() { return random_; }
+
+private:
+  struct Ode;
+  void stepRobot(SimulatedNao& robot, std::size_t index);
+  void resolveCollisions(std::vector<Pose2f>& previous);
+  void fall(SimulatedNao& robot, const Eigen::Vector2f& pushDirection);
+  float gaussian(float sigma);
+
+  Scene scene_;
+  RobotDimensions dimensions_;
+  std::vector<SimulatedNao> robots_;
+  std::vector<Eigen::Vector3f> speedBias_; // per robot: slowly varying relative error of vx, vy, omega
+  std::mt19937 random_;
+  double time_ = 0.0;
+  std::int64_t steps_ = 0;
+  std::unique_ptr<Ode> ode;
+};
+} // namespace tessera

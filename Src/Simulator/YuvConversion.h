@@ -1,0 +1,25 @@
+// RGB to YUV422 as the NAO camera delivers it: YUYV, BT.601 full range (JPEG's YCbCr),
+// each pixel pair sharing the U and V of their mean colour.
+#pragma once
+
+#include <cstdint>
+
+namespace tessera
+{
+struct Image;
+
+struct Yuv
+{
+  std::uint8_t y, u, v;
+};
+
+/** BT.601 full range of one colour, rounded (integer arithmetic, exact to the rounding). */
+Yuv rgbToYuv(std::uint8_t r, std::uint8_t g, std::uint8_t b);
+
+/**
+ * Converts `width` x `height` RGBA pixels into `image` (resized to fit). `stride` is the
+ * distance between rows in pixels; `bottomUp` says that the first row in memory is the
+ * image's bottom row (as OpenGL stores it).
+ */
+void rgbaToYuyv(const std::uint8_t* rgba, int width, int height, int stride, bool bottomUp, Image& image);
+} // namespace tessera

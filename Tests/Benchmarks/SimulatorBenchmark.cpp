@@ -1,0 +1,60 @@
+// Simulator timings: the upper camera (640x480, panorama backdrop, to YUV422), the lower
+// camera, and physics steps of a world with 10 robots walking around. Reported, not asserted.
+// llvmpipe's thread count is Mesa's LP_NUM_THREADS (unset: one per core); run with
+// LP_NUM_THREADS=0 for strictly single-threaded rendering.
+#include "Representations/Infrastructure/Image.h"
+#include "Simulator/Renderer.h"
+#include "Simulator/Scene.h"
+#include "Simulator/World.h"
+
+#include <benchmark/benchmark.h>
+
+namespace tessera
+{
+namespace
+{
+Scene labScene() { return loadScene(TESSERA_SOURCE_DIR "/Scenes/Lab2012.json"); }
+
+void renderCamera(benchmark::State& state, bool upper)
+{
+  const Scene scene = labScene();
+  World world(scene);
+  Renderer renderer(scene);
+  const CameraIntrinsics intrinsics;
+  const CameraInfo& info = upper ? intrinsics.upper : intrinsics.lower;
+  Image image;
+  float yaw = 0.f;
+  for(auto _ : state)
+  {
+    // Turn the head a little each frame so that every frame differs.
+    world.robots()[0].headYaw = yaw = yaw > 1.f ? -1.f : yaw + 0.01f;
+    renderer.renderCamera(world.cameraPose(0, upper), info, world.renderState(), 0, image);
+    benchmark::DoNotOptimize(image.yuyv.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel(renderer.glRenderer());
+}
+
+void BM_SimulatorUpperCamera(benchmark::State& state) { renderCamera(state, true); }
+void BM_SimulatorLowerCamera(benchmark::State& state) { renderCamera(state, false); }
+
+void BM_SimulatorPhysics10Robots(benchmark::State& state)
+{
+  Scene scene = labScene();
+  scene.robots.clear();
+  for(int team = 1; team <= 2; ++team)
+    for(int number = 1; number <= 5; ++number)
+      scene.robots.push_back({team, number, Pose2f(team == 1 ? 0.f : pi, (team == 1 ? -0.5f : 0.5f) * number, 0.6f * (number - 3)), 0.f, 0.f});
+  World world(scene);
+  for(std::size_t i = 0; i < world.robots().size(); ++i)
+    world.robots()[i].command.walkSpeed = Pose2f(0.3f, 0.2f, 0.f);
+  for(auto _ : state)
+    world.step();
+  state.SetItemsProcessed(state.iterations());
+}
+} // namespace
+
+BENCHMARK(BM_SimulatorUpperCamera)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SimulatorLowerCamera)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SimulatorPhysics10Robots)->Unit(benchmark::kMicrosecond);
+} // namespace tessera
