@@ -1,7 +1,6 @@
 #include "Simulator/Renderer.h"
 
 #include "Representations/Infrastructure/Image.h"
-#include "Simulator/CameraChain.h"
 #include "Simulator/YuvConversion.h"
 #include "Tools/Math/Angle.h"
 
@@ -116,6 +115,16 @@ template <typename Paint> void sphere(float radius, int slices, int stacks, Pain
       }
     glEnd();
   }
+}
+
+/** Head frame (origin: neck joint) -> torso frame: yaw, then pitch (positive: down). */
+Eigen::Isometry3f headToTorso(const RobotDimensions& d, float headYaw, float headPitch)
+{
+  Eigen::Isometry3f t = Eigen::Isometry3f::Identity();
+  t.translate(Eigen::Vector3f(0.f, 0.f, d.hipToNeckLength));
+  t.rotate(Eigen::AngleAxisf(headYaw, Eigen::Vector3f::UnitZ()));
+  t.rotate(Eigen::AngleAxisf(headPitch, Eigen::Vector3f::UnitY()));
+  return t;
 }
 
 /** Column-major 4x4 for glLoadMatrixf / glMultMatrixf. */

@@ -1,6 +1,6 @@
 #include "Simulator/World.h"
 
-#include "Simulator/CameraChain.h"
+#include "Tools/Geometry/CameraChain.h"
 #include "Tools/Math/Angle.h"
 
 #include <ode/ode.h>
@@ -301,7 +301,9 @@ Eigen::Isometry3f World::torsoPose(int index) const
 Eigen::Isometry3f World::cameraPose(int index, bool upper) const
 {
   const SimulatedNao& robot = robots_.at(static_cast<std::size_t>(index));
-  return torsoPose(index) * cameraToTorso(dimensions_, upper, robot.headYaw, robot.headPitch);
+  // The simulated body is the nominal one: no calibration corrections.
+  return cameraPoseInRobot(torsoPose(index), robot.headYaw, robot.headPitch, dimensions_, CameraCalibration{},
+                           upper ? CameraId::upper : CameraId::lower);
 }
 
 RenderState World::renderState() const

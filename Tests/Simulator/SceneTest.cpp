@@ -1,0 +1,114 @@
+// Scene loading: the shipped scenes load; a bad value or key names the file and the key;
+// a missing photo says how to get it.
+#include "Framework/ConfigError.h"
+#include "Simulator/Scene.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+
+namespace tessera
+{
+namespace
+{
+class SceneFile : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    dir = std::filesystem::temp_directory_path() /
+          ("tessera-scene-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::create_directories(dir);
+    cv::imwrite((dir / "plain.png").string(), cv::Mat(8, 16, CV_8UC3, cv::Scalar(10, 20, 30)));
+  }
+  void TearDown() override { std::filesystem::remove_all(dir); }
+
+  std::filesystem::path write(const std::string& text)
+  {
+    const std::filesystem::path file = dir / "scene.json";
+    std::ofstream(file) << text;
+    return file;
+  }
+
+  std::string errorOf(const std::string& text)
+  {
+    try
+    {
+      loadScene(write(text), dir);
+    }
+    catch(const ConfigError& e)
+    {
+      return e.what();
+    }
+    return "";
+  }
+
+  std::filesystem::path dir;
+};
+} // namespace
+
+TEST(Scene, ShippedScenesLoad)
+{
+  for(const char* name : {"Lab2012", "Workshop2012", "Hall2024"})
+  {
+    const Scene scene = loadScene(std::filesystem::path(TESSERA_SOURCE_DIR) / "Scenes" / (std::string(name) + ".json"));
+    EXPECT_EQ(scene.name, name);
+    EXPECT_FALSE(scene.robots.empty());
+    EXPECT_TRUE(std::filesystem::is_regular_file(scene.backdrop.file));
+  }
+  const Scene lab = loadScene(TESSERA_SOURCE_DIR "/Scenes/Lab2012.json");
+  EXPECT_EQ(lab.backdrop.photo, "lab");
+  EXPECT_FLOAT_EQ(lab.field.fieldLength, 6.f);
+  EXPECT_EQ(lab.field.goalColour, "yellow");
+  const Scene hall = loadScene(TESSERA_SOURCE_DIR "/Scenes/Hall2024.json");
+  EXPECT_FLOAT_EQ(hall.field.fieldLength, 9.f);
+  EXPECT_EQ(hall.field.goalColour, "white");
+}
+
+TEST_F(SceneFile, MinimalSceneGetsDefaults)
+{
+  const Scene scene = loadScene(write(R"({"backdrop": {"photo": "plain"}})"), dir);
+  EXPECT_EQ(scene.rules, "spl2012");
+  EXPECT_FLOAT_EQ(scene.backdrop.radius, 8.f);
+  EXPECT_TRUE(scene.robots.empty());
+}
+
+TEST_F(SceneFile, ErrorsNameFileAndKey)
+{
+  const std::string file = (dir / "scene.json").string();
+  std::string e = errorOf(R"({"backdrop": {"photo": "plain", "radius": "far"}})");
+  EXPECT_NE(e.find(file), std::string::npos) << e;
+  EXPECT_NE(e.find("backdrop.radius"), std::string::npos) << e;
+
+  e = errorOf(R"({"backdrop": {"photo": "plain"}, "robots": [{"team": 1, "number": 1}, {"team": 3, "number": 2}]})");
+  EXPECT_NE(e.find("robots[1].team"), std::string::npos) << e;
+
+  e = errorOf(R"({"backdrop": {"photo": "plain", "radus": 8}})");
+  EXPECT_NE(e.find("backdrop.radus"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'radius'"), std::string::npos) << e;
+
+  e = errorOf(R"({"backdrop": {"photo": "plain"}, "walk": {"maxForward": 0.3, "speedNoize": 1}})");
+  EXPECT_NE(e.find("speedNoize"), std::string::npos) << e;
+
+  e = errorOf(R"({"field": {"rules": "spl2099"}, "backdrop": {"photo": "plain"}})");
+  EXPECT_NE(e.find("field.rules"), std::string::npos) << e;
+
+  e = errorOf(R"({"backdrop": {"photo": "plain"}, "ball": {"position": [1]}})");
+  EXPECT_NE(e.find("ball.position"), std::string::npos) << e;
+
+  e = errorOf(R"({"backdrop": {"photo": "plain", "changes": [{"photo": "plain", "from": 5, "to": 2, "azimuth": 0}]}})");
+  EXPECT_NE(e.find("backdrop.changes[0].to"), std::string::npos) << e;
+
+  e = errorOf(R"({"backdrop": {"photo": "plain"},)");
+  EXPECT_NE(e.find(file), std::string::npos) << e;
+}
+
+TEST_F(SceneFile, MissingPhotoSaysToRunSetup)
+{
+  const std::string e = errorOf(R"({"backdrop": {"photo": "nowhere"}})");
+  EXPECT_NE(e.find("backdrop.photo"), std::string::npos) << e;
+  EXPECT_NE(e.find("nowhere.png"), std::string::npos) << e;
+  EXPECT_NE(e.find("Make/setup.sh"), std::string::npos) << e;
+}
+} // namespace tessera

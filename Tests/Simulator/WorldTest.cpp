@@ -1,0 +1,203 @@
+// The ODE world: the ball rolls, slows and stops as far as its deceleration predicts;
+// walking follows the requested speed and odometry agrees within its noise; posts block;
+// a hard collision makes a robot fall and get up; kicks push the ball; head limits;
+// same scene and seed -> bit-identical state.
+#include "Simulator/Scene.h"
+#include "Simulator/World.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+namespace tessera
+{
+namespace
+{
+Scene emptyLab()
+{
+  Scene scene = loadScene(TESSERA_SOURCE_DIR "/Scenes/Lab2012.json");
+  scene.robots.clear();
+  return scene;
+}
+
+Scene oneRobot(const Pose2f& pose)
+{
+  Scene scene = emptyLab();
+  scene.robots.push_back({1, 1, pose, 0.f, 0.f});
+  scene.ball = {-2.5f, -1.5f}; // out of the way
+  return scene;
+}
+
+void run(World& world, double seconds)
+{
+  const auto steps = static_cast<int>(std::lround(seconds / World::stepSize));
+  for(int i = 0; i < steps; ++i)
+    world.step();
+}
+} // namespace
+
+TEST(World, BallRollsSlowsAndStops)
+{
+  const Scene scene = emptyLab();
+  World world(scene);
+  const float v0 = 1.5f;
+  world.setBall({-1.f, 0.f}, {v0, 0.f});
+  run(world, 0.5);
+  const float early = world.ball().velocity.head<2>().norm();
+  EXPECT_LT(early, v0);
+  EXPECT_GT(early, 0.5f * v0);
+  run(world, 9.5);
+  const BallState b = world.ball();
+  EXPECT_LT(b.velocity.norm(), 0.01f);
+  EXPECT_NEAR(b.position.z(), scene.field.ballRadius, 0.005f);
+  // Constant deceleration a: it stops after v0^2 / (2 a) = 2.25 / 1.4 = 1.61 m.
+  const float expected = v0 * v0 / (2.f * scene.ballDeceleration);
+  EXPECT_NEAR(b.position.x() + 1.f, expected, 0.25f * expected);
+  EXPECT_NEAR(b.position.y(), 0.f, 0.02f);
+}
+
+TEST(World, WalksRequestedSpeedAndOdometryAgrees)
+{
+  World world(oneRobot(Pose2f(0.f, -2.f, 0.f)));
+  SimulatedNao& robot = world.robots()[0];
+  robot.command.walkSpeed = Pose2f(0.f, 0.2f, 0.f);
+  run(world, 5.0);
+  // 0.2 m/s for 5 s less the start-up at 0.5 m/s^2: 1 - 0.2^2 / (2 * 0.5) = 0.96 m.
+  const float ideal = 0.96f;
+  const float walked = robot.pose.translation.x() + 2.f;
+  EXPECT_NEAR(walked, ideal, 0.12f); // truth: speed error with std dev 5 %
+  EXPECT_NEAR(robot.odometry.translation.x(), ideal, 0.02f); // odometry: white noise, 2 % per step
+  EXPECT_NEAR(robot.odometry.translation.x(), walked, 0.12f);
+  EXPECT_NEAR(robot.pose.translation.y(), 0.f, 1e-4f);
+}
+
+TEST(World, TurnsAndWalksWithinLimits)
+{
+  World world(oneRobot(Pose2f(0.f, 0.f, 0.f)));
+  SimulatedNao& robot = world.robots()[0];
+  robot.command.walkSpeed = Pose2f(5.f, 3.f, 0.f); // far beyond the limits
+  run(world, 2.0);
+  EXPECT_FLOAT_EQ(robot.walkedSpeed.rotation, world.scene().walk.maxTurn);
+  EXPECT_FLOAT_EQ(robot.walkedSpeed.translation.x(), world.scene().walk.maxForward);
+}
+
+TEST(World, CannotWalkThroughAPost)
+{
+  Scene scene = oneRobot(Pose2f(0.f, 2.4f, 0.75f)); // in line with the left post of the +x goal
+  scene.fall.fallProbability = 0.f;
+  World world(scene);
+  SimulatedNao& robot = world.robots()[0];
+  robot.command.walkSpeed = Pose2f(0.f, 0.25f, 0.f);
+  const float limit = goalPostX(scene.field) - scene.field.goalPostRadius - World::footprintRadius;
+  for(int i = 0; i < 600; ++i)
+  {
+    world.step();
+    ASSERT_LE(robot.pose.translation.x(), limit + 1e-4f) << "step " << i;
+  }
+  EXPECT_NEAR(robot.pose.translation.x(), limit, 1e-3f);
+  EXPECT_EQ(robot.falls, 0);
+}
+
+TEST(World, HardCollisionMakesItFallAndGetUp)
+{
+  Scene scene = oneRobot(Pose2f(0.f, 2.4f, 0.75f));
+  scene.fall.fallProbability = 1.f;
+  World world(scene);
+  SimulatedNao& robot = world.robots()[0];
+  robot.command.walkSpeed = Pose2f(0.f, 0.25f, 0.f);
+  run(world, 3.0); // reaches full speed, hits the post
+  EXPECT_EQ(robot.falls, 1);
+  EXPECT_NE(robot.posture, NaoPosture::upright);
+  // Ran into something ahead: falls backwards, torso facing up, hip near the ground.
+  robot.command.walkSpeed = Pose2f();
+  run(world, 0.5);
+  EXPECT_LT(robot.fallPitch, -1.5f);
+  EXPECT_LT(world.torsoPose(0).translation().z(), 0.1f);
+  const float heading = robot.pose.rotation;
+  run(world, scene.fall.lyingTime + scene.fall.standUpTime);
+  EXPECT_EQ(robot.posture, NaoPosture::upright);
+  EXPECT_NEAR(world.torsoPose(0).translation().z(), scene.walk.standHipHeight, 1e-5f);
+  EXPECT_NE(robot.pose.rotation, heading); // standing up disturbed the heading
+}
+
+TEST(World, RobotsDoNotOverlap)
+{
+  Scene scene = emptyLab();
+  scene.fall.fallProbability = 0.f;
+  scene.robots.push_back({1, 1, Pose2f(0.f, -1.f, 0.f), 0.f, 0.f});
+  scene.robots.push_back({2, 1, Pose2f(pi, 1.f, 0.f), 0.f, 0.f});
+  scene.ball = {0.f, 1.5f};
+  World world(scene);
+  for(SimulatedNao& r : world.robots())
+    r.command.walkSpeed = Pose2f(0.f, 0.25f, 0.f);
+  for(int i = 0; i < 800; ++i)
+  {
+    world.step();
+    const float d = (world.robots()[0].pose.translation - world.robots()[1].pose.translation).norm();
+    ASSERT_GE(d, 2.f * World::footprintRadius - 1e-4f) << "step " << i;
+  }
+}
+
+TEST(World, KickPushesTheBallForward)
+{
+  Scene scene = oneRobot(Pose2f(0.f, 0.f, 0.f));
+  scene.ball = {0.18f, 0.f};
+  World world(scene);
+  world.setBall({0.18f, 0.f});
+  world.robots()[0].command.kick = true;
+  run(world, 0.6);
+  const BallState b = world.ball();
+  EXPECT_GT(b.velocity.x(), 1.5f);
+  EXPECT_LT(std::abs(b.velocity.y()), 0.3f * b.velocity.x());
+}
+
+TEST(World, WalkingRobotPushesTheBall)
+{
+  Scene scene = oneRobot(Pose2f(0.f, 0.f, 0.f));
+  World world(scene);
+  world.setBall({0.3f, 0.02f});
+  world.robots()[0].command.walkSpeed = Pose2f(0.f, 0.25f, 0.f);
+  run(world, 2.0);
+  EXPECT_GT(world.ball().position.x(), 0.45f);
+}
+
+TEST(World, HeadFollowsTargetsWithinNaoLimitsAndSpeed)
+{
+  World world(oneRobot(Pose2f()));
+  SimulatedNao& robot = world.robots()[0];
+  robot.command.headYaw = 3.f;
+  robot.command.headPitch = 1.f;
+  robot.command.headSpeed = 2.f;
+  world.step();
+  EXPECT_NEAR(robot.headYaw, 2.f * World::stepSize, 1e-6f);
+  run(world, 2.0);
+  EXPECT_FLOAT_EQ(robot.headYaw, NaoHeadLimits::maxYaw);
+  EXPECT_FLOAT_EQ(robot.headPitch, NaoHeadLimits::maxPitch);
+}
+
+TEST(World, SameSeedGivesBitIdenticalState)
+{
+  auto simulate = [](std::uint32_t seed) {
+    Scene scene = loadScene(TESSERA_SOURCE_DIR "/Scenes/Lab2012.json");
+    scene.seed = seed;
+    auto world = std::make_unique<World>(scene);
+    world->setBall({0.f, 0.f}, {0.8f, 0.3f});
+    for(int i = 0; i < 500; ++i)
+    {
+      for(std::size_t r = 0; r < world->robots().size(); ++r)
+        world->robots()[r].command.walkSpeed = Pose2f(0.3f * std::sin(0.01f * i + r), 0.25f, 0.05f);
+      world->step();
+    }
+    return world;
+  };
+  const auto a = simulate(7), b = simulate(7), c = simulate(8);
+  for(std::size_t r = 0; r < a->robots().size(); ++r)
+  {
+    EXPECT_EQ(std::memcmp(&a->robots()[r].pose, &b->robots()[r].pose, sizeof(Pose2f)), 0);
+    EXPECT_EQ(std::memcmp(&a->robots()[r].odometry, &b->robots()[r].odometry, sizeof(Pose2f)), 0);
+  }
+  const BallState ba = a->ball(), bb = b->ball();
+  EXPECT_EQ(std::memcmp(ba.position.data(), bb.position.data(), sizeof(float) * 3), 0);
+  EXPECT_NE(a->robots()[0].odometry.translation.x(), c->robots()[0].odometry.translation.x());
+}
+} // namespace tessera
