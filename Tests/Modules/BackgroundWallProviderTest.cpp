@@ -166,3 +166,20 @@ TEST(BackgroundWallProvider, ThroughACycleWithParametersFromConfig)
   // 11 x 8 m wall: 8 / 1.2 = 6.67 -> 7 and 11 / 1.2 = 9.17 -> 9: 32 columns.
   EXPECT_EQ(cycle.blackboard().get<BackgroundWall>().columns, 32);
 }
+
+TEST(BackgroundWallProvider, ShippedConfigurationAroundTheCurrentField)
+{
+  // Locations/Hall2024 has the 9 x 6 m field and no wall of its own, so the wall comes
+  // from Locations/Default (0.5 m beyond the carpet, 0.5 m tiles): 80 columns, as above.
+  const ConfigSelection hall{"Default", "Hall2024", "Default"};
+  Cycle cycle(Config::fromRoot(TESSERA_SOURCE_DIR "/Config", hall),
+              ModulesConfig{{}, {{"FieldDimensions", "ConfigurationDataProvider"},
+                                 {"BackgroundWall", "BackgroundWallProvider"}}});
+  cycle.run();
+  EXPECT_NE(cycle.parameterSources().at("BackgroundWallProvider").find("Locations/Default/backgroundWallProvider.json"),
+            std::string::npos);
+  EXPECT_FLOAT_EQ(cycle.blackboard().get<FieldDimensions>().carpetHalfLength(), 5.2f);
+  EXPECT_EQ(cycle.blackboard().get<FieldDimensions>().goalColour, "white");
+  EXPECT_EQ(cycle.blackboard().get<BackgroundWall>().columns, 80);
+  EXPECT_EQ(cycle.blackboard().get<BackgroundWall>().rows, 1);
+}

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <tuple>
 
 using namespace tessera;
 
@@ -109,5 +110,28 @@ TEST_F(CameraMatrixProviderTest, RoundTripPointPixelGround)
     ASSERT_TRUE(ground);
     EXPECT_NEAR(ground->x(), point.x(), 1e-3f * point.norm());
     EXPECT_NEAR(ground->y(), point.y(), 1e-3f * point.norm());
+  }
+}
+
+TEST(CameraConfiguration, ShippedRobotFiles)
+{
+  // Robots/Default: NAO V4/V5, 60.97 deg wide: f = 320 / tan(30.485 deg) = 543.58 px.
+  // Robots/V6: 56.3 deg wide: f = 320 / tan(28.15 deg) = 598.05 px; 43.7 deg high:
+  // 240 / tan(21.85 deg) = 598.53 px. The dimensions are the defaults in both.
+  for(const auto& [robot, focal, focalHeight] :
+      {std::tuple{"Default", 543.58f, 543.64f}, std::tuple{"V6", 598.05f, 598.53f}})
+  {
+    SCOPED_TRACE(robot);
+    Cycle cycle(Config::fromRoot(TESSERA_SOURCE_DIR "/Config", ConfigSelection{robot, "Default", "Default"}),
+                ModulesConfig{{}, {{"RobotDimensions", "ConfigurationDataProvider"},
+                                   {"CameraCalibration", "ConfigurationDataProvider"},
+                                   {"CameraIntrinsics", "ConfigurationDataProvider"}}});
+    const CameraIntrinsics& intrinsics = cycle.blackboard().get<CameraIntrinsics>();
+    EXPECT_NEAR(intrinsics.upper.focalLength(), focal, 0.01f);
+    EXPECT_NEAR(intrinsics.upper.focalLengthHeight(), focalHeight, 0.01f);
+    EXPECT_EQ(intrinsics.lower.width, 320);
+    EXPECT_NEAR(intrinsics.lower.focalLength(), 0.5f * focal, 0.01f);
+    EXPECT_EQ(nlohmann::json(cycle.blackboard().get<RobotDimensions>()), nlohmann::json(RobotDimensions{}));
+    EXPECT_EQ(nlohmann::json(cycle.blackboard().get<CameraCalibration>()), nlohmann::json(CameraCalibration{}));
   }
 }

@@ -2,7 +2,7 @@
 // 2012, Sec. 4.1): rows of equal tiles with fixed world corners and fixed indices,
 // point-symmetric about the field centre, so that tile (row, column) and tile
 // (row, column + columns / 2) are mirror images. Provided by BackgroundWallProvider
-// from `backgroundWall.json`.
+// from FieldDimensions and `backgroundWallProvider.json`.
 #pragma once
 
 #include "Framework/Representation.h"
