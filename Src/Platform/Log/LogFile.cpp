@@ -156,7 +156,7 @@ void LogReader::index()
   {
     throw LogError(name + ": header is corrupted: " + e.what());
   }
-  if(!header.is_object() || header.value("format", "") != logFormatName)
+  if(!header.is_object() || !header.contains("format") || header["format"] != logFormatName)
     throw LogError(name + ": not a Tessera log (the header has no \"format\": \"" + logFormatName + "\")");
   if(!header.contains("version") || !header["version"].is_number_integer())
     throw LogError(name + ": header has no integer \"version\"");

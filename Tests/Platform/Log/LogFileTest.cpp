@@ -194,6 +194,9 @@ TEST_F(LogFileTest, NotALogIsRefused)
   EXPECT_THROW(LogReader(nlohmann::json::to_msgpack({{"format", "other"}}), "other.log"), LogError);
   EXPECT_THROW(LogReader(std::vector<std::uint8_t>{0xc1, 0, 0}, "garbage.log"), LogError);
   EXPECT_THROW(LogReader(dir / "missing.log"), LogError);
+  // Found by Make/fuzz.sh: a header whose "format" is not a string.
+  EXPECT_THROW(LogReader(nlohmann::json::to_msgpack({{"format", {1}}, {"version", 1}}), "fuzz.log"), LogError);
+  EXPECT_THROW(LogReader(nlohmann::json::to_msgpack({{"format", "tessera-log"}, {"version", "1"}}), "v.log"), LogError);
 }
 
 TEST_F(LogFileTest, UnknownRepresentationIsAnError)

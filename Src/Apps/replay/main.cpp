@@ -1,0 +1,127 @@
+// replay: runs a recorded log through the module graph. The log provides what the
+// platform provided, and what any module named with --feed provided; the other modules
+// run again, with this build's code and this configuration's parameters.
+#include "Platform/Log/LogReplay.h"
+#include "Platform/Log/Logger.h"
+
+#include <chrono>
+#include <iostream>
+#include <sstream>
+
+using namespace tessera;
+
+namespace
+{
+const char* usage =
+    "usage: replay LOG [options]\n"
+    "  --feed NAME[,NAME]  the log also provides what module NAME (or representation NAME) provided\n"
+    "  --first N --last M  replay frames N..M (0-based positions in the log)\n"
+    "  --out FILE          record a new log (the representations logger.json names)\n"
+    "  --print REP         print REP as JSON after each frame (repeatable)\n"
+    "  --step              interactive: Enter = next frame, a number = seek there, q = quit\n"
+    "  --config DIR --robot R --location L --scenario S   which configuration to run\n";
+
+std::vector<std::string> split(const std::string& list)
+{
+  std::vector<std::string> items;
+  std::stringstream stream(list);
+  for(std::string item; std::getline(stream, item, ',');)
+    if(!item.empty())
+      items.push_back(item);
+  return items;
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::vector<std::string> args(argv + 1, argv + argc);
+  try
+  {
+    Config config = Config::fromCommandLine(args);
+    std::string logFile, outFile;
+    std::vector<std::string> feed, print;
+    std::size_t first = 0, last = static_cast<std::size_t>(-1);
+    bool interactive = false;
+    for(std::size_t i = 0; i < args.size(); ++i)
+    {
+      const std::string& arg = args[i];
+      auto value = [&]() -> std::string {
+        if(i + 1 >= args.size())
+          throw std::invalid_argument(arg + " needs a value");
+        return args[++i];
+      };
+      if(arg == "--help" || arg == "-h")
+      {
+        std::cout << usage;
+        return 0;
+      }
+      else if(arg == "--feed")
+        for(const std::string& name : split(value()))
+          feed.push_back(name);
+      else if(arg == "--first")
+        first = std::stoul(value());
+      else if(arg == "--last")
+        last = std::stoul(value());
+      else if(arg == "--out")
+        outFile = value();
+      else if(arg == "--print")
+        print.push_back(value());
+      else if(arg == "--step")
+        interactive = true;
+      else if(!arg.empty() && arg[0] != '-' && logFile.empty())
+        logFile = arg;
+      else
+        throw std::invalid_argument("unknown argument '" + arg + "'\n" + usage);
+    }
+    if(logFile.empty())
+      throw std::invalid_argument(std::string("no log given\n") + usage);
+
+    LogReplay replay(logFile, config, feed);
+    for(const std::string& name : replay.unread())
+      std::cerr << "replay: note: the log holds " << name << ", which no module of this configuration reads\n";
+    if(!replay.log().damage().empty())
+      std::cerr << "replay: warning: " << replay.log().damage() << "\n";
+    std::unique_ptr<Logger> logger;
+    if(!outFile.empty())
+      logger = std::make_unique<Logger>(replay.cycle().config(), outFile,
+                                        nlohmann::json{{"app", "replay"}, {"from", logFile}, {"feed", feed}});
+    replay.seek(std::min(first, replay.frameCount()));
+    const auto start = std::chrono::steady_clock::now();
+    std::size_t played = 0;
+    while(replay.position() <= last && replay.step())
+    {
+      ++played;
+      const LogFrame& frame = replay.currentFrame();
+      if(logger)
+        logger->record(replay.cycle().blackboard(), frame.frame);
+      for(const std::string& name : print)
+        std::cout << "frame " << frame.frame << " " << name << " "
+                  << replay.cycle().blackboard().entry(name).toJson().dump() << "\n";
+      if(interactive)
+      {
+        std::cout << "[" << replay.position() - 1 << "/" << replay.frameCount() << "] frame " << frame.frame
+                  << " > " << std::flush;
+        std::string line;
+        if(!std::getline(std::cin, line) || line == "q")
+          break;
+        if(!line.empty())
+          replay.seek(std::stoul(line));
+      }
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cout << "replayed " << played << " of " << replay.log().frameCount() << " frames of " << logFile << " in "
+              << seconds << " s (" << (played ? 1000.0 * seconds / static_cast<double>(played) : 0.0)
+              << " ms a frame); the log provided: ";
+    for(const std::string& name : replay.fed())
+      std::cout << name << " ";
+    std::cout << "\n";
+    if(logger)
+      std::cout << "wrote " << logger->writer().framesWritten() << " frames to " << outFile << "\n";
+    return 0;
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "replay: " << e.what() << "\n";
+    return 1;
+  }
+}
