@@ -52,6 +52,35 @@ TEST(OrientationDensity, ImpliedOrientationIsTileDirectionMinusBearing)
       << "offset " << d;
 }
 
+TEST(OrientationDensity, ImpliedOrientationFollowsTheMatchedColumns)
+{
+  // One row of eight columns at 0, 45, ... deg; two tiles at bearings +10 and -10 deg.
+  // At offset 3 they matched columns 4 and 2 (180 - 10 and 90 + 10: mean 135 deg); at
+  // offset 5 the first was occluded (column 6: 270 + 10 = 280 deg); at offset 1 both were
+  // occluded, so the undrifted columns 2 and 1 count (80 and 55: mean 67.5 deg).
+  std::vector<Eigen::Vector2f> directions;
+  for(int c = 0; c < 8; ++c)
+    directions.push_back(unit(45.f * static_cast<float>(c)));
+  const std::vector<int> ringIndices{1, 0};
+  const std::vector<float> bearings{degToRad(10.f), degToRad(-10.f)};
+  std::vector<int> matched(16);
+  for(int d = 0; d < 8; ++d)
+  {
+    matched[2 * d] = (1 + d) % 8;
+    matched[2 * d + 1] = d;
+  }
+  matched[6] = 4;
+  matched[7] = 2;
+  matched[10] = -1;
+  matched[11] = 6;
+  matched[2] = matched[3] = -1;
+  const std::vector<float> orientations = impliedOrientations(directions, 8, ringIndices, bearings, matched);
+  EXPECT_NEAR(radToDeg(angleDistance(orientations[3], degToRad(135.f))), 0.f, 1e-4f);
+  EXPECT_NEAR(radToDeg(angleDistance(orientations[5], degToRad(280.f))), 0.f, 1e-4f);
+  EXPECT_NEAR(radToDeg(angleDistance(orientations[1], degToRad(67.5f))), 0.f, 1e-4f);
+  EXPECT_NEAR(radToDeg(angleDistance(orientations[0], degToRad(22.5f))), 0.f, 1e-4f); // 45-10, 0+10
+}
+
 TEST(OrientationDensity, InterpolatesLinearlyAroundTheCircle)
 {
   // Points at 0, 90, 180, 270 deg with values 1, 0, 0, 0.5.

@@ -86,6 +86,32 @@ TEST(RingAlignment, ZeroShiftBandIsPlainComparisonAtTheOffset)
   expectCosts(align(runMatching({0, 1, 2}, {2, 3, 4}), rigid), {1.5f, 1.5f, 0.f, 1.5f, 1.5f, 1.5f});
 }
 
+TEST(RingAlignment, BacktracksTheCheapestAlignmentOfEachOffset)
+{
+  // The cases above: which ring column each tile matched (-1 occluded).
+  std::vector<float> costs(columns, 0.f);
+  std::vector<int> matched(3 * columns, -2);
+  addAlignmentCosts(runMatching({0, 1, 2}, {2, 4, 5}), columns, penalties, costs, {}, matched);
+  auto at = [&](int d) { return std::vector<int>(matched.begin() + 3 * d, matched.begin() + 3 * d + 3); };
+  EXPECT_EQ(at(2), (std::vector<int>{2, 4, 5})); // drift 0, +1, +1
+  EXPECT_EQ(at(3), (std::vector<int>{2, 4, 5})); // drift -1, 0, 0
+  EXPECT_EQ(at(4), (std::vector<int>{-1, 4, 5}));
+  EXPECT_EQ(at(1), (std::vector<int>{2, -1, -1}));
+  EXPECT_EQ(at(0), (std::vector<int>{-1, -1, -1}));
+
+  std::fill(costs.begin(), costs.end(), 0.f);
+  addAlignmentCosts(runMatching({0, 1, 2}, {2, -1, 4}), columns, penalties, costs, {}, matched);
+  EXPECT_EQ(at(2), (std::vector<int>{2, -1, 4}));
+}
+
+TEST(RingAlignment, EvaluatesOnlyTheOffsetsAskedFor)
+{
+  std::vector<float> costs(columns, 7.f);
+  const std::vector<int> offsets{2, 4};
+  addAlignmentCosts(runMatching({0, 1, 2}, {2, 4, 5}), columns, penalties, costs, offsets);
+  expectCosts(costs, {7.f, 7.f, 7.2f, 7.f, 7.7f, 7.f});
+}
+
 TEST(RingAlignment, RejectsMismatchedSizes)
 {
   ObservedRun run = runMatching({0, 1}, {0, 1});

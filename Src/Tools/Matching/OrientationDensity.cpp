@@ -20,28 +20,38 @@ int orientationBin(float orientation)
 float binOrientation(int bin) { return normalizeAngle(degToRad(static_cast<float>(bin))); }
 
 std::vector<float> impliedOrientations(std::span<const Eigen::Vector2f> directions, int columns,
-                                       std::span<const int> ringIndices, std::span<const float> bearings)
+                                       std::span<const int> ringIndices, std::span<const float> bearings,
+                                       std::span<const int> matchedColumns)
 {
-  if(ringIndices.size() != bearings.size() || columns <= 0 || directions.size() % static_cast<std::size_t>(columns))
-    throw std::invalid_argument("impliedOrientations: " + std::to_string(ringIndices.size()) + " tiles, " +
+  const std::size_t n = ringIndices.size();
+  if(bearings.size() != n || columns <= 0 || directions.size() % static_cast<std::size_t>(columns) ||
+     (!matchedColumns.empty() && matchedColumns.size() != n * static_cast<std::size_t>(columns)))
+    throw std::invalid_argument("impliedOrientations: " + std::to_string(n) + " tiles, " +
                                 std::to_string(bearings.size()) + " bearings, " + std::to_string(directions.size()) +
-                                " directions for " + std::to_string(columns) + " columns");
-  // Rotating a tile's direction by -bearing gives the robot's heading that offset implies.
+                                " directions, " + std::to_string(matchedColumns.size()) + " matches for " +
+                                std::to_string(columns) + " columns");
+  // Rotating a tile's direction by -bearing gives the robot's heading that the match implies.
   std::vector<Eigen::Matrix2f> unrotate;
-  unrotate.reserve(bearings.size());
+  unrotate.reserve(n);
   for(const float bearing : bearings)
     unrotate.push_back(Eigen::Rotation2Df(-bearing).toRotationMatrix());
+  auto direction = [&](std::size_t j, int column) -> const Eigen::Vector2f&
+  {
+    const int row = ringIndices[j] / columns;
+    return directions[static_cast<std::size_t>(row * columns + column)];
+  };
 
   std::vector<float> orientations(static_cast<std::size_t>(columns));
   for(int d = 0; d < columns; ++d)
   {
     Eigen::Vector2f sum = Eigen::Vector2f::Zero();
-    for(std::size_t j = 0; j < ringIndices.size(); ++j)
-    {
-      const int row = ringIndices[j] / columns;
-      const int column = (ringIndices[j] % columns + d) % columns;
-      sum += unrotate[j] * directions[static_cast<std::size_t>(row * columns + column)];
-    }
+    if(!matchedColumns.empty())
+      for(std::size_t j = 0; j < n; ++j)
+        if(const int column = matchedColumns[static_cast<std::size_t>(d) * n + j]; column >= 0)
+          sum += unrotate[j] * direction(j, column);
+    if(sum.isZero())
+      for(std::size_t j = 0; j < n; ++j)
+        sum += unrotate[j] * direction(j, (ringIndices[j] % columns + d) % columns);
     orientations[static_cast<std::size_t>(d)] = std::atan2(sum.y(), sum.x());
   }
   return orientations;

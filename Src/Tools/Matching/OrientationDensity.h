@@ -21,13 +21,15 @@ float binOrientation(int bin);
 /**
  * The orientation each ring offset implies. Seen from a position, directions[i] is the
  * unit vector (field frame) towards wall tile i (= row * columns + column). Observed
- * tile j shows tile ringIndices[j] at offset 0 and, at offset d, the tile d columns
- * further counter-clockwise in the same row; it lies at bearings[j] in the robot frame.
- * So offset d implies the orientation direction - bearing; returned: for every offset,
- * the circular mean of that over the observed tiles.
+ * tile j lies at bearings[j] in the robot frame and shows tile ringIndices[j] at offset 0.
+ * At offset d it matched ring column matchedColumns[d * tiles + j] of its row (-1:
+ * occluded, no say); without matches (matchedColumns empty, or all occluded at d) it
+ * shows the tile d columns further counter-clockwise. Each match implies the
+ * orientation direction - bearing; returned, for every offset, their circular mean.
  */
 std::vector<float> impliedOrientations(std::span<const Eigen::Vector2f> directions, int columns,
-                                       std::span<const int> ringIndices, std::span<const float> bearings);
+                                       std::span<const int> ringIndices, std::span<const float> bearings,
+                                       std::span<const int> matchedColumns = {});
 
 /**
  * Reads values given at points around the circle (orientations[i], in the order the

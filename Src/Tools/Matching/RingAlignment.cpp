@@ -19,7 +19,7 @@ int wrap(int column, int columns)
 } // namespace
 
 void addAlignmentCosts(const ObservedRun& run, int columns, const AlignmentPenalties& penalties,
-                       std::span<float> offsetCosts)
+                       std::span<float> offsetCosts, std::span<const int> offsets, std::span<int> matchedColumns)
 {
   const int m = run.size();
   if(m == 0)
@@ -30,6 +30,10 @@ void addAlignmentCosts(const ObservedRun& run, int columns, const AlignmentPenal
                                 std::to_string(run.costs.size()) + " costs, " +
                                 std::to_string(offsetCosts.size()) + " offsets for " +
                                 std::to_string(columns) + " columns");
+  const bool backtrack = !matchedColumns.empty();
+  if(backtrack && matchedColumns.size() != static_cast<std::size_t>(m) * static_cast<std::size_t>(columns))
+    throw std::invalid_argument("addAlignmentCosts: room for " + std::to_string(matchedColumns.size()) +
+                                " matches, need " + std::to_string(m * columns));
   const int maxShift = std::clamp(penalties.maxShift, 0, (columns - 1) / 2);
   const int shifts = 2 * maxShift + 1;
   constexpr float infinity = std::numeric_limits<float>::infinity();
@@ -44,8 +48,13 @@ void addAlignmentCosts(const ObservedRun& run, int columns, const AlignmentPenal
   // (or, before any match, s = 0): the state of a stereo DP over disparities.
   std::vector<float> cost(static_cast<std::size_t>(shifts));
   std::vector<float> next(static_cast<std::size_t>(shifts));
-  for(int d = 0; d < columns; ++d)
+  // How each state was reached: the previous drift's index for a match, occluded for none.
+  constexpr signed char occludedMove = -1;
+  std::vector<signed char> moves(backtrack ? static_cast<std::size_t>(m * shifts) : 0);
+  const int count = offsets.empty() ? columns : static_cast<int>(offsets.size());
+  for(int i = 0; i < count; ++i)
   {
+    const int d = offsets.empty() ? i : wrap(offsets[static_cast<std::size_t>(i)], columns);
     std::fill(cost.begin(), cost.end(), infinity);
     cost[maxShift] = 0.f;
     for(int j = 0; j < m; ++j)
@@ -56,17 +65,39 @@ void addAlignmentCosts(const ObservedRun& run, int columns, const AlignmentPenal
       for(int s = -maxShift; s <= maxShift; ++s)
       {
         float bestBefore = infinity;
+        int bestPrevious = 0;
         for(int previous = -maxShift; previous <= maxShift; ++previous)
-          if(gap + s - previous >= 0)
-            bestBefore = std::min(bestBefore, cost[previous + maxShift] +
-                                                  penalties.ringSkip * static_cast<float>(std::abs(s - previous)));
+        {
+          const float before = cost[previous + maxShift] + penalties.ringSkip * static_cast<float>(std::abs(s - previous));
+          if(gap + s - previous >= 0 && before < bestBefore)
+          {
+            bestBefore = before;
+            bestPrevious = previous;
+          }
+        }
         const float matched = matchCost[wrap(unwrapped[j] + d + s, columns)] + bestBefore;
         const float occluded = cost[s + maxShift] + penalties.occlusion;
         next[s + maxShift] = std::min(matched, occluded);
+        if(backtrack)
+          moves[static_cast<std::size_t>(j * shifts + s + maxShift)] =
+              matched <= occluded ? static_cast<signed char>(bestPrevious + maxShift) : occludedMove;
       }
       std::swap(cost, next);
     }
-    offsetCosts[d] += *std::min_element(cost.begin(), cost.end());
+    const auto best = std::min_element(cost.begin(), cost.end());
+    offsetCosts[d] += *best;
+    if(backtrack)
+    {
+      int state = static_cast<int>(best - cost.begin());
+      for(int j = m - 1; j >= 0; --j)
+      {
+        const signed char move = moves[static_cast<std::size_t>(j * shifts + state)];
+        int& matched = matchedColumns[static_cast<std::size_t>(d) * static_cast<std::size_t>(m) + static_cast<std::size_t>(j)];
+        matched = move == occludedMove ? -1 : wrap(unwrapped[j] + d + state - maxShift, columns);
+        if(move != occludedMove)
+          state = move;
+      }
+    }
   }
 }
 } // namespace tessera

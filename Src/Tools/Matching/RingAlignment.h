@@ -43,8 +43,13 @@ struct ObservedRun
  * expectedColumns[j] + d + s (|s| <= maxShift, columns never running backwards) or
  * "occluded". Cost: match costs + occlusion per occluded tile + ringSkip * |change of s|
  * summed over consecutive matches, starting from s = 0.
+ * Only the given offsets if `offsets` is not empty (hierarchical matching refines a few).
+ * If `matchedColumns` is not empty (size columns * tiles), the cheapest alignment at
+ * offset d is written to matchedColumns[d * tiles + j]: the ring column tile j matched,
+ * or -1 if it was occluded.
  * O(offsets * tiles * (2 maxShift + 1)^2).
  */
 void addAlignmentCosts(const ObservedRun& run, int columns, const AlignmentPenalties& penalties,
-                       std::span<float> offsetCosts);
+                       std::span<float> offsetCosts, std::span<const int> offsets = {},
+                       std::span<int> matchedColumns = {});
 } // namespace tessera
