@@ -1,0 +1,42 @@
+// The Sim platform for one robot: each frame it writes what the NAO's hardware would
+// deliver — the camera Image and its CameraInfo, JointAngles, InertialData, OdometryData,
+// FrameInfo, and the TorsoMatrix the simulated body has — into the robot's blackboard,
+// plus ground truth (GroundTruthRobotPose, GroundTruthBall) in the robot's own team frame
+// (team 2 sees the global frame rotated by pi). It applies the robot's MotionRequest and
+// HeadMotionRequest to the simulated body.
+#pragma once
+
+#include "Framework/Blackboard.h"
+#include "Representations/Infrastructure/CameraInfo.h"
+#include "Simulator/Renderer.h"
+#include "Simulator/World.h"
+#include "Tools/Math/Pose2f.h"
+
+#include <cstdint>
+
+namespace tessera
+{
+class SimulatedRobot
+{
+public:
+  SimulatedRobot(World& world, Renderer& renderer, int robotIndex, const CameraIntrinsics& intrinsics);
+
+  /** Renders `camera` as the world is now and writes the frame's representations. */
+  void writeFrame(Blackboard& blackboard, CameraId camera);
+  /** Hands the blackboard's MotionRequest and HeadMotionRequest (if it has them) to the body. */
+  void applyRequests(const Blackboard& blackboard);
+
+  int robotIndex() const { return index; }
+  int team() const { return world.robots()[static_cast<std::size_t>(index)].team; }
+  /** Global frame -> this robot's team frame. */
+  Pose2f toTeamFrame(const Pose2f& global) const { return team() == 2 ? global.mirrored() : global; }
+  Eigen::Vector2f toTeamFrame(const Eigen::Vector2f& global) const { return team() == 2 ? Eigen::Vector2f(-global) : global; }
+
+private:
+  World& world;
+  Renderer& renderer;
+  int index;
+  CameraIntrinsics intrinsics;
+  std::int64_t frames = 0;
+};
+} // namespace tessera

@@ -1,0 +1,115 @@
+// The Sim platform: what it writes each frame, in the robot's own team frame, agrees with
+// the simulated world; the CameraMatrixProvider, fed by it through a Cycle, reproduces the
+// simulator's camera pose; motion and head requests reach the body.
+#include "Framework/Cycle.h"
+#include "Platform/Sim/SimulatedRobot.h"
+#include "Representations/Infrastructure/FrameInfo.h"
+#include "Representations/Infrastructure/GroundTruthBall.h"
+#include "Representations/Infrastructure/GroundTruthRobotPose.h"
+#include "Representations/Infrastructure/Image.h"
+#include "Representations/Infrastructure/InertialData.h"
+#include "Representations/Infrastructure/JointAngles.h"
+#include "Representations/MotionControl/HeadMotionRequest.h"
+#include "Representations/MotionControl/MotionRequest.h"
+#include "Representations/MotionControl/OdometryData.h"
+#include "Representations/Perception/CameraMatrix.h"
+#include "Representations/Perception/TorsoMatrix.h"
+#include "Simulator/Scene.h"
+
+#include <gtest/gtest.h>
+
+namespace tessera
+{
+namespace
+{
+Scene lab() { return loadScene(TESSERA_SOURCE_DIR "/Scenes/Lab2012.json"); }
+
+ModulesConfig simModules()
+{
+  return ModulesConfig{{"Image", "CameraInfo", "JointAngles", "FrameInfo", "TorsoMatrix", "InertialData", "OdometryData",
+                        "GroundTruthRobotPose", "GroundTruthBall"},
+                       {{"CameraMatrix", "CameraMatrixProvider"},
+                        {"RobotDimensions", "ConfigurationDataProvider"},
+                        {"CameraCalibration", "ConfigurationDataProvider"}}};
+}
+} // namespace
+
+TEST(SimulatedRobot, CameraMatrixProviderReproducesTheSimulatedCameraPose)
+{
+  const Scene scene = lab();
+  World world(scene);
+  Renderer renderer(scene);
+  const int index = world.findRobot(1, 2);
+  world.robots()[static_cast<std::size_t>(index)].headYaw = 0.4f;
+  world.robots()[static_cast<std::size_t>(index)].headPitch = 0.2f;
+  SimulatedRobot robot(world, renderer, index, CameraIntrinsics{});
+  Cycle cycle(Config::fromRoot(TESSERA_SOURCE_DIR "/Config"), simModules());
+  for(const CameraId camera : {CameraId::upper, CameraId::lower})
+  {
+    robot.writeFrame(cycle.blackboard(), camera);
+    cycle.run();
+    const CameraMatrix& matrix = cycle.blackboard().get<CameraMatrix>();
+    const Pose2f pose = world.robots()[static_cast<std::size_t>(index)].pose;
+    const Eigen::Isometry3f ground = Eigen::Translation3f(pose.translation.x(), pose.translation.y(), 0.f) *
+                                     Eigen::AngleAxisf(pose.rotation, Eigen::Vector3f::UnitZ());
+    const Eigen::Isometry3f expected = ground.inverse() * world.cameraPose(index, camera == CameraId::upper);
+    EXPECT_TRUE(matrix.pose.isApprox(expected, 1e-5f)) << matrix.pose.matrix() << "\n" << expected.matrix();
+    EXPECT_TRUE(matrix.isValid);
+    const Image& image = cycle.blackboard().get<Image>();
+    EXPECT_EQ(image.width, camera == CameraId::upper ? 640 : 320);
+    EXPECT_EQ(image.camera, camera);
+  }
+  EXPECT_EQ(cycle.blackboard().get<FrameInfo>().frame, 1);
+  EXPECT_FLOAT_EQ(cycle.blackboard().get<JointAngles>().headYaw, 0.4f);
+  // A standing NAO: the torso upright above the ground point, at the walk's hip height.
+  const TorsoMatrix& torso = cycle.blackboard().get<TorsoMatrix>();
+  EXPECT_TRUE(torso.pose.isApprox(Eigen::Isometry3f(Eigen::Translation3f(0.f, 0.f, scene.walk.standHipHeight)), 1e-5f));
+}
+
+TEST(SimulatedRobot, GroundTruthIsInTheRobotsTeamFrame)
+{
+  const Scene scene = lab();
+  World world(scene);
+  Renderer renderer(scene);
+  world.setBall({1.f, 0.5f});
+  Blackboard one, two;
+  SimulatedRobot blue(world, renderer, world.findRobot(1, 1), CameraIntrinsics{});
+  SimulatedRobot red(world, renderer, world.findRobot(2, 1), CameraIntrinsics{});
+  blue.writeFrame(one, CameraId::upper);
+  red.writeFrame(two, CameraId::upper);
+  // Blue 1 stands at global (-2.8, 0) facing +x; red 1 at global (2.8, 0) facing -x,
+  // which is (-2.8, 0) facing +x in red's own frame: both defend their goal at -x.
+  const Pose2f b = one.get<GroundTruthRobotPose>().pose, r = two.get<GroundTruthRobotPose>().pose;
+  EXPECT_NEAR(b.translation.x(), -2.8f, 1e-5f);
+  EXPECT_NEAR(r.translation.x(), -2.8f, 1e-5f);
+  EXPECT_NEAR(r.translation.y(), 0.f, 1e-5f);
+  EXPECT_NEAR(r.rotation, 0.f, 1e-4f);
+  // The ball at global (1, 0.5) is at (-1, -0.5) for red; relative to red 1 it is 1.8 m ahead, 0.5 m right.
+  EXPECT_TRUE(one.get<GroundTruthBall>().position.isApprox(Eigen::Vector2f(1.f, 0.5f), 1e-5f));
+  EXPECT_TRUE(two.get<GroundTruthBall>().position.isApprox(Eigen::Vector2f(-1.f, -0.5f), 1e-5f));
+  EXPECT_NEAR(two.get<GroundTruthBall>().relative.x(), 1.8f, 1e-4f);
+  EXPECT_NEAR(two.get<GroundTruthBall>().relative.y(), -0.5f, 1e-4f);
+  EXPECT_FALSE(two.get<InertialData>().fallen);
+}
+
+TEST(SimulatedRobot, AppliesMotionAndHeadRequests)
+{
+  Scene scene = lab();
+  scene.robots.resize(1);
+  World world(scene);
+  Renderer renderer(scene);
+  SimulatedRobot robot(world, renderer, 0, CameraIntrinsics{});
+  Blackboard blackboard;
+  blackboard.provide<MotionRequest>().walkSpeed = Pose2f(0.f, 0.2f, 0.f);
+  blackboard.provide<HeadMotionRequest>() = HeadMotionRequest{0.5f, 0.1f, 1.f};
+  robot.applyRequests(blackboard);
+  for(int i = 0; i < 200; ++i)
+    world.step();
+  const SimulatedNao& nao = world.robots()[0];
+  EXPECT_GT(nao.pose.translation.x(), scene.robots[0].pose.translation.x() + 0.3f);
+  EXPECT_FLOAT_EQ(nao.headYaw, 0.5f);
+  EXPECT_FLOAT_EQ(nao.headPitch, 0.1f);
+  robot.writeFrame(blackboard, CameraId::upper);
+  EXPECT_GT(blackboard.get<OdometryData>().odometry.translation.x(), 0.3f);
+}
+} // namespace tessera
