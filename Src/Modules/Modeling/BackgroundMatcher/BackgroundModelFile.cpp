@@ -97,7 +97,7 @@ BackgroundModelFile BackgroundModelFile::load(const std::filesystem::path& file)
   catch(const std::exception& e)
   {
     result.status = Status::corrupt;
-    result.message = std::string(e.what()) + " (a corrupt background model: left as it is, and not overwritten)";
+    result.message = std::string(e.what()) + " (a corrupt background model: left as it is and not overwritten; move it away to let the robot learn a new one)";
     return result;
   }
   try
