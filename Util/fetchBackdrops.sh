@@ -2,6 +2,10 @@
 # Fetches the simulator's backdrop photographs and converts them to PNG in Assets/Backdrops/.
 # Source: the CC0 equirectangular panoramas in the npm package @pmndrs/assets
 # (hdri/<name>.exr.js: a JS module exporting a base64 data URL of an OpenEXR file).
+# Debian's OpenCV 4.6 reads these EXR files (DWAB-compressed) through OpenEXR 3.1, so the
+# converter (Util/exrToPng.cpp) needs nothing else. Debian's blender-data is not used: its
+# 1024x512 studio-light worlds are generic outdoor and studio scenes for ~100 MB installed,
+# while @pmndrs/assets has the indoor halls an SPL field stands in (512x256, 1.4 px/deg).
 # Idempotent: does nothing when every PNG is already there. Needs npm, g++ and OpenCV's
 # imgcodecs (Make/packages.txt lists them). Nothing fetched here is committed.
 set -euo pipefail

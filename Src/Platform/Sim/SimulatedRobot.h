@@ -3,7 +3,8 @@
 // FrameInfo, and the TorsoMatrix the simulated body has — into the robot's blackboard,
 // plus ground truth (GroundTruthRobotPose, GroundTruthBall) in the robot's own team frame
 // (team 2 sees the global frame rotated by pi). It applies the robot's MotionRequest and
-// HeadMotionRequest to the simulated body.
+// HeadMotionRequest to the simulated body. Where the module graph has the platform write
+// RobotPose and SideConfidence (no SelfLocator yet), it writes them from ground truth.
 #pragma once
 
 #include "Framework/Blackboard.h"
@@ -13,13 +14,20 @@
 #include "Tools/Math/Pose2f.h"
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 namespace tessera
 {
 class SimulatedRobot
 {
 public:
-  SimulatedRobot(World& world, Renderer& renderer, int robotIndex, const CameraIntrinsics& intrinsics);
+  /**
+   * `platformRepresentations` is the module graph's platform list (ModulesConfig::platform):
+   * RobotPose and SideConfidence are written (as oracles from ground truth) only if it names them.
+   */
+  SimulatedRobot(World& world, Renderer& renderer, int robotIndex, const CameraIntrinsics& intrinsics,
+                 const std::vector<std::string>& platformRepresentations = {});
 
   /** Renders `camera` as the world is now and writes the frame's representations. */
   void writeFrame(Blackboard& blackboard, CameraId camera);
@@ -38,5 +46,6 @@ private:
   int index;
   CameraIntrinsics intrinsics;
   std::int64_t frames = 0;
+  bool oraclePose = false, oracleSide = false;
 };
 } // namespace tessera

@@ -9,6 +9,8 @@
 #include "Representations/Infrastructure/Image.h"
 #include "Representations/Infrastructure/InertialData.h"
 #include "Representations/Infrastructure/JointAngles.h"
+#include "Representations/Modeling/RobotPose.h"
+#include "Representations/Modeling/SideConfidence.h"
 #include "Representations/MotionControl/HeadMotionRequest.h"
 #include "Representations/MotionControl/MotionRequest.h"
 #include "Representations/MotionControl/OdometryData.h"
@@ -90,6 +92,28 @@ TEST(SimulatedRobot, GroundTruthIsInTheRobotsTeamFrame)
   EXPECT_NEAR(two.get<GroundTruthBall>().relative.x(), 1.8f, 1e-4f);
   EXPECT_NEAR(two.get<GroundTruthBall>().relative.y(), -0.5f, 1e-4f);
   EXPECT_FALSE(two.get<InertialData>().fallen);
+  EXPECT_FALSE(two.contains("RobotPose")); // not asked for: a SelfLocator provides it
+}
+
+TEST(SimulatedRobot, DefaultGraphGetsOraclePoseFromThePlatform)
+{
+  const Scene scene = lab();
+  World world(scene);
+  Renderer renderer(scene);
+  const Config config = Config::fromRoot(TESSERA_SOURCE_DIR "/Config");
+  const ModulesConfig modules = ModulesConfig::load(config);
+  SimulatedRobot red(world, renderer, world.findRobot(2, 2), CameraIntrinsics{}, modules.platform);
+  Cycle cycle(config, modules);
+  red.writeFrame(cycle.blackboard(), CameraId::upper);
+  cycle.run(); // the whole default graph runs on a simulated frame
+  if(std::find(modules.platform.begin(), modules.platform.end(), "RobotPose") == modules.platform.end())
+    GTEST_SKIP() << "the default graph has its own SelfLocator";
+  // Red 2 at global (1.2, -0.8) facing -x: (-1.2, 0.8) facing +x in red's frame.
+  const RobotPose& pose = cycle.blackboard().get<RobotPose>();
+  EXPECT_TRUE(pose.isValid);
+  EXPECT_NEAR(pose.pose.translation.x(), -1.2f, 1e-5f);
+  EXPECT_NEAR(pose.pose.translation.y(), 0.8f, 1e-5f);
+  EXPECT_NEAR(std::abs(pose.pose.rotation), 0.f, 1e-4f);
 }
 
 TEST(SimulatedRobot, AppliesMotionAndHeadRequests)
