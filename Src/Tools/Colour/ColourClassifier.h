@@ -17,7 +17,7 @@ namespace tessera
 {
 struct ColourThresholds
 {
-  float chromaRadius = 16.f; // achromatic below this chroma radius
+  float chromaRadius = 8.f;  // achromatic below this chroma radius (of 128); camera noise is a few units
   int whiteMinY = 128;       // achromatic pixels at or above this Y are white
   int middleLayerMinY = 86;  // chromatic pixels at or above this Y are at least in the middle layer
   int lightLayerMinY = 171;  // ... and at or above this one in the light layer

@@ -1,6 +1,6 @@
 // The 14 bins of pure colours and the boundary values of each threshold, worked out by
-// hand from the definition (default thresholds: chroma radius 16, white from Y 128,
-// layers from Y 86 and 171).
+// hand from the definition (thresholds: chroma radius 16, white from Y 128, layers from
+// Y 86 and 171).
 #include "Tools/Colour/ColourClassifier.h"
 
 #include <gtest/gtest.h>
@@ -12,7 +12,7 @@ using namespace tessera;
 
 TEST(ColourClassifier, PureColours)
 {
-  const ColourClassifier c;
+  const ColourClassifier c(ColourThresholds{16.f, 128, 86, 171});
   EXPECT_EQ(c(200, 128, 128), ColourHistogram::white);
   EXPECT_EQ(c(50, 128, 128), ColourHistogram::black);
   EXPECT_EQ(c(50, 200, 60), 3u);   // dark layer, Cr < 128, Cb >= 128: 2 + 0 + 0 + 1
@@ -24,7 +24,7 @@ TEST(ColourClassifier, PureColours)
 
 TEST(ColourClassifier, ChromaRadiusBoundary)
 {
-  const ColourClassifier c; // radius 16: achromatic iff dCb^2 + dCr^2 < 256
+  const ColourClassifier c(ColourThresholds{16.f, 128, 86, 171}); // achromatic iff dCb^2 + dCr^2 < 256
   EXPECT_EQ(c(100, 143, 128), ColourHistogram::black); // 15^2 = 225
   EXPECT_EQ(c(100, 144, 128), 2u + 4u + 3u);           // 16^2 = 256: on the cylinder, chromatic (Cr 128 >= 128)
   EXPECT_EQ(c(100, 112, 128), 2u + 4u + 2u);           // (-16)^2, Cb negative, Cr 128 positive
@@ -44,7 +44,7 @@ TEST(ColourClassifier, ChromaRadiusBoundary)
 
 TEST(ColourClassifier, LumaBoundaries)
 {
-  const ColourClassifier c;
+  const ColourClassifier c(ColourThresholds{16.f, 128, 86, 171});
   EXPECT_EQ(c(128, 128, 128), ColourHistogram::white);
   EXPECT_EQ(c(127, 128, 128), ColourHistogram::black);
   EXPECT_EQ(c(85, 200, 200), 2u + 3u);
