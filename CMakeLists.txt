@@ -23,8 +23,24 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_G
 endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/Make/cmake)
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(nlohmann_json 3.11 REQUIRED)
+option(TESSERA_HEADER_ONLY_DEPENDENCIES
+       "Use Eigen and nlohmann-json straight from the host's headers (cross-builds)" OFF)
+if(TESSERA_HEADER_ONLY_DEPENDENCIES)
+  # Both are headers only, so a cross-build can use the host's copies. Their config files
+  # would put all of /usr/include on the path, whose C library headers are the host's;
+  # a folder with just these two libraries keeps the target's own headers in charge.
+  set(third_party ${CMAKE_BINARY_DIR}/ThirdPartyHeaders)
+  file(MAKE_DIRECTORY ${third_party})
+  file(CREATE_LINK /usr/include/eigen3/Eigen ${third_party}/Eigen SYMBOLIC)
+  file(CREATE_LINK /usr/include/nlohmann ${third_party}/nlohmann SYMBOLIC)
+  add_library(Eigen3::Eigen INTERFACE IMPORTED)
+  set_target_properties(Eigen3::Eigen PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${third_party})
+  add_library(nlohmann_json::nlohmann_json INTERFACE IMPORTED)
+  set_target_properties(nlohmann_json::nlohmann_json PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${third_party})
+else()
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  find_package(nlohmann_json 3.11 REQUIRED)
+endif()
 if(NOT TESSERA_ROBOT_ONLY)
   find_package(PkgConfig REQUIRED)
   find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)

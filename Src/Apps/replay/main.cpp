@@ -2,9 +2,11 @@
 // platform provided, and what any module named with --feed provided; the other modules
 // run again, with this build's code and this configuration's parameters.
 #include "Platform/Log/LogReplay.h"
+#include "Platform/Log/Expectations.h"
 #include "Platform/Log/Logger.h"
 
 #include <chrono>
+#include <optional>
 #include <iostream>
 #include <sstream>
 
@@ -19,6 +21,8 @@ const char* usage =
     "  --out FILE          record a new log (the representations logger.json names)\n"
     "  --print REP         print REP as JSON after each frame (repeatable)\n"
     "  --step              interactive: Enter = next frame, a number = seek there, q = quit\n"
+    "  --expect FILE       compare each frame's outputs with stored expectations; exit 1 if they differ\n"
+    "  --write-expect FILE --check REP[,REP] [--tolerance T]   store this run's outputs as expectations\n"
     "  --config DIR --robot R --location L --scenario S   which configuration to run\n";
 
 std::vector<std::string> split(const std::string& list)
@@ -42,6 +46,9 @@ int main(int argc, char** argv)
     std::vector<std::string> feed, print;
     std::size_t first = 0, last = static_cast<std::size_t>(-1);
     bool interactive = false;
+    std::string expectFile, writeExpectFile;
+    std::vector<std::string> checked;
+    double tolerance = 1e-4;
     for(std::size_t i = 0; i < args.size(); ++i)
     {
       const std::string& arg = args[i];
@@ -68,6 +75,14 @@ int main(int argc, char** argv)
         print.push_back(value());
       else if(arg == "--step")
         interactive = true;
+      else if(arg == "--expect")
+        expectFile = value();
+      else if(arg == "--write-expect")
+        writeExpectFile = value();
+      else if(arg == "--check")
+        checked = split(value());
+      else if(arg == "--tolerance")
+        tolerance = std::stod(value());
       else if(!arg.empty() && arg[0] != '-' && logFile.empty())
         logFile = arg;
       else
@@ -85,6 +100,16 @@ int main(int argc, char** argv)
     if(!outFile.empty())
       logger = std::make_unique<Logger>(replay.cycle().config(), outFile,
                                         nlohmann::json{{"app", "replay"}, {"from", logFile}, {"feed", feed}});
+    std::optional<Expectations> expected, written;
+    if(!expectFile.empty())
+      expected = Expectations::load(expectFile);
+    if(!writeExpectFile.empty())
+    {
+      if(checked.empty())
+        throw std::invalid_argument("--write-expect needs --check REP[,REP]");
+      written = Expectations(checked, tolerance, std::filesystem::path(logFile).filename().string());
+    }
+    std::size_t differences = 0;
     replay.seek(std::min(first, replay.frameCount()));
     const auto start = std::chrono::steady_clock::now();
     std::size_t played = 0;
@@ -94,6 +119,14 @@ int main(int argc, char** argv)
       const LogFrame& frame = replay.currentFrame();
       if(logger)
         logger->record(replay.cycle().blackboard(), frame.frame);
+      if(written)
+        written->add(frame.frame, replay.cycle().blackboard());
+      if(expected)
+        for(const std::string& difference : expected->check(played - 1, frame.frame, replay.cycle().blackboard()))
+        {
+          if(++differences <= 50)
+            std::cout << "DIFFERS " << difference << "\n";
+        }
       for(const std::string& name : print)
         std::cout << "frame " << frame.frame << " " << name << " "
                   << replay.cycle().blackboard().entry(name).toJson().dump() << "\n";
@@ -117,6 +150,22 @@ int main(int argc, char** argv)
     std::cout << "\n";
     if(logger)
       std::cout << "wrote " << logger->writer().framesWritten() << " frames to " << outFile << "\n";
+    if(written)
+    {
+      written->save(writeExpectFile);
+      std::cout << "wrote expectations of " << written->frameCount() << " frames to " << writeExpectFile << "\n";
+    }
+    if(expected)
+    {
+      if(played != expected->frameCount())
+      {
+        std::cout << "DIFFERS: replayed " << played << " frames, the expectations hold " << expected->frameCount() << "\n";
+        ++differences;
+      }
+      std::cout << (differences ? "FAILED" : "PASSED") << ": " << played << " frames against " << expectFile << ", "
+                << differences << " differences\n";
+      return differences ? 1 : 0;
+    }
     return 0;
   }
   catch(const std::exception& e)
