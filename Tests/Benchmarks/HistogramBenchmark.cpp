@@ -1,5 +1,6 @@
 // HistogramProvider per frame on a 640 x 480 YUV422 image with the tiles the
-// TileProjector finds in a typical view, and in the same run the OpenCV baseline for
+// TileProjector finds in a typical view (the image: random bytes, the worst case for the
+// look-up tables, or the Lab2012 scene rendered as the robot sees it), and in the same run the OpenCV baseline for
 // the same 14-bin histograms: a per-pixel class image, then cv::calcHist with a filled
 // polygon mask per tile, over the whole frame (as a mask per tile means) and, a stronger
 // baseline, over each tile's bounding box only. BM_HistogramSpeedup times both in the
@@ -17,6 +18,10 @@
 #include "Tools/Colour/ColourClassifier.h"
 #include "Tools/Colour/HistogramDistance.h"
 
+#include "Simulator/Renderer.h"
+#include "Simulator/Scene.h"
+#include "Simulator/World.h"
+
 #include <benchmark/benchmark.h>
 #include <opencv2/imgproc.hpp>
 
@@ -31,20 +36,38 @@ namespace
 class CompassScene
 {
 public:
-  explicit CompassScene(bool tallWall) : cycle(makeConfig(tallWall), modules())
+  CompassScene(bool tallWall, bool rendered) : cycle(makeConfig(tallWall), modules())
   {
     Blackboard& b = cycle.blackboard();
-    Image& image = b.provide<Image>();
-    image.resize(640, 480);
-    std::mt19937 rng(2012);
-    for(std::uint8_t& byte : image.yuyv)
-      byte = static_cast<std::uint8_t>(rng());
-    b.provide<CameraInfo>() = CameraIntrinsics{}.upper;
-    b.provide<TorsoMatrix>() = TorsoMatrix{};
+    const CameraInfo info = CameraIntrinsics{}.upper;
+    b.provide<CameraInfo>() = info;
     b.provide<JointAngles>() = JointAngles{0.f, 0.f, 0.0};
     RobotPose& pose = b.provide<RobotPose>();
     pose.pose = Pose2f(0.2f, -1.5f, 0.5f);
     pose.isValid = true;
+    Image& image = b.provide<Image>();
+    if(rendered)
+    {
+      // Robot 1:2 of the lab placed at the pose; the global frame serves as the field frame.
+      const Scene scene = loadScene(TESSERA_SOURCE_DIR "/Scenes/Lab2012.json");
+      World world(scene, RobotDimensions{});
+      const int index = world.findRobot(1, 2);
+      world.placeRobot(index, pose.pose);
+      const Eigen::Isometry3f ground = Eigen::Translation3f(pose.pose.translation.x(), pose.pose.translation.y(), 0.f) *
+                                       Eigen::AngleAxisf(pose.pose.rotation, Eigen::Vector3f::UnitZ());
+      b.provide<TorsoMatrix>().pose = ground.inverse() * world.torsoPose(index);
+      Renderer renderer(scene, RobotDimensions{});
+      renderer.renderCamera(world.cameraPose(index, true), info, world.renderState(), index, image);
+    }
+    else
+    {
+      image.resize(640, 480);
+      std::mt19937 rng(2012);
+      for(std::uint8_t& byte : image.yuyv)
+        byte = static_cast<std::uint8_t>(rng());
+      b.provide<TorsoMatrix>() = TorsoMatrix{};
+    }
+    image.camera = CameraId::upper;
     cycle.run();
   }
 
@@ -154,7 +177,7 @@ void setCounters(benchmark::State& state, const CompassScene& scene)
 
 void BM_HistogramProvider(benchmark::State& state)
 {
-  CompassScene scene(state.range(0) != 0);
+  CompassScene scene(state.range(0) != 0, state.range(1) != 0);
   Module& provider = scene.module("HistogramProvider");
   for(auto _ : state)
   {
@@ -163,11 +186,14 @@ void BM_HistogramProvider(benchmark::State& state)
   }
   setCounters(state, scene);
 }
-BENCHMARK(BM_HistogramProvider)->ArgName("tallWall")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HistogramProvider)
+    ->ArgNames({"tallWall", "rendered"})
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_HistogramOpenCvBaseline(benchmark::State& state)
 {
-  CompassScene scene(state.range(0) != 0);
+  CompassScene scene(state.range(0) != 0, false);
   const Blackboard& b = scene.cycle.blackboard();
   OpenCvBaseline baseline;
   std::vector<ColourHistogram> out;
@@ -191,7 +217,7 @@ BENCHMARK(BM_HistogramOpenCvBaseline)
 /** Ours and both baselines timed frame by frame in one loop, so that load on the machine hits all alike. */
 void BM_HistogramSpeedup(benchmark::State& state)
 {
-  CompassScene scene(state.range(0) != 0);
+  CompassScene scene(state.range(0) != 0, state.range(1) != 0);
   const Blackboard& b = scene.cycle.blackboard();
   Module& provider = scene.module("HistogramProvider");
   OpenCvBaseline baseline;
@@ -223,6 +249,9 @@ void BM_HistogramSpeedup(benchmark::State& state)
   state.counters["speedupBox"] = us(boxes) / us(ours);
   setCounters(state, scene);
 }
-BENCHMARK(BM_HistogramSpeedup)->ArgName("tallWall")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HistogramSpeedup)
+    ->ArgNames({"tallWall", "rendered"})
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
 } // namespace
 } // namespace tessera

@@ -44,6 +44,15 @@ ColourClassifier::ColourClassifier(const ColourThresholds& thresholds) : thresho
     bins_[static_cast<std::size_t>(achromatic << 8 | y)] =
         static_cast<std::uint8_t>(y >= thresholds.whiteMinY ? ColourHistogram::white : ColourHistogram::black);
   }
+  // Every threshold is a step of one of the luma class's flags (white, layer >= 1,
+  // layer 2), so the bin is constant within a class; any member of it stands for it.
+  for(int y = 0; y < 256; ++y)
+  {
+    const int lumaClass = (y >= thresholds.whiteMinY) + (y >= thresholds.middleLayerMinY) + (y >= thresholds.lightLayerMinY);
+    lumaClasses_[static_cast<std::size_t>(y)] = static_cast<std::uint8_t>(lumaClass);
+    for(std::uint8_t code = 0; code <= achromatic; ++code)
+      lumaClassBins_[static_cast<std::size_t>(code * lumaClasses + lumaClass)] = bins_[static_cast<std::size_t>(code << 8 | y)];
+  }
 }
 
 std::size_t ColourClassifier::classify(const ColourThresholds& thresholds, int y, int cb, int cr)

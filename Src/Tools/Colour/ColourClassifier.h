@@ -45,9 +45,23 @@ public:
   const std::uint8_t* chromaCodeTable() const { return chromaCodes_.data(); }
   const std::uint8_t* binTable() const { return bins_.data(); }
 
+  /**
+   * The three Y thresholds cut Y into at most four luma classes, within each of which a
+   * pixel's bin depends on its chroma code only: lumaClass(y) is the number of thresholds
+   * at or below y, and bin(code, y) == lumaClassBin(code, lumaClass(y)).
+   */
+  static constexpr int lumaClasses = 4;
+  const std::uint8_t* lumaClassTable() const { return lumaClasses_.data(); }
+  std::uint8_t lumaClassBin(std::uint8_t chromaCode, int lumaClass) const
+  {
+    return lumaClassBins_[static_cast<std::size_t>(chromaCode * lumaClasses + lumaClass)];
+  }
+
 private:
   ColourThresholds thresholds_;
   std::vector<std::uint8_t> chromaCodes_;      // 256 * 256
   std::array<std::uint8_t, 5 * 256> bins_{};   // per chroma code and Y
+  std::array<std::uint8_t, 256> lumaClasses_{};
+  std::array<std::uint8_t, 5 * lumaClasses> lumaClassBins_{};
 };
 } // namespace tessera

@@ -19,9 +19,18 @@ void countPolygon(const Image& image, std::span<const Eigen::Vector2f> polygon, 
   const std::uint8_t* const pixels = image.yuyv.data();
   const std::size_t rowBytes = static_cast<std::size_t>(image.width) * 2;
 
-  // Two sets of counters, for the two pixels of a YUYV pair, so that consecutive
-  // increments of the same bin do not wait for each other.
-  std::array<std::uint32_t, 16> even{}, odd{};
+  // A YUYV pair shares its chroma code, and within a luma class the bin depends on the
+  // code only, so a pair is counted at once by (code, luma class of each pixel): one
+  // increment per two pixels. Two sets of counters, for alternate pairs, so that
+  // consecutive increments of the same counter do not wait for each other.
+  const std::uint8_t* const lumaClass = classifier.lumaClassTable();
+  constexpr int classes = ColourClassifier::lumaClasses;
+  constexpr int pairKeys = (ColourClassifier::achromatic + 1) * classes * classes;
+  std::array<std::uint32_t, pairKeys> pairsA{}, pairsB{};
+  std::array<std::uint32_t, 16> singles{}; // pixels counted alone: span ends and subsampled pixels
+  const auto pairKey = [&](const std::uint8_t* p) {
+    return (chroma[p[1] << 8 | p[3]] * classes + lumaClass[p[0]]) * classes + lumaClass[p[2]];
+  };
   scanPolygon(polygon, image.width, image.height, [&](int row, int begin, int end) {
     if(row % pixelStep != 0)
       return;
@@ -32,31 +41,43 @@ void countPolygon(const Image& image, std::span<const Eigen::Vector2f> polygon, 
       if(x & 1) // the second pixel of a pair: Y at 2x, Cb at 2x - 1, Cr at 2x + 1
       {
         const std::uint8_t* p = line + 2 * x - 2;
-        ++odd[bins[chroma[p[1] << 8 | p[3]] << 8 | p[2]]];
+        ++singles[bins[chroma[p[1] << 8 | p[3]] << 8 | p[2]]];
         ++x;
       }
-      for(; x + 1 < end; x += 2)
+      for(; x + 3 < end; x += 4)
       {
-        const std::uint8_t* p = line + 2 * x;
-        const unsigned code = chroma[p[1] << 8 | p[3]];
-        ++even[bins[code << 8 | p[0]]];
-        ++odd[bins[code << 8 | p[2]]];
+        ++pairsA[static_cast<std::size_t>(pairKey(line + 2 * x))];
+        ++pairsB[static_cast<std::size_t>(pairKey(line + 2 * x + 4))];
+      }
+      if(x + 1 < end)
+      {
+        ++pairsA[static_cast<std::size_t>(pairKey(line + 2 * x))];
+        x += 2;
       }
       if(x < end) // the first pixel of a pair
       {
         const std::uint8_t* p = line + 2 * x;
-        ++even[bins[chroma[p[1] << 8 | p[3]] << 8 | p[0]]];
+        ++singles[bins[chroma[p[1] << 8 | p[3]] << 8 | p[0]]];
       }
       return;
     }
     for(int x = (begin + pixelStep - 1) / pixelStep * pixelStep; x < end; x += pixelStep)
     {
       const std::uint8_t* pair = line + 2 * (x & ~1);
-      ++even[bins[chroma[pair[1] << 8 | pair[3]] << 8 | pair[(x & 1) * 2]]];
+      ++singles[bins[chroma[pair[1] << 8 | pair[3]] << 8 | pair[(x & 1) * 2]]];
     }
   });
+  for(int key = 0; key < pairKeys; ++key)
+  {
+    const std::uint32_t n = pairsA[static_cast<std::size_t>(key)] + pairsB[static_cast<std::size_t>(key)];
+    if(n == 0)
+      continue;
+    const std::uint8_t code = static_cast<std::uint8_t>(key / (classes * classes));
+    counts[classifier.lumaClassBin(code, key / classes % classes)] += n;
+    counts[classifier.lumaClassBin(code, key % classes)] += n;
+  }
   for(std::size_t bin = 0; bin < ColourHistogram::numberOfBins; ++bin)
-    counts[bin] += even[bin] + odd[bin];
+    counts[bin] += singles[bin];
 }
 
 ColourHistogram toHistogram(const BinCounts& counts)
