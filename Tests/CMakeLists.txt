@@ -35,3 +35,13 @@ if(TESSERA_BUILD_BENCHMARKS)  # Tests/Benchmarks/*.cpp -> bench (not part of cte
   target_link_libraries(bench PRIVATE benchmark::benchmark benchmark::benchmark_main ${bench_libs})
   target_compile_definitions(bench PRIVATE TESSERA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
+
+# Regression: each log in Tests/Regression/Logs is replayed through the module graph and
+# its compass outputs compared with the stored expectations (Util/recordRegressionLogs.sh).
+file(GLOB regression_logs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Regression/Logs/*.log)
+foreach(log IN LISTS regression_logs)
+  get_filename_component(name ${log} NAME_WE)
+  add_test(NAME Regression.${name}
+           COMMAND replay ${log} --expect ${CMAKE_CURRENT_SOURCE_DIR}/Regression/Logs/${name}.expected.json
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()

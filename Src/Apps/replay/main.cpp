@@ -23,7 +23,8 @@ const char* usage =
     "  --step              interactive: Enter = next frame, a number = seek there, q = quit\n"
     "  --expect FILE       compare each frame's outputs with stored expectations; exit 1 if they differ\n"
     "  --write-expect FILE --check REP[,REP] [--tolerance T]   store this run's outputs as expectations\n"
-    "  --config DIR --robot R --location L --scenario S   which configuration to run\n";
+    "  --config DIR --robot R --location L --scenario S   which configuration to run\n"
+    "                      (robot, location and scenario default to those the log was recorded with)\n";
 
 std::vector<std::string> split(const std::string& list)
 {
@@ -41,7 +42,9 @@ int main(int argc, char** argv)
   std::vector<std::string> args(argv + 1, argv + argc);
   try
   {
-    Config config = Config::fromCommandLine(args);
+    // The configuration options go to Config::fromCommandLine at the end, after the
+    // robot, location and scenario the log was recorded with: those are the defaults.
+    std::vector<std::string> configArgs;
     std::string logFile, outFile;
     std::vector<std::string> feed, print;
     std::size_t first = 0, last = static_cast<std::size_t>(-1);
@@ -83,6 +86,11 @@ int main(int argc, char** argv)
         checked = split(value());
       else if(arg == "--tolerance")
         tolerance = std::stod(value());
+      else if(arg == "--config" || arg == "--robot" || arg == "--location" || arg == "--scenario")
+      {
+        configArgs.push_back(arg);
+        configArgs.push_back(value());
+      }
       else if(!arg.empty() && arg[0] != '-' && logFile.empty())
         logFile = arg;
       else
@@ -90,6 +98,16 @@ int main(int argc, char** argv)
     }
     if(logFile.empty())
       throw std::invalid_argument(std::string("no log given\n") + usage);
+    std::vector<std::string> selection;
+    const nlohmann::json recorded = LogReader(logFile).header().settings;
+    for(const char* key : {"robot", "location", "scenario"})
+      if(recorded.contains(key) && recorded[key].is_string())
+      {
+        selection.push_back(std::string("--") + key);
+        selection.push_back(recorded[key]);
+      }
+    selection.insert(selection.end(), configArgs.begin(), configArgs.end());
+    const Config config = Config::fromCommandLine(selection);
 
     LogReplay replay(logFile, config, feed);
     for(const std::string& name : replay.unread())
