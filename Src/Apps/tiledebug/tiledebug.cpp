@@ -1,6 +1,7 @@
 // tiledebug: the compass's first two steps in one picture, like Fig. 1(a) and Fig. 3 of
 // Bader et al. (2012): a camera image with the projected background tiles drawn on it
-// (index, outline, horizon) and below it each tile's 14-bin histogram as a bar chart
+// (index, outline, horizon, and the field's outer and centre lines as the camera matrix
+// projects them) and below it each tile's 14-bin histogram as a bar chart
 // framed in the tile's colour. The image is either rendered from a simulator scene as a
 // robot there sees it (--scene), or read from a file (--image, any format OpenCV reads)
 // and paired with the pose and head angles given on the command line.
@@ -107,7 +108,7 @@ cv::Mat yuyvToBgr(const Image& image)
 }
 
 cv::Mat drawPicture(const Image& image, const CameraMatrix& cameraMatrix, const CameraInfo& cameraInfo,
-                    const BackgroundTiles& tiles, const TileHistograms& histograms)
+                    const FieldDimensions& field, const BackgroundTiles& tiles, const TileHistograms& histograms)
 {
   const int scale = image.width < 640 ? 2 : 1;
   cv::Mat camera = yuyvToBgr(image);
@@ -116,6 +117,25 @@ cv::Mat drawPicture(const Image& image, const CameraMatrix& cameraMatrix, const 
   const auto point = [&](const Eigen::Vector2f& p) {
     return cv::Point(static_cast<int>(std::lround(p.x() * scale * 16.f)), static_cast<int>(std::lround(p.y() * scale * 16.f)));
   };
+
+  // The field's outer lines and centre line as the camera matrix projects them: where they
+  // miss the lines in the picture, the camera matrix (or the pose) is off.
+  const float hl = field.halfLength(), hw = field.halfWidth();
+  const Eigen::Vector2f lines[][2] = {{{-hl, -hw}, {hl, -hw}}, {{hl, -hw}, {hl, hw}}, {{hl, hw}, {-hl, hw}},
+                                      {{-hl, hw}, {-hl, -hw}}, {{0.f, -hw}, {0.f, hw}}};
+  for(const auto& line : lines)
+  {
+    std::optional<Eigen::Vector2f> last;
+    for(int k = 0; k <= 100; ++k)
+    {
+      const Eigen::Vector2f onField = line[0] + (line[1] - line[0]) * (static_cast<float>(k) / 100.f);
+      const std::optional<Eigen::Vector2f> pixel =
+          fieldToImage({onField.x(), onField.y(), 0.f}, tiles.robotPose, cameraMatrix, cameraInfo, 0.2f);
+      if(pixel && last)
+        cv::line(camera, point(*last), point(*pixel), cv::Scalar(255, 255, 0), 1, cv::LINE_AA, 4);
+      last = pixel;
+    }
+  }
 
   const Horizon h = horizon(cameraMatrix, cameraInfo);
   if(h.yAt(0.f) && h.yAt(static_cast<float>(cameraInfo.width)))
@@ -335,7 +355,7 @@ int main(int argc, char** argv)
                 << " / " << at(lumas, 0.9f) << ", chroma radius 10/50/90% " << at(radii, 0.1f) << " / "
                 << at(radii, 0.5f) << " / " << at(radii, 0.9f) << "\n";
     }
-    const cv::Mat picture = drawPicture(image, b.get<CameraMatrix>(), info, tiles, histograms);
+    const cv::Mat picture = drawPicture(image, b.get<CameraMatrix>(), info, b.get<FieldDimensions>(), tiles, histograms);
     if(!cv::imwrite(out, picture))
       throw std::runtime_error(out + ": cannot be written");
     std::cout << "tiledebug: wrote " << out << " (" << picture.cols << "x" << picture.rows << ")\n";
