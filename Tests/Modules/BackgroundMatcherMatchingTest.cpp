@@ -18,7 +18,7 @@ constexpr float columnDeg = 360.f / columns;
 
 float degreesBetween(float a, float b) { return radToDeg(angleDistance(a, b)); }
 
-struct MatchingTest : ::testing::Test
+struct BackgroundMatching : ::testing::Test
 {
   BackgroundWall wall = circularWall(columns);
   std::vector<ColourHistogram> background = randomBackground(wall, 7);
@@ -32,7 +32,7 @@ struct MatchingTest : ::testing::Test
 };
 } // namespace
 
-TEST_F(MatchingTest, PeakIsAtTheKnownOffsetFromTheCentre)
+TEST_F(BackgroundMatching, PeakIsAtTheKnownOffsetFromTheCentre)
 {
   // Estimated heading 20 deg; the robot really is turned by k columns (5k deg).
   const Pose2f estimate(degToRad(20.f), 0.f, 0.f);
@@ -49,7 +49,7 @@ TEST_F(MatchingTest, PeakIsAtTheKnownOffsetFromTheCentre)
   }
 }
 
-TEST_F(MatchingTest, PeakIsAtTheTrueOrientationOffTheCentre)
+TEST_F(BackgroundMatching, PeakIsAtTheTrueOrientationOffTheCentre)
 {
   // Heading errors that are no multiple of a column: the density can only place its peak
   // at the orientation of the best offset, within half a column as seen from the robot
@@ -74,7 +74,7 @@ TEST_F(MatchingTest, PeakIsAtTheTrueOrientationOffTheCentre)
   }
 }
 
-TEST_F(MatchingTest, OccludedTilesDoNotMoveThePeak)
+TEST_F(BackgroundMatching, OccludedTilesDoNotMoveThePeak)
 {
   const Pose2f estimate(degToRad(-40.f), 0.5f, 0.5f);
   const float truth = estimate.rotation + degToRad(3.f * columnDeg);
@@ -90,7 +90,7 @@ TEST_F(MatchingTest, OccludedTilesDoNotMoveThePeak)
   }
 }
 
-TEST_F(MatchingTest, MirroredPoseEstimatePutsThePeakOppositeIt)
+TEST_F(BackgroundMatching, MirroredPoseEstimatePutsThePeakOppositeIt)
 {
   // The truth is off the centre; the estimate is its mirror image, which the symmetric
   // field cannot tell apart. The background can: the peak is at estimate + pi, the truth.
@@ -106,7 +106,7 @@ TEST_F(MatchingTest, MirroredPoseEstimatePutsThePeakOppositeIt)
   EXPECT_LT(right.mirroredProbability, 0.01f);
 }
 
-TEST_F(MatchingTest, EmptyModelGivesAFlatUninformativeDensity)
+TEST_F(BackgroundMatching, EmptyModelGivesAFlatUninformativeDensity)
 {
   const BackgroundModel empty = emptyBackgroundModel(wall);
   const Pose2f pose(0.3f, 1.f, 1.f);
@@ -119,7 +119,7 @@ TEST_F(MatchingTest, EmptyModelGivesAFlatUninformativeDensity)
   EXPECT_NEAR(pdf.mirroredProbability, 0.5f, 1e-4f);
 }
 
-TEST_F(MatchingTest, UnlearnedTilesCarryNoEvidence)
+TEST_F(BackgroundMatching, UnlearnedTilesCarryNoEvidence)
 {
   // Only the tiles the robot sees at its true heading are learned; the mirrored side is
   // unlearned. The learned match still decides, and forgetting everything the robot does
@@ -134,7 +134,7 @@ TEST_F(MatchingTest, UnlearnedTilesCarryNoEvidence)
   EXPECT_LT(pdf.mirroredProbability, 0.01f);
 }
 
-TEST_F(MatchingTest, TooFewTilesGiveNoDensity)
+TEST_F(BackgroundMatching, TooFewTilesGiveNoDensity)
 {
   parameters.minTiles = 30; // more than the 24 in view
   const Pose2f pose;
@@ -144,7 +144,7 @@ TEST_F(MatchingTest, TooFewTilesGiveNoDensity)
   EXPECT_FLOAT_EQ(pdf.density[123], 1.f / 360.f);
 }
 
-TEST_F(MatchingTest, HierarchicalMatchingFindsTheSamePeak)
+TEST_F(BackgroundMatching, HierarchicalMatchingFindsTheSamePeak)
 {
   const Eigen::Vector2f position(-0.7f, 1.1f);
   const Pose2f estimate(degToRad(-150.f), position);
@@ -160,7 +160,7 @@ TEST_F(MatchingTest, HierarchicalMatchingFindsTheSamePeak)
   }
 }
 
-TEST_F(MatchingTest, RejectsTilesOfAnotherWall)
+TEST_F(BackgroundMatching, RejectsTilesOfAnotherWall)
 {
   const Pose2f pose;
   View view = see(wall, background, pose, pose);

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -19,6 +20,30 @@ int orientationBin(float orientation)
 
 float binOrientation(int bin) { return normalizeAngle(degToRad(static_cast<float>(bin))); }
 
+namespace
+{
+/** Unit vectors of the bin centres; computed once, never changed. */
+const std::array<Eigen::Vector2f, orientationBins>& binDirections()
+{
+  static const std::array<Eigen::Vector2f, orientationBins> directions = []
+  {
+    std::array<Eigen::Vector2f, orientationBins> result;
+    for(int b = 0; b < orientationBins; ++b)
+      result[static_cast<std::size_t>(b)] = {static_cast<float>(std::cos(b * std::numbers::pi / 180.0)),
+                                             static_cast<float>(std::sin(b * std::numbers::pi / 180.0))};
+    return result;
+  }();
+  return directions;
+}
+
+/** Degrees from bin b's centre to `orientationDeg` (any range), in [0, 180]. */
+float degreesFromBin(int b, float orientationDeg)
+{
+  const float difference = static_cast<float>(b) - orientationDeg;
+  return std::abs(difference - 360.f * std::floor((difference + 180.f) / 360.f));
+}
+} // namespace
+
 std::vector<float> impliedOrientations(std::span<const Eigen::Vector2f> directions, int columns,
                                        std::span<const int> ringIndices, std::span<const float> bearings,
                                        std::span<const int> matchedColumns)
@@ -31,14 +56,19 @@ std::vector<float> impliedOrientations(std::span<const Eigen::Vector2f> directio
                                 " directions, " + std::to_string(matchedColumns.size()) + " matches for " +
                                 std::to_string(columns) + " columns");
   // Rotating a tile's direction by -bearing gives the robot's heading that the match implies.
-  std::vector<Eigen::Matrix2f> unrotate;
-  unrotate.reserve(n);
-  for(const float bearing : bearings)
-    unrotate.push_back(Eigen::Rotation2Df(-bearing).toRotationMatrix());
-  auto direction = [&](std::size_t j, int column) -> const Eigen::Vector2f&
+  std::vector<float> cosines(n), sines(n);
+  std::vector<int> rowStart(n), column0(n);
+  for(std::size_t j = 0; j < n; ++j)
   {
-    const int row = ringIndices[j] / columns;
-    return directions[static_cast<std::size_t>(row * columns + column)];
+    cosines[j] = std::cos(bearings[j]);
+    sines[j] = std::sin(bearings[j]);
+    rowStart[j] = ringIndices[j] / columns * columns;
+    column0[j] = ringIndices[j] % columns;
+  }
+  auto heading = [&](std::size_t j, int column) -> Eigen::Vector2f
+  {
+    const Eigen::Vector2f& v = directions[static_cast<std::size_t>(rowStart[j] + column)];
+    return {cosines[j] * v.x() + sines[j] * v.y(), cosines[j] * v.y() - sines[j] * v.x()};
   };
 
   std::vector<float> orientations(static_cast<std::size_t>(columns));
@@ -48,10 +78,13 @@ std::vector<float> impliedOrientations(std::span<const Eigen::Vector2f> directio
     if(!matchedColumns.empty())
       for(std::size_t j = 0; j < n; ++j)
         if(const int column = matchedColumns[static_cast<std::size_t>(d) * n + j]; column >= 0)
-          sum += unrotate[j] * direction(j, column);
+          sum += heading(j, column);
     if(sum.isZero())
       for(std::size_t j = 0; j < n; ++j)
-        sum += unrotate[j] * direction(j, (ringIndices[j] % columns + d) % columns);
+      {
+        const int column = column0[j] + d;
+        sum += heading(j, column >= columns ? column - columns : column);
+      }
     orientations[static_cast<std::size_t>(d)] = std::atan2(sum.y(), sum.x());
   }
   return orientations;
@@ -86,7 +119,8 @@ void interpolateAroundCircle(std::span<const float> orientations, std::span<cons
         ++b)
     {
       const float t = lengthDeg > 0.f ? std::clamp((static_cast<float>(b) - startDeg) / lengthDeg, 0.f, 1.f) : 0.f;
-      float& bin = bins[static_cast<std::size_t>(((b % orientationBins) + orientationBins) % orientationBins)];
+      const int wrapped = b < 0 ? b + orientationBins : b >= orientationBins ? b - orientationBins : b;
+      float& bin = bins[static_cast<std::size_t>(wrapped)];
       bin = std::max(bin, startValue + t * (endValue - startValue));
     }
   }
@@ -112,9 +146,10 @@ OrientationBins orientationDensity(std::span<const float> offsetCosts, float tem
   OrientationBins atEstimate, atMirror, density;
   interpolateAroundCircle(orientationsAtEstimate, likelihoods, atEstimate);
   interpolateAroundCircle(orientationsAtMirror, likelihoods, atMirror);
+  const Eigen::Vector2f estimated(std::cos(estimatedOrientation), std::sin(estimatedOrientation));
   for(int b = 0; b < orientationBins; ++b)
   {
-    const float weight = 0.5f * (1.f + std::cos(binOrientation(b) - estimatedOrientation));
+    const float weight = 0.5f * (1.f + binDirections()[static_cast<std::size_t>(b)].dot(estimated));
     const std::size_t i = static_cast<std::size_t>(b);
     density[i] = weight * atEstimate[i] + (1.f - weight) * atMirror[i];
   }
@@ -143,9 +178,10 @@ float mirroredProbability(const OrientationBins& density, float orientation, flo
   // How much of a one-degree bin at `distance` degrees lies within the window.
   auto inside = [windowDeg](float distanceDeg) { return std::clamp(windowDeg - distanceDeg + 0.5f, 0.f, 1.f); };
   float near = 0.f, opposite = 0.f;
+  const float orientationDeg = radToDeg(orientation);
   for(int b = 0; b < orientationBins; ++b)
   {
-    const float distanceDeg = radToDeg(angleDistance(binOrientation(b), orientation));
+    const float distanceDeg = degreesFromBin(b, orientationDeg);
     near += inside(distanceDeg) * density[static_cast<std::size_t>(b)];
     opposite += inside(180.f - distanceDeg) * density[static_cast<std::size_t>(b)];
   }

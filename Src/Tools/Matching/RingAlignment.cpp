@@ -44,6 +44,24 @@ void addAlignmentCosts(const ObservedRun& run, int columns, const AlignmentPenal
   for(int j = 1; j < m; ++j)
     unwrapped[j] = unwrapped[j - 1] + wrap(run.expectedColumns[j] - run.expectedColumns[j - 1], columns);
 
+  // The ring column of drift -maxShift at offset 0, so that the inner loop only ever
+  // subtracts `columns` instead of dividing.
+  std::vector<int> firstColumn(static_cast<std::size_t>(m));
+  for(int j = 0; j < m; ++j)
+    firstColumn[j] = wrap(unwrapped[j] - maxShift, columns);
+  auto columnAt = [columns](int column)
+  {
+    while(column >= columns)
+      column -= columns;
+    return column;
+  };
+
+  // What drifting from one shift to another costs.
+  std::vector<float> drift(static_cast<std::size_t>(shifts * shifts));
+  for(int s = 0; s < shifts; ++s)
+    for(int previous = 0; previous < shifts; ++previous)
+      drift[static_cast<std::size_t>(s * shifts + previous)] = penalties.ringSkip * static_cast<float>(std::abs(s - previous));
+
   // cost[s]: the cheapest alignment of the tiles so far whose last match drifted by s
   // (or, before any match, s = 0): the state of a stereo DP over disparities.
   std::vector<float> cost(static_cast<std::size_t>(shifts));
@@ -66,16 +84,19 @@ void addAlignmentCosts(const ObservedRun& run, int columns, const AlignmentPenal
       {
         float bestBefore = infinity;
         int bestPrevious = 0;
-        for(int previous = -maxShift; previous <= maxShift; ++previous)
+        const float* driftTo = drift.data() + static_cast<std::size_t>((s + maxShift) * shifts);
+        // Previous drifts beyond gap + s would put this match left of the previous one.
+        const int lastPrevious = std::min(maxShift, gap + s);
+        for(int previous = -maxShift; previous <= lastPrevious; ++previous)
         {
-          const float before = cost[previous + maxShift] + penalties.ringSkip * static_cast<float>(std::abs(s - previous));
-          if(gap + s - previous >= 0 && before < bestBefore)
+          const float before = cost[previous + maxShift] + driftTo[previous + maxShift];
+          if(before < bestBefore)
           {
             bestBefore = before;
             bestPrevious = previous;
           }
         }
-        const float matched = matchCost[wrap(unwrapped[j] + d + s, columns)] + bestBefore;
+        const float matched = matchCost[columnAt(firstColumn[j] + d + s + maxShift)] + bestBefore;
         const float occluded = cost[s + maxShift] + penalties.occlusion;
         next[s + maxShift] = std::min(matched, occluded);
         if(backtrack)
@@ -93,7 +114,7 @@ void addAlignmentCosts(const ObservedRun& run, int columns, const AlignmentPenal
       {
         const signed char move = moves[static_cast<std::size_t>(j * shifts + state)];
         int& matched = matchedColumns[static_cast<std::size_t>(d) * static_cast<std::size_t>(m) + static_cast<std::size_t>(j)];
-        matched = move == occludedMove ? -1 : wrap(unwrapped[j] + d + state - maxShift, columns);
+        matched = move == occludedMove ? -1 : columnAt(firstColumn[j] + d + state);
         if(move != occludedMove)
           state = move;
       }

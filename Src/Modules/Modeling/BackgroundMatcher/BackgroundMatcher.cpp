@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -16,23 +17,35 @@ namespace
 bool isEmpty(const ColourHistogram& histogram) { return !(histogram.pixelCount > 0.f); }
 
 /**
- * What matching an observed histogram with each column of a ring row costs. A learned
- * tile costs the distance. An unlearned one is no evidence either way, so it costs what
- * this observation costs against the row's learned tiles on average: an offset gains
- * nothing from unlearned tiles over an offset at random. Nothing learned (or nothing
- * observed): the occlusion penalty everywhere.
+ * What matching an observed histogram with each column of a ring row costs, for the
+ * columns marked in `needed` (all if it is empty). A learned tile costs the distance. An
+ * unlearned one is no evidence either way, so it costs what this observation costs
+ * against the row's learned tiles on average: an offset gains nothing from unlearned
+ * tiles over an offset at random. Nothing learned (or nothing observed): the occlusion
+ * penalty everywhere.
  */
 void matchCosts(const ColourHistogram& observed, std::span<const ColourHistogram> ring, std::span<const char> learned,
-                const BackgroundMatcherParameters& parameters, float* costs)
+                std::span<const char> needed, const BackgroundMatcherParameters& parameters, float* costs)
 {
   const std::size_t columns = ring.size();
+  bool unlearnedNeeded = false;
+  for(std::size_t c = 0; c < columns; ++c)
+    if(needed.empty() || needed[c])
+    {
+      if(learned[c] && !isEmpty(observed))
+        costs[c] = histogramDistance(parameters.distance, observed, ring[c]);
+      else
+        unlearnedNeeded = true;
+    }
+  if(!unlearnedNeeded)
+    return;
   float sum = 0.f;
   int count = 0;
   for(std::size_t c = 0; c < columns; ++c)
     if(learned[c] && !isEmpty(observed))
     {
-      costs[c] = histogramDistance(parameters.distance, observed, ring[c]);
-      sum += std::min(costs[c], parameters.occlusionPenalty);
+      sum += std::min(needed.empty() || needed[c] ? costs[c] : histogramDistance(parameters.distance, observed, ring[c]),
+                      parameters.occlusionPenalty);
       ++count;
     }
   const float noEvidence = count > 0 ? sum / static_cast<float>(count) : parameters.occlusionPenalty;
@@ -66,6 +79,7 @@ void addRingCosts(const Ring& ring, const std::vector<RowObservation>& rows, con
 {
   const std::size_t observed = matched.size() / static_cast<std::size_t>(ring.columns);
   std::vector<int> rowMatched;
+  std::vector<char> needed;
   const AlignmentPenalties penalties{parameters.occlusionPenalty, parameters.ringSkipPenalty, parameters.maxShift};
   const std::size_t columns = static_cast<std::size_t>(ring.columns);
   ObservedRun run;
@@ -75,11 +89,22 @@ void addRingCosts(const Ring& ring, const std::vector<RowObservation>& rows, con
     if(observation.columns.empty())
       continue;
     run.expectedColumns = observation.columns;
-    run.costs.resize(observation.columns.size() * columns);
+    run.costs.assign(observation.columns.size() * columns, std::numeric_limits<float>::infinity());
     const std::span<const ColourHistogram> ringRow(ring.histograms.data() + row * columns, columns);
     const std::span<const char> learnedRow(ring.learned.data() + row * columns, columns);
     for(std::size_t j = 0; j < observation.columns.size(); ++j)
-      matchCosts(observation.histograms[j], ringRow, learnedRow, parameters, run.costs.data() + j * columns);
+    {
+      // Evaluating a few offsets needs only the columns within maxShift of them.
+      if(!offsets.empty())
+      {
+        needed.assign(columns, 0);
+        for(const int d : offsets)
+          for(int s = -penalties.maxShift; s <= penalties.maxShift; ++s)
+            needed[static_cast<std::size_t>(((observation.columns[j] + d + s) % ring.columns + ring.columns) %
+                                            ring.columns)] = 1;
+      }
+      matchCosts(observation.histograms[j], ringRow, learnedRow, needed, parameters, run.costs.data() + j * columns);
+    }
     if(matched.empty())
     {
       addAlignmentCosts(run, ring.columns, penalties, offsetCosts, offsets);

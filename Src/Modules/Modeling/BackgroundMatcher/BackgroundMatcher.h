@@ -33,7 +33,7 @@ struct BackgroundMatcherParameters
 {
   // Matching (costs are in units of the histogram distance).
   HistogramDistance distance = HistogramDistance::bhattacharyya;
-  float occlusionPenalty = 0.3f; // an observed tile that matches nothing (occluded)
+  float occlusionPenalty = 0.5f; // an observed tile that matches nothing (occluded)
   float ringSkipPenalty = 0.1f;  // per ring tile a match drifts from the offset (parallax)
   int maxShift = 1;              // the most ring tiles a match may drift
   float temperature = 0.1f;      // a cost difference of this much is a likelihood factor e
