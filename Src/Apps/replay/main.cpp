@@ -1,13 +1,14 @@
 // replay: runs a recorded log through the module graph. The log provides what the
 // platform provided, and what any module named with --feed provided; the other modules
 // run again, with this build's code and this configuration's parameters.
-#include "Platform/Log/LogReplay.h"
+#include "Framework/CommandLine.h"
 #include "Platform/Log/Expectations.h"
+#include "Platform/Log/LogReplay.h"
 #include "Platform/Log/Logger.h"
 
 #include <chrono>
-#include <optional>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 using namespace tessera;
@@ -39,65 +40,36 @@ std::vector<std::string> split(const std::string& list)
 
 int main(int argc, char** argv)
 {
-  std::vector<std::string> args(argv + 1, argv + argc);
   try
   {
-    // The configuration options go to Config::fromCommandLine at the end, after the
-    // robot, location and scenario the log was recorded with: those are the defaults.
-    std::vector<std::string> configArgs;
-    std::string logFile, outFile;
-    std::vector<std::string> feed, print;
-    std::size_t first = 0, last = static_cast<std::size_t>(-1);
-    bool interactive = false;
-    std::string expectFile, writeExpectFile;
-    std::vector<std::string> checked;
-    double tolerance = 1e-4;
-    for(std::size_t i = 0; i < args.size(); ++i)
+    CommandLine line(argc, argv);
+    if(line.flag("--help") || line.flag("-h"))
     {
-      const std::string& arg = args[i];
-      auto value = [&]() -> std::string {
-        if(i + 1 >= args.size())
-          throw std::invalid_argument(arg + " needs a value");
-        return args[++i];
-      };
-      if(arg == "--help" || arg == "-h")
-      {
-        std::cout << usage;
-        return 0;
-      }
-      else if(arg == "--feed")
-        for(const std::string& name : split(value()))
-          feed.push_back(name);
-      else if(arg == "--first")
-        first = std::stoul(value());
-      else if(arg == "--last")
-        last = std::stoul(value());
-      else if(arg == "--out")
-        outFile = value();
-      else if(arg == "--print")
-        print.push_back(value());
-      else if(arg == "--step")
-        interactive = true;
-      else if(arg == "--expect")
-        expectFile = value();
-      else if(arg == "--write-expect")
-        writeExpectFile = value();
-      else if(arg == "--check")
-        checked = split(value());
-      else if(arg == "--tolerance")
-        tolerance = std::stod(value());
-      else if(arg == "--config" || arg == "--robot" || arg == "--location" || arg == "--scenario")
-      {
-        configArgs.push_back(arg);
-        configArgs.push_back(value());
-      }
-      else if(!arg.empty() && arg[0] != '-' && logFile.empty())
-        logFile = arg;
-      else
-        throw std::invalid_argument("unknown argument '" + arg + "'\n" + usage);
+      std::cout << usage;
+      return 0;
     }
-    if(logFile.empty())
-      throw std::invalid_argument(std::string("no log given\n") + usage);
+    std::vector<std::string> feed;
+    for(const std::string& list : line.all("--feed"))
+      for(const std::string& name : split(list))
+        feed.push_back(name);
+    const std::vector<std::string> print = line.all("--print");
+    const std::size_t first = static_cast<std::size_t>(line.number("--first", 0));
+    const double lastOption = line.number("--last", -1);
+    const std::size_t last = lastOption < 0 ? static_cast<std::size_t>(-1) : static_cast<std::size_t>(lastOption);
+    const std::string outFile = line.value("--out", "");
+    const bool interactive = line.flag("--step");
+    const std::string expectFile = line.value("--expect", "");
+    const std::string writeExpectFile = line.value("--write-expect", "");
+    const std::vector<std::string> checked = split(line.value("--check", ""));
+    const double tolerance = line.number("--tolerance", 1e-4);
+    // The robot, location and scenario the log was recorded with are the defaults; the
+    // configuration options given here come after them and so win.
+    std::vector<std::string> configArgs;
+    for(const char* option : {"--config", "--robot", "--location", "--scenario"})
+      if(const auto value = line.option(option))
+        configArgs.insert(configArgs.end(), {option, *value});
+    const std::string logFile = line.positional(1, 1).front();
+
     std::vector<std::string> selection;
     const nlohmann::json recorded = LogReader(logFile).header().settings;
     for(const char* key : {"robot", "location", "scenario"})
@@ -108,7 +80,6 @@ int main(int argc, char** argv)
       }
     selection.insert(selection.end(), configArgs.begin(), configArgs.end());
     const Config config = Config::fromCommandLine(selection);
-
     LogReplay replay(logFile, config, feed);
     for(const std::string& name : replay.unread())
       std::cerr << "replay: note: the log holds " << name << ", which no module of this configuration reads\n";

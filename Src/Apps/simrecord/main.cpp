@@ -1,6 +1,7 @@
 // simrecord: records a log of one simulated robot running its module graph: the robot
 // stands (or walks) where the scene puts it and sweeps its head, one cycle a camera frame
 // at 30 Hz. Used by Util/recordRegressionLogs.sh to make the regression logs.
+#include "Framework/CommandLine.h"
 #include "Framework/Cycle.h"
 #include "Platform/Log/Logger.h"
 #include "Platform/Sim/SimulatedRobot.h"
@@ -23,51 +24,32 @@ const char* usage = "usage: simrecord SCENE.json --out LOG [--player TEAM:NUMBER
 
 int main(int argc, char** argv)
 {
-  std::vector<std::string> args(argv + 1, argv + argc);
   try
   {
-    const Config config = Config::fromCommandLine(args);
-    std::string sceneFile, logFile;
-    int team = 1, number = 1, frames = 30;
-    Pose2f walk;
-    for(std::size_t i = 0; i < args.size(); ++i)
+    CommandLine line(argc, argv);
+    if(line.flag("--help") || line.flag("-h"))
     {
-      const std::string& arg = args[i];
-      auto value = [&]() -> std::string {
-        if(i + 1 >= args.size())
-          throw std::invalid_argument(arg + " needs a value");
-        return args[++i];
-      };
-      if(arg == "--help" || arg == "-h")
-      {
-        std::cout << usage;
-        return 0;
-      }
-      else if(arg == "--out")
-        logFile = value();
-      else if(arg == "--frames")
-        frames = std::stoi(value());
-      else if(arg == "--player")
-      {
-        const std::string player = value();
-        const std::size_t colon = player.find(':');
-        if(colon == std::string::npos)
-          throw std::invalid_argument("--player wants TEAM:NUMBER, e.g. 1:2");
-        team = std::stoi(player.substr(0, colon));
-        number = std::stoi(player.substr(colon + 1));
-      }
-      else if(arg == "--walk")
-      {
-        const float vx = std::stof(value()), vy = std::stof(value()), omega = std::stof(value());
-        walk = Pose2f(omega, vx, vy);
-      }
-      else if(!arg.empty() && arg[0] != '-' && sceneFile.empty())
-        sceneFile = arg;
-      else
-        throw std::invalid_argument("unknown argument '" + arg + "'\n" + usage);
+      std::cout << usage;
+      return 0;
     }
-    if(sceneFile.empty() || logFile.empty())
-      throw std::invalid_argument(usage);
+    const Config config = Config::fromCommandLine(line.arguments());
+    const std::string logFile = line.value("--out", "");
+    const int frames = static_cast<int>(line.number("--frames", 30));
+    int team = 1, number = 1;
+    if(const auto player = line.option("--player"))
+    {
+      const std::size_t colon = player->find(':');
+      if(colon == std::string::npos)
+        throw CommandLineError("--player wants TEAM:NUMBER, e.g. 1:2");
+      team = std::stoi(player->substr(0, colon));
+      number = std::stoi(player->substr(colon + 1));
+    }
+    Pose2f walk;
+    if(const auto speed = line.numbers("--walk", 3))
+      walk = Pose2f(static_cast<float>((*speed)[2]), static_cast<float>((*speed)[0]), static_cast<float>((*speed)[1]));
+    const std::string sceneFile = line.positional(1, 1).front();
+    if(logFile.empty())
+      throw CommandLineError(std::string("--out LOG is missing\n") + usage);
 
     const Scene scene = loadScene(sceneFile);
     World world(scene);

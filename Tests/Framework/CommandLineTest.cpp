@@ -1,0 +1,44 @@
+#include "Framework/CommandLine.h"
+
+#include <gtest/gtest.h>
+
+using namespace tessera;
+
+TEST(CommandLine, TakesOptionsAndLeavesPositionals)
+{
+  CommandLine line(std::vector<std::string>{"a.log", "--out", "x", "--step", "--feed", "A", "--feed", "B", "--frames",
+                                            "12", "--pose", "1", "-2.5", "0.5", "b.log"});
+  EXPECT_TRUE(line.flag("--step"));
+  EXPECT_FALSE(line.flag("--step"));
+  EXPECT_EQ(line.value("--out", "default"), "x");
+  EXPECT_EQ(line.value("--missing", "default"), "default");
+  EXPECT_EQ(line.all("--feed"), (std::vector<std::string>{"A", "B"}));
+  EXPECT_EQ(line.number("--frames", 1), 12);
+  EXPECT_EQ(line.numbers("--pose", 3), (std::vector<double>{1, -2.5, 0.5}));
+  EXPECT_EQ(line.positional(2, 2), (std::vector<std::string>{"a.log", "b.log"}));
+}
+
+TEST(CommandLine, ErrorsNameTheOption)
+{
+  auto message = [](std::vector<std::string> args, auto take) {
+    CommandLine line(std::move(args));
+    try
+    {
+      take(line);
+    }
+    catch(const CommandLineError& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(message({"--out"}, [](CommandLine& l) { l.option("--out"); }), "--out needs a value");
+  EXPECT_EQ(message({"--frames", "ten"}, [](CommandLine& l) { l.number("--frames", 0); }),
+            "--frames wants a number, not 'ten'");
+  EXPECT_EQ(message({"--pose", "1", "2"}, [](CommandLine& l) { l.numbers("--pose", 3); }), "--pose needs 3 numbers");
+  EXPECT_EQ(message({"x", "--bogus"}, [](CommandLine& l) { l.positional(); }), "unknown option '--bogus' (see --help)");
+  EXPECT_EQ(message({}, [](CommandLine& l) { l.positional(1); }), "missing arguments (see --help)");
+  EXPECT_EQ(message({"a", "b"}, [](CommandLine& l) { l.positional(1, 1); }), "too many arguments: 'b' (see --help)");
+  // A negative number is a value, not an option.
+  EXPECT_EQ(message({"-1.5"}, [](CommandLine& l) { l.positional(); }), "");
+}
