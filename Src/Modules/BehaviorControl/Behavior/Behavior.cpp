@@ -1,0 +1,237 @@
+#include "Modules/BehaviorControl/Behavior/Behavior.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tessera
+{
+namespace
+{
+float angleOf(const Eigen::Vector2f& v) { return std::atan2(v.y(), v.x()); }
+
+/** The pose at `position` that faces `lookAt`. */
+Pose2f facing(const Eigen::Vector2f& position, const Eigen::Vector2f& lookAt)
+{
+  return Pose2f(angleOf(lookAt - position), position);
+}
+} // namespace
+
+Role Behavior::roleOf(int number, const BehaviorParameters& p)
+{
+  if(number >= 1 && number <= static_cast<int>(p.roles.size()))
+    return p.roles[static_cast<std::size_t>(number - 1)];
+  return Role::supporter;
+}
+
+void Behavior::update()
+{
+  const Role role = roleOf(gameState->number, *parameters);
+  *behaviorStatus = BehaviorStatus{};
+  behaviorStatus->role = role;
+  motionRequest->kick = false;
+
+  if(gameState->penalized)
+    stand();
+  else if(gameState->phase == GamePhase::ready)
+    ready(role);
+  else if(gameState->phase == GamePhase::playing)
+    play(role);
+  else
+    stand(); // INITIAL, SET, FINISHED: the rules forbid walking
+}
+
+void Behavior::ready(Role role)
+{
+  if(!robotPose->isValid)
+    return turnOnSpot(Activity::localizing, 1.f);
+  // Kick-off positions on the own half, scaled with the field. Only the team that kicks off
+  // may have a player inside the centre circle.
+  const FieldDimensions& f = *fieldDimensions;
+  Eigen::Vector2f position;
+  switch(role)
+  {
+  case Role::keeper: position = {-f.halfLength() + parameters->keeperDistance, 0.f}; break;
+  case Role::striker:
+    position = gameState->ownKickOff ? Eigen::Vector2f(-parameters->kickOffset - 0.15f, 0.f)
+                                     : Eigen::Vector2f(-f.centreCircleRadius - 0.25f, 0.f);
+    break;
+  case Role::defender: position = {-0.5f * f.halfLength(), 0.25f * f.halfWidth()}; break;
+  default: position = {-0.3f * f.halfLength(), -0.5f * f.halfWidth()}; break;
+  }
+  walkTo(Pose2f(0.f, position), Activity::walkingToPosition);
+}
+
+void Behavior::play(Role role)
+{
+  if(!robotPose->isValid)
+    return turnOnSpot(Activity::localizing, 1.f);
+  switch(role)
+  {
+  case Role::keeper: return keeper();
+  case Role::striker: return striker();
+  case Role::defender: return defender();
+  default: return supporter();
+  }
+}
+
+void Behavior::striker()
+{
+  const BehaviorParameters& p = *parameters;
+  const BallModel& ball = *ballModel;
+  if(!ball.isValid)
+  {
+    behindBall = false;
+    // Towards the side it was last seen on: the shorter way round.
+    return turnOnSpot(Activity::searchingBall, ball.lastSeen >= 0.0 && ball.position.y() < 0.f ? -1.f : 1.f);
+  }
+
+  const Pose2f& pose = robotPose->pose;
+  const Eigen::Vector2f ballField = ballOnField();
+  const Eigen::Vector2f goal(fieldDimensions->halfLength(), 0.f); // the goal the robot believes is the opponent's
+  const float kickDirection = angleOf(goal - ballField);
+  const Eigen::Vector2f along(std::cos(kickDirection), std::sin(kickDirection));
+
+  // The robot in the kick frame: origin at the ball, x along the kick. Directly behind the
+  // ball is the angle pi.
+  const Eigen::Vector2f offset = Eigen::Rotation2Df(-kickDirection) * (pose.translation - ballField);
+  const float around = angleOf(offset);
+  const float offBehind = pi - std::abs(around);
+  behindBall = offBehind < p.behindAngle + (behindBall ? p.behindHysteresis : 0.f);
+
+  if(!behindBall)
+  {
+    // On the circle around the ball, a step further round towards the side behind it, facing the ball.
+    const float next = around >= 0.f ? std::min(pi, around + p.orbitStep) : std::max(-pi, around - p.orbitStep);
+    const Eigen::Vector2f waypoint =
+        ballField + p.orbitRadius * Eigen::Vector2f(std::cos(kickDirection + next), std::sin(kickDirection + next));
+    return walkTo(facing(waypoint, ballField), Activity::goingAroundBall, false);
+  }
+
+  // Aimed when the kick's line, along the robot's heading, crosses the goal line inside the posts.
+  const float toGoalLine = goal.x() - ballField.x();
+  const float heading = pose.rotation;
+  const float halfOpening = 0.5f * fieldDimensions->goalInnerWidth - p.kickAimMargin;
+  const bool aimed = angleDistance(heading, kickDirection) < p.kickMaxAngle ||
+                     (std::cos(heading) > 0.f && toGoalLine > 0.f &&
+                      std::abs(ballField.y() + std::tan(heading) * toGoalLine) < halfOpening);
+  const Eigen::Vector2f& b = ball.position;
+  if(aimed && b.x() > p.kickMinX && b.x() < p.kickMaxX && std::abs(b.y()) < p.kickMaxY &&
+     ball.velocity.norm() < p.kickMaxBallSpeed)
+  {
+    behaviorStatus->activity = Activity::kicking;
+    motionRequest->walkSpeed = Pose2f();
+    motionRequest->kick = true;
+    return;
+  }
+  walkTo(Pose2f(kickDirection, ballField - p.kickOffset * along), Activity::approachingBall, false);
+}
+
+void Behavior::keeper()
+{
+  const BehaviorParameters& p = *parameters;
+  const FieldDimensions& f = *fieldDimensions;
+  const Eigen::Vector2f goal(-f.halfLength(), 0.f); // the goal it believes is its own
+  const Eigen::Vector2f home = goal + Eigen::Vector2f(p.keeperDistance, 0.f);
+  if(!ballModel->isValid)
+    // A keeper turning away from the field would leave the goal open; the head sweep covers the field ahead.
+    return walkTo(Pose2f(0.f, home), Activity::walkingToPosition);
+
+  const Eigen::Vector2f ballField = ballOnField();
+  const bool inPenaltyArea = ballField.x() < goal.x() + f.penaltyAreaLength + p.clearMargin &&
+                             std::abs(ballField.y()) < 0.5f * f.penaltyAreaWidth + p.clearMargin;
+  if(inPenaltyArea && ballField.x() > goal.x())
+    return striker();
+
+  // On the line from the goal centre to the ball; never turned so far that it would stand beside the goal.
+  Eigen::Vector2f towards = ballField - goal;
+  towards.x() = std::max({towards.x(), 0.3f * std::abs(towards.y()), 0.01f});
+  const Eigen::Vector2f guard = goal + p.keeperDistance * towards.normalized();
+  walkTo(facing(guard, ballField), Activity::guardingGoal);
+}
+
+void Behavior::defender()
+{
+  const BehaviorParameters& p = *parameters;
+  if(!ballModel->isValid)
+    return turnOnSpot(Activity::searchingBall, 1.f);
+  const Eigen::Vector2f ballField = ballOnField();
+  if(ballField.x() < 0.f && ballModel->position.norm() < p.playBallDistance)
+    return striker();
+  const Eigen::Vector2f goal(-fieldDimensions->halfLength(), 0.f);
+  const Eigen::Vector2f towards = ballField.x() > goal.x() + 0.01f ? Eigen::Vector2f(ballField - goal) : Eigen::Vector2f(1.f, 0.f);
+  const float distance = std::clamp(towards.norm() - p.defenderBallDistance, p.keeperDistance + 0.5f, p.defenderDistance);
+  const Eigen::Vector2f position = goal + distance * towards.normalized();
+  walkTo(facing(position, ballField), Activity::walkingToPosition);
+}
+
+void Behavior::supporter()
+{
+  const BehaviorParameters& p = *parameters;
+  if(!ballModel->isValid)
+    return turnOnSpot(Activity::searchingBall, 1.f);
+  const Eigen::Vector2f ballField = ballOnField();
+  if(ballField.x() < 0.f && ballModel->position.norm() < p.playBallDistance)
+    return striker();
+  const FieldDimensions& f = *fieldDimensions;
+  const float side = ballField.y() > 0.f ? -1.f : 1.f;
+  const Eigen::Vector2f position(std::clamp(ballField.x() - p.supporterBack, -f.halfLength() + 1.f, f.halfLength() - 1.f),
+                                 std::clamp(ballField.y() + side * p.supporterSide, -f.halfWidth() + 0.3f,
+                                            f.halfWidth() - 0.3f));
+  walkTo(facing(position, ballField), Activity::walkingToPosition);
+}
+
+void Behavior::walkTo(const Pose2f& target, Activity activity, bool standWhenReached)
+{
+  const BehaviorParameters& p = *parameters;
+  behaviorStatus->hasTarget = true;
+  behaviorStatus->target = target;
+  behaviorStatus->activity = activity;
+
+  const Pose2f relative = robotPose->pose.inverse() * target; // the target in the robot frame
+  const float distance = relative.translation.norm();
+  const float turn = relative.rotation;
+  if(!standWhenReached)
+    atTarget = false;
+  else
+  {
+    const float slack = atTarget ? 2.f : 1.f;
+    atTarget = distance < slack * p.positionTolerance && std::abs(turn) < slack * p.angleTolerance;
+    if(atTarget)
+    {
+      motionRequest->walkSpeed = Pose2f();
+      return;
+    }
+  }
+
+  Pose2f& speed = motionRequest->walkSpeed;
+  if(distance > p.farDistance)
+  {
+    // Walking forward is the NAO's fastest and surest; turn first where the target lies far to the side.
+    const float direction = angleOf(relative.translation);
+    speed.rotation = std::clamp(p.rotationGain * direction, -p.maxTurn, p.maxTurn);
+    speed.translation = {p.maxForward * std::clamp(1.f - std::abs(direction) / (pi / 3.f), 0.f, 1.f), 0.f};
+    return;
+  }
+  Eigen::Vector2f v = p.translationGain * relative.translation;
+  // Scaled as a whole, so that the robot keeps walking straight at the target.
+  const float scale = std::max({1.f, v.x() / p.maxForward, -v.x() / p.maxBackward, std::abs(v.y()) / p.maxSideways});
+  speed.translation = v / scale;
+  speed.rotation = std::clamp(p.rotationGain * turn, -p.maxTurn, p.maxTurn);
+}
+
+void Behavior::turnOnSpot(Activity activity, float direction)
+{
+  behaviorStatus->activity = activity;
+  atTarget = false;
+  motionRequest->walkSpeed = Pose2f(direction * parameters->searchTurnSpeed, 0.f, 0.f);
+}
+
+void Behavior::stand()
+{
+  behaviorStatus->activity = Activity::standing;
+  atTarget = false;
+  motionRequest->walkSpeed = Pose2f();
+}
+
+MAKE_MODULE(Behavior)
+} // namespace tessera

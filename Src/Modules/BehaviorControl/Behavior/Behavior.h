@@ -1,0 +1,110 @@
+// Provides the MotionRequest (and a BehaviorStatus saying why) from RobotPose, BallModel,
+// GameState and FieldDimensions: a simple soccer behaviour with roles by player number.
+//   striker:   gets behind the ball on the line from the goal it believes is the opponent's
+//              (going around the ball if it stands in front of it), and kicks when the ball
+//              lies in front of its feet and the kick points between the posts;
+//   keeper:    stands in front of the goal it believes is its own, on the line to the ball,
+//              and clears the ball out of its penalty area;
+//   defender:  on the line between the ball and the own goal, further out than the keeper;
+//   supporter: behind the ball, to the side away from it.
+// READY: walk to a kick-off position on the own half. INITIAL, SET, FINISHED, penalized:
+// stand. A field player that does not know where the ball is turns on the spot.
+// Everything is in the robot's belief (RobotPose): with a mirrored pose it plays towards its
+// own goal, which is the failure the background compass exists to prevent.
+#pragma once
+
+#include "Framework/Module.h"
+#include "Representations/BehaviorControl/BehaviorStatus.h"
+#include "Representations/Configuration/FieldDimensions.h"
+#include "Representations/Infrastructure/GameState.h"
+#include "Representations/Modeling/BallModel.h"
+#include "Representations/Modeling/RobotPose.h"
+#include "Representations/MotionControl/MotionRequest.h"
+
+#include <vector>
+
+namespace tessera
+{
+struct BehaviorParameters
+{
+  // Role of player number 1, 2, ...; numbers beyond the list are supporters.
+  std::vector<Role> roles = {Role::keeper, Role::striker, Role::defender, Role::supporter, Role::supporter};
+
+  // What is asked of the walk (the NAO's walk reaches about these).
+  float maxForward = 0.25f;  // m/s
+  float maxBackward = 0.1f;  // m/s
+  float maxSideways = 0.15f; // m/s
+  float maxTurn = 1.f;       // rad/s
+  float translationGain = 1.2f; // 1/s: speed per metre still to go, near the target
+  float rotationGain = 1.5f;    // 1/s: turn speed per radian still to turn
+  float farDistance = 0.5f;     // m: beyond this, face the way to walk and walk forward
+  float positionTolerance = 0.08f; // m: a position counts as reached (then the robot stands)
+  float angleTolerance = 0.1f;     // rad: a heading counts as reached
+  float searchTurnSpeed = 0.6f;    // rad/s, turning on the spot without ball or pose
+
+  // Getting behind the ball and kicking it.
+  float kickOffset = 0.19f;    // m, hip centre behind the ball centre when kicking (toes stay off the ball)
+  float kickMinX = 0.12f;      // the ball in the robot frame where a kick hits it (m)
+  float kickMaxX = 0.26f;
+  float kickMaxY = 0.05f;
+  float kickAimMargin = 0.25f; // m the kick's line must stay inside a post (the kick's direction scatters)
+  float kickMaxAngle = 0.1f;   // rad off the goal centre that is always aimed well enough
+  float kickMaxBallSpeed = 0.3f; // m/s: a faster ball would have rolled away when the foot arrives
+  float orbitRadius = 0.4f;    // m, circle around the ball on which a robot in front of it gets behind it
+  float orbitStep = 0.8f;      // rad ahead on that circle the robot walks to
+  float behindAngle = 0.5f;    // rad off the line behind the ball within which it walks straight to the kick pose
+  float behindHysteresis = 0.4f; // rad more before it gives up that and goes around again
+
+  // Positions.
+  float keeperDistance = 0.35f;   // m, keeper in front of the own goal line's centre, towards the ball
+  float defenderDistance = 1.2f;  // m from the own goal's centre, towards the ball
+  float defenderBallDistance = 0.6f; // m at least between defender and ball on that line
+  float supporterBack = 1.2f;     // m behind the ball (towards the own goal)
+  float supporterSide = 1.2f;     // m to the side away from the ball
+  float playBallDistance = 0.5f;  // m: a defender or supporter this close to the ball on the own half plays it
+  float clearMargin = 0.2f;       // m beyond the own penalty area within which the keeper still clears the ball
+};
+TESSERA_SERIALIZE(BehaviorParameters, roles, maxForward, maxBackward, maxSideways, maxTurn, translationGain,
+                  rotationGain, farDistance, positionTolerance, angleTolerance, searchTurnSpeed, kickOffset, kickMinX,
+                  kickMaxX, kickMaxY, kickAimMargin, kickMaxAngle, kickMaxBallSpeed, orbitRadius, orbitStep, behindAngle,
+                  behindHysteresis, keeperDistance, defenderDistance, defenderBallDistance, supporterBack,
+                  supporterSide, playBallDistance, clearMargin)
+
+class Behavior : public Module
+{
+  Requires<RobotPose> robotPose{this};
+  Requires<BallModel> ballModel{this};
+  Requires<GameState> gameState{this};
+  Requires<FieldDimensions> fieldDimensions{this};
+  Provides<MotionRequest> motionRequest{this};
+  Provides<BehaviorStatus> behaviorStatus{this};
+  Parameters<BehaviorParameters> parameters{this};
+
+public:
+  void update() override;
+
+  /** The role of a player number under `p`. */
+  static Role roleOf(int number, const BehaviorParameters& p);
+
+private:
+  void play(Role role);
+  void ready(Role role);
+  void striker();
+  void keeper();
+  void defender();
+  void supporter();
+
+  /**
+   * Walks to `target` (field frame): from afar facing the way it walks, near it turning to
+   * the target's heading. With `standWhenReached` it stands within the tolerances.
+   */
+  void walkTo(const Pose2f& target, Activity activity, bool standWhenReached = true);
+  void turnOnSpot(Activity activity, float direction);
+  void stand();
+
+  Eigen::Vector2f ballOnField() const { return robotPose->pose * ballModel->position; }
+
+  bool behindBall = false; // the striker's side of the behindAngle hysteresis
+  bool atTarget = false;   // walkTo's: reached, standing until the target moves off by twice the tolerance
+};
+} // namespace tessera

@@ -1,0 +1,263 @@
+// Behavior through a Cycle with hand-made RobotPose, BallModel and GameState: the speeds
+// it asks for in simple situations against numbers worked out by hand (ball ahead: full
+// speed forward; ball behind: full turn; SET, INITIAL, FINISHED and penalized: zero), the
+// kick only when the ball lies at the feet and the kick points between the posts, and, in
+// closed loop with an ideal walk integrated here (no simulator), the striker getting
+// behind a ball it stands in front of without touching it, the keeper staying at its goal
+// and READY ending at the kick-off position.
+#include "Framework/Cycle.h"
+#include "Modules/BehaviorControl/Behavior/Behavior.h"
+
+#include <gtest/gtest.h>
+
+using namespace tessera;
+
+namespace
+{
+class BehaviorTest : public ::testing::Test
+{
+protected:
+  BehaviorTest()
+      : cycle(Config::fromRoot(TESSERA_SOURCE_DIR "/Config"),
+              ModulesConfig{{"RobotPose", "BallModel", "GameState", "FieldDimensions"},
+                            {{"MotionRequest", "Behavior"}, {"BehaviorStatus", "Behavior"}}})
+  {
+    GameState& game = cycle.blackboard().provide<GameState>();
+    game.phase = GamePhase::playing;
+    game.number = 2; // the striker
+  }
+
+  /** One frame with the robot at `pose` (field) and the ball at `ball` (field), or unknown. */
+  const MotionRequest& run(const Pose2f& pose, const std::optional<Eigen::Vector2f>& ball)
+  {
+    RobotPose& robotPose = cycle.blackboard().provide<RobotPose>();
+    robotPose.pose = pose;
+    robotPose.isValid = true;
+    BallModel& ballModel = cycle.blackboard().provide<BallModel>();
+    ballModel.isValid = ball.has_value();
+    if(ball)
+    {
+      ballModel.position = pose.inverse() * *ball;
+      ballModel.lastSeen = 0.0;
+    }
+    cycle.run();
+    return cycle.blackboard().get<MotionRequest>();
+  }
+
+  /** An ideal walk: the requested speed, clipped to the NAO's limits, for `dt` s (a kick stands). */
+  static Pose2f walk(const Pose2f& pose, const MotionRequest& request, float dt)
+  {
+    if(request.kick)
+      return pose;
+    const Pose2f& v = request.walkSpeed;
+    const float vx = std::clamp(v.translation.x(), -0.1f, 0.25f), vy = std::clamp(v.translation.y(), -0.15f, 0.15f);
+    const float omega = std::clamp(v.rotation, -1.f, 1.f);
+    return pose * Pose2f(omega * dt, vx * dt, vy * dt);
+  }
+
+  GameState& game() { return cycle.blackboard().provide<GameState>(); }
+  const BehaviorStatus& status() const { return cycle.blackboard().get<BehaviorStatus>(); }
+
+  Cycle cycle;
+  static constexpr float frame = 1.f / 30.f;
+};
+
+void expectStanding(const MotionRequest& request)
+{
+  EXPECT_EQ(request.walkSpeed.rotation, 0.f);
+  EXPECT_EQ(request.walkSpeed.translation, Eigen::Vector2f::Zero());
+  EXPECT_FALSE(request.kick);
+}
+} // namespace
+
+TEST_F(BehaviorTest, StrikerWalksStraightAtABallAheadOnTheLineToTheGoal)
+{
+  // Robot at (-1, 0) facing the opponent goal, ball at (1, 0): already behind the ball; the
+  // kick pose (1 - 0.19, 0) is 1.81 m straight ahead, beyond farDistance: full speed, no turn.
+  const MotionRequest& request = run(Pose2f(0.f, -1.f, 0.f), Eigen::Vector2f(1.f, 0.f));
+  EXPECT_FLOAT_EQ(request.walkSpeed.translation.x(), 0.25f);
+  EXPECT_FLOAT_EQ(request.walkSpeed.translation.y(), 0.f);
+  EXPECT_NEAR(request.walkSpeed.rotation, 0.f, 1e-6f);
+  EXPECT_FALSE(request.kick);
+  EXPECT_EQ(status().role, Role::striker);
+  EXPECT_EQ(status().activity, Activity::approachingBall);
+  EXPECT_NEAR(status().target.translation.x(), 0.81f, 1e-5f);
+}
+
+TEST_F(BehaviorTest, StrikerTurnsOnTheSpotForABallBehindIt)
+{
+  // Ball 1 m behind: the robot stands in front of it (the goal at +x is behind the ball
+  // from the robot's side), so it walks to the circle point 0.8 rad round from its own
+  // side: (-1, 0) + 0.4 (cos 0.8, sin 0.8) = (-0.721, 0.287), at a bearing of 2.76 rad,
+  // which is more than 60 deg off: turn at the limit (1.5 * 2.76 > 1), no step forward.
+  const MotionRequest& request = run(Pose2f(0.f, 0.f, 0.f), Eigen::Vector2f(-1.f, 0.f));
+  EXPECT_FLOAT_EQ(request.walkSpeed.rotation, 1.f);
+  EXPECT_FLOAT_EQ(request.walkSpeed.translation.x(), 0.f);
+  EXPECT_EQ(status().activity, Activity::goingAroundBall);
+  EXPECT_NEAR(status().target.translation.x(), -1.f + 0.4f * std::cos(0.8f), 1e-5f);
+  EXPECT_NEAR(status().target.translation.y(), 0.4f * std::sin(0.8f), 1e-5f);
+}
+
+TEST_F(BehaviorTest, StrikerTurnsToSearchAnUnknownBall)
+{
+  const MotionRequest& request = run(Pose2f(0.3f, -1.f, 0.5f), std::nullopt);
+  EXPECT_FLOAT_EQ(request.walkSpeed.rotation, 0.6f);
+  EXPECT_EQ(request.walkSpeed.translation, Eigen::Vector2f::Zero());
+  EXPECT_EQ(status().activity, Activity::searchingBall);
+  // Last seen on the right: it turns right.
+  cycle.blackboard().provide<BallModel>().position = {1.f, -0.5f};
+  cycle.blackboard().provide<BallModel>().lastSeen = 3.0;
+  cycle.run();
+  EXPECT_FLOAT_EQ(cycle.blackboard().get<MotionRequest>().walkSpeed.rotation, -0.6f);
+}
+
+TEST_F(BehaviorTest, StandsInInitialSetAndFinishedAndWhilePenalized)
+{
+  for(const GamePhase phase : {GamePhase::initial, GamePhase::set, GamePhase::finished})
+  {
+    game().phase = phase;
+    expectStanding(run(Pose2f(0.f, -1.f, 0.f), Eigen::Vector2f(-0.8f, 0.f))); // ball at the feet: still no kick
+    EXPECT_EQ(status().activity, Activity::standing);
+  }
+  game().phase = GamePhase::playing;
+  game().penalized = true;
+  expectStanding(run(Pose2f(0.f, -1.f, 0.f), Eigen::Vector2f(-0.8f, 0.f)));
+  game().penalized = false;
+  EXPECT_TRUE(run(Pose2f(0.f, -1.f, 0.f), Eigen::Vector2f(-0.81f, 0.f)).kick);
+}
+
+TEST_F(BehaviorTest, KicksOnlyWhenTheBallIsAtTheFeetAndTheKickPointsBetweenThePosts)
+{
+  // Facing the goal centre, ball 0.19 m ahead: kick, standing.
+  const MotionRequest& aimed = run(Pose2f(0.f, 1.f, 0.f), Eigen::Vector2f(1.19f, 0.f));
+  EXPECT_TRUE(aimed.kick);
+  EXPECT_EQ(aimed.walkSpeed.translation, Eigen::Vector2f::Zero());
+  EXPECT_EQ(status().activity, Activity::kicking);
+
+  // Facing 0.3 rad left with the ball in front of the feet: the kick's line crosses the goal
+  // line at y = 0.057 + tan(0.3) * 1.82 = 0.62, beyond 0.7 - 0.25 = 0.45: no kick; it turns
+  // right towards the goal instead.
+  const Pose2f turned(0.3f, 1.f, 0.f);
+  const MotionRequest& off = run(turned, turned * Eigen::Vector2f(0.19f, 0.f));
+  EXPECT_FALSE(off.kick);
+  EXPECT_LT(off.walkSpeed.rotation, -0.3f);
+  EXPECT_EQ(status().activity, Activity::approachingBall);
+
+  // 0.15 rad left: crosses at y = 0.028 + tan(0.15) * 1.82 = 0.30, inside: kick.
+  const Pose2f slightly(0.15f, 1.f, 0.f);
+  EXPECT_TRUE(run(slightly, slightly * Eigen::Vector2f(0.19f, 0.f)).kick);
+
+  // Aimed, but the ball 8 cm to the side of the kicking line or rolling: no kick.
+  EXPECT_FALSE(run(Pose2f(0.f, 1.f, 0.f), Eigen::Vector2f(1.19f, 0.08f)).kick);
+  cycle.blackboard().provide<BallModel>().velocity = {0.5f, 0.f};
+  EXPECT_FALSE(run(Pose2f(0.f, 1.f, 0.f), Eigen::Vector2f(1.19f, 0.f)).kick);
+}
+
+TEST_F(BehaviorTest, StrikerInFrontOfTheBallGoesAroundItWithoutTouchingItAndKicks)
+{
+  // Robot between ball and goal, facing its own goal. The ideal walk takes it round the
+  // ball; it must never come closer than its kick offset less 4 cm (the simulated body
+  // would push the ball away) and must end with a kick that is aimed.
+  Pose2f pose(pi, 2.f, 0.3f);
+  const Eigen::Vector2f ball(1.f, 0.5f);
+  float closest = 10.f;
+  int frames = 0;
+  for(; frames < 30 * 40; ++frames)
+  {
+    const MotionRequest& request = run(pose, ball);
+    closest = std::min(closest, (pose.translation - ball).norm());
+    if(request.kick)
+      break;
+    pose = walk(pose, request, frame);
+  }
+  ASSERT_LT(frames, 30 * 40) << "no kick within 40 s";
+  EXPECT_GT(closest, 0.15f);
+  // The kick's line from the ball along the heading reaches the goal line between the posts.
+  const Eigen::Vector2f local = pose.inverse() * ball;
+  EXPECT_GT(local.x(), 0.12f);
+  EXPECT_LT(std::abs(local.y()), 0.05f);
+  const float yAtGoalLine = ball.y() + std::tan(pose.rotation) * (3.f - ball.x());
+  EXPECT_LT(std::abs(yAtGoalLine), 0.45f) << "heading " << pose.rotation;
+  // Around a 0.4 m circle and in, at 0.15 .. 0.25 m/s: some 10 to 25 s.
+  EXPECT_GT(frames, 30 * 5);
+}
+
+TEST_F(BehaviorTest, KeeperStaysInFrontOfItsGoalOnTheLineToTheBall)
+{
+  game().number = 1;
+  // The guard point: 0.35 m from the goal centre (-3, 0) towards the ball (0, 1):
+  // (-3, 0) + 0.35 (3, 1) / sqrt(10) = (-2.668, 0.111), facing the ball.
+  Pose2f pose(0.f, -2.65f, 0.f);
+  const Eigen::Vector2f ball(0.f, 1.f);
+  float furthest = 0.f;
+  for(int f = 0; f < 30 * 10; ++f)
+  {
+    pose = walk(pose, run(pose, ball), frame);
+    furthest = std::max(furthest, (pose.translation - Eigen::Vector2f(-3.f, 0.f)).norm());
+  }
+  EXPECT_EQ(status().role, Role::keeper);
+  EXPECT_EQ(status().activity, Activity::guardingGoal);
+  EXPECT_NEAR(pose.translation.x(), -3.f + 0.35f * 3.f / std::sqrt(10.f), 0.1f);
+  EXPECT_NEAR(pose.translation.y(), 0.35f * 1.f / std::sqrt(10.f), 0.1f);
+  EXPECT_NEAR(pose.rotation, std::atan2(1.f - 0.111f, 2.668f), 0.12f);
+  EXPECT_LT(furthest, 0.5f);
+  expectStanding(cycle.blackboard().get<MotionRequest>()); // arrived: it stands
+
+  // Ball unknown: back to the middle in front of the goal, facing the field, not turning away.
+  for(int f = 0; f < 30 * 10; ++f)
+    pose = walk(pose, run(pose, std::nullopt), frame);
+  EXPECT_NEAR(pose.translation.x(), -2.65f, 0.1f);
+  EXPECT_NEAR(pose.translation.y(), 0.f, 0.1f);
+  EXPECT_NEAR(pose.rotation, 0.f, 0.12f);
+
+  // A ball in its penalty area (up to 0.2 m beyond it) is cleared: it goes for it like a
+  // striker; this one lies in front of it on the line to the opponent goal.
+  run(pose, Eigen::Vector2f(-2.3f, 0.05f));
+  EXPECT_EQ(status().activity, Activity::approachingBall);
+}
+
+TEST_F(BehaviorTest, ReadyWalksToTheKickOffPositionOnTheOwnHalfAndStands)
+{
+  game().phase = GamePhase::ready;
+  game().ownKickOff = false;
+  // From the opponent half: the striker of the team not kicking off waits outside the centre
+  // circle, at (-0.6 - 0.25, 0), facing the opponent goal.
+  Pose2f pose(2.f, 1.f, 1.2f);
+  for(int f = 0; f < 30 * 30; ++f)
+    pose = walk(pose, run(pose, Eigen::Vector2f(0.f, 0.f)), frame);
+  EXPECT_EQ(status().activity, Activity::walkingToPosition);
+  EXPECT_NEAR(pose.translation.x(), -0.85f, 0.08f);
+  EXPECT_NEAR(pose.translation.y(), 0.f, 0.08f);
+  EXPECT_NEAR(pose.rotation, 0.f, 0.1f);
+  expectStanding(cycle.blackboard().get<MotionRequest>());
+
+  game().ownKickOff = true; // the kicking-off striker stands closer, right behind the ball
+  run(pose, Eigen::Vector2f(0.f, 0.f));
+  EXPECT_NEAR(status().target.translation.x(), -0.34f, 1e-5f);
+}
+
+TEST_F(BehaviorTest, RolesByPlayerNumber)
+{
+  const BehaviorParameters p;
+  EXPECT_EQ(Behavior::roleOf(1, p), Role::keeper);
+  EXPECT_EQ(Behavior::roleOf(2, p), Role::striker);
+  EXPECT_EQ(Behavior::roleOf(3, p), Role::defender);
+  EXPECT_EQ(Behavior::roleOf(4, p), Role::supporter);
+  EXPECT_EQ(Behavior::roleOf(9, p), Role::supporter);
+  game().number = 3;
+  run(Pose2f(0.f, -1.f, 0.f), Eigen::Vector2f(1.f, 0.f));
+  EXPECT_EQ(status().role, Role::defender);
+  // On the line from the own goal to the ball, 1.2 m out (the ball is 4 m away).
+  EXPECT_NEAR(status().target.translation.x(), -1.8f, 1e-5f);
+  EXPECT_NEAR(status().target.translation.y(), 0.f, 1e-5f);
+}
+
+TEST_F(BehaviorTest, WithoutAPoseEstimateItTurnsOnTheSpot)
+{
+  cycle.blackboard().provide<RobotPose>().isValid = false;
+  cycle.blackboard().provide<BallModel>().isValid = true;
+  cycle.run();
+  EXPECT_EQ(status().activity, Activity::localizing);
+  EXPECT_FALSE(cycle.blackboard().get<MotionRequest>().kick);
+  EXPECT_FLOAT_EQ(cycle.blackboard().get<MotionRequest>().walkSpeed.rotation, 0.6f);
+}
