@@ -1,15 +1,15 @@
 // HistogramProvider per frame on a 640 x 480 YUV422 image with the tiles the
 // TileProjector finds in a typical view (the image: random bytes, the worst case for the
-// look-up tables, or the Lab2012 scene rendered as the robot sees it), and in the same run the OpenCV baseline for
-// the same 14-bin histograms: a per-pixel class image, then cv::calcHist with a filled
-// polygon mask per tile, over the whole frame (as a mask per tile means) and, a stronger
+// look-up tables, or the Lab2012 scene rendered as the robot sees it), and in the same run the
+// OpenCV baseline for the same 14-bin histograms: a per-pixel class image, then cv::calcHist with a
+// filled polygon mask per tile, over the whole frame (as a mask per tile means) and, a stronger
 // baseline, over each tile's bounding box only. BM_HistogramSpeedup times both in the
 // same loop and reports the ratios. Counters: tiles, pixels counted, and how far the
 // baseline's histograms are from ours (L1; they differ only in which edge pixels the
 // masks take).
 #include "Framework/Cycle.h"
-#include "Representations/Infrastructure/Image.h"
 #include "Representations/Configuration/BackgroundWall.h"
+#include "Representations/Infrastructure/Image.h"
 #include "Representations/Infrastructure/JointAngles.h"
 #include "Representations/Modeling/RobotPose.h"
 #include "Representations/Perception/BackgroundTiles.h"
@@ -214,7 +214,8 @@ BENCHMARK(BM_HistogramOpenCvBaseline)
     ->ArgsProduct({{0, 1}, {0, 1}})
     ->Unit(benchmark::kMicrosecond);
 
-/** Ours and both baselines timed frame by frame in one loop, so that load on the machine hits all alike. */
+/** Ours and both baselines timed frame by frame in one loop, so that load on the machine hits all
+ * alike. */
 void BM_HistogramSpeedup(benchmark::State& state)
 {
   CompassScene scene(state.range(0) != 0, state.range(1) != 0);

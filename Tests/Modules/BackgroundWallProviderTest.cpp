@@ -1,9 +1,9 @@
 // BackgroundWallProvider: tile counts and corners worked out by hand for a rectangle and
 // a circle, point symmetry (tile i + N/2 is tile i turned by 180 deg), rows and the
 // ceiling, and errors for walls that would not stand outside the carpet.
+#include "Modules/Configuration/BackgroundWallProvider/BackgroundWallProvider.h"
 #include "Framework/ConfigError.h"
 #include "Framework/Cycle.h"
-#include "Modules/Configuration/BackgroundWallProvider/BackgroundWallProvider.h"
 #include "Tools/Math/Angle.h"
 
 #include <gtest/gtest.h>
@@ -125,7 +125,8 @@ TEST(BackgroundWallProvider, CeilingRowLeansInwards)
 
 TEST(BackgroundWallProvider, RejectsWallsThatWouldShowTheField)
 {
-  const auto message = [](const BackgroundWallProviderParameters& p) {
+  const auto message = [](const BackgroundWallProviderParameters& p)
+  {
     try
     {
       makeBackgroundWall(p, FieldDimensions{}, "backgroundWallProvider.json");
@@ -167,19 +168,51 @@ TEST(BackgroundWallProvider, ThroughACycleWithParametersFromConfig)
   EXPECT_EQ(cycle.blackboard().get<BackgroundWall>().columns, 32);
 }
 
-TEST(BackgroundWallProvider, ShippedConfigurationAroundTheCurrentField)
+TEST(BackgroundWallProvider, DefaultWallAroundTheCurrentField)
 {
-  // Locations/Hall2024 has the 9 x 6 m field and no wall of its own, so the wall comes
-  // from Locations/Default (0.5 m beyond the carpet, 0.5 m tiles): 80 columns, as above.
+  // Locations/Hall2024's 9 x 6 m field with the wall of Locations/Default (0.5 m beyond the
+  // carpet, 0.5 m tiles): 80 columns, as worked out above.
   const ConfigSelection hall{"Default", "Hall2024", "Default"};
-  Cycle cycle(Config::fromRoot(TESSERA_SOURCE_DIR "/Config", hall),
-              ModulesConfig{{}, {{"FieldDimensions", "ConfigurationDataProvider"},
-                                 {"BackgroundWall", "BackgroundWallProvider"}}});
+  Config config = Config::fromRoot(TESSERA_SOURCE_DIR "/Config", hall);
+  config.setOverride("backgroundWallProvider",
+                     readJsonFile(TESSERA_SOURCE_DIR "/Config/Locations/Default/backgroundWallProvider.json"));
+  Cycle cycle(config, ModulesConfig{{},
+                                    {{"FieldDimensions", "ConfigurationDataProvider"},
+                                     {"BackgroundWall", "BackgroundWallProvider"}}});
   cycle.run();
-  EXPECT_NE(cycle.parameterSources().at("BackgroundWallProvider").find("Locations/Default/backgroundWallProvider.json"),
-            std::string::npos);
   EXPECT_FLOAT_EQ(cycle.blackboard().get<FieldDimensions>().carpetHalfLength(), 5.2f);
   EXPECT_EQ(cycle.blackboard().get<FieldDimensions>().goalColour, "white");
   EXPECT_EQ(cycle.blackboard().get<BackgroundWall>().columns, 80);
   EXPECT_EQ(cycle.blackboard().get<BackgroundWall>().rows, 1);
+}
+
+TEST(BackgroundWallProvider, EveryShippedLocationsWallStandsOutsideItsCarpet)
+{
+  int locations = 0;
+  for(const auto& entry : std::filesystem::directory_iterator(TESSERA_SOURCE_DIR "/Config/Locations"))
+  {
+    if(!entry.is_directory())
+      continue;
+    ++locations;
+    SCOPED_TRACE(entry.path().string());
+    Cycle cycle(Config::fromRoot(TESSERA_SOURCE_DIR "/Config", {"Default", entry.path().filename().string(), "Default"}),
+                ModulesConfig{{},
+                              {{"FieldDimensions", "ConfigurationDataProvider"},
+                               {"BackgroundWall", "BackgroundWallProvider"}}});
+    cycle.run();
+    const FieldDimensions& field = cycle.blackboard().get<FieldDimensions>();
+    const BackgroundWall& wall = cycle.blackboard().get<BackgroundWall>();
+    EXPECT_GT(wall.size(), 0);
+    expectPointSymmetric(wall);
+    // Corners lower than a standing NAO's upper camera (0.58 m) must stand off the carpet,
+    // or tiles would show the field; higher ones (a ceiling's inner edge) may be above it.
+    for(const WallTile& tile : wall.tiles)
+      for(const Eigen::Vector3f& c : tile.corners)
+      {
+        EXPECT_GE(c.z(), 0.f);
+        EXPECT_TRUE(c.z() > 0.6f || std::abs(c.x()) > field.carpetHalfLength() ||
+                    std::abs(c.y()) > field.carpetHalfWidth());
+      }
+  }
+  EXPECT_GE(locations, 2);
 }

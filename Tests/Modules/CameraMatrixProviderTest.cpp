@@ -3,8 +3,8 @@
 // torso, and the round trip point -> pixel -> ground point with the provided matrix.
 // Default RobotDimensions (NAO V4/V5): hipToNeck 0.2115, upper camera (0.05871, 0.06364,
 // tilt 1.2 deg), lower camera (0.05071, 0.01774, tilt 39.7 deg); torso 0.3 m up.
-#include "Framework/Cycle.h"
 #include "Modules/Perception/CameraMatrixProvider/CameraMatrixProvider.h"
+#include "Framework/Cycle.h"
 #include "Tools/Geometry/Projection.h"
 
 #include <gtest/gtest.h>
@@ -30,7 +30,8 @@ protected:
   const CameraMatrix& run(float yaw, float pitch, CameraId camera = CameraId::upper)
   {
     cycle.blackboard().provide<JointAngles>() = JointAngles{yaw, pitch, 0.0};
-    cycle.blackboard().provide<CameraInfo>() = camera == CameraId::upper ? CameraIntrinsics{}.upper : CameraIntrinsics{}.lower;
+    cycle.blackboard().provide<CameraInfo>() =
+        camera == CameraId::upper ? CameraIntrinsics{}.upper : CameraIntrinsics{}.lower;
     cycle.run();
     return cycle.blackboard().get<CameraMatrix>();
   }
@@ -52,7 +53,8 @@ TEST_F(CameraMatrixProviderTest, HeadStraight)
   const CameraMatrix& m = run(0.f, 0.f);
   EXPECT_TRUE(m.isValid);
   EXPECT_EQ(m.camera, CameraId::upper);
-  // 0.3 + 0.2115 + 0.06364 = 0.57514 high; axis down 1.2 deg: 0.05871 + 0.57514 / tan(0.020944) = 27.5155
+  // 0.3 + 0.2115 + 0.06364 = 0.57514 high; axis down 1.2 deg: 0.05871 + 0.57514 / tan(0.020944)
+  // = 27.5155
   EXPECT_NEAR(m.pose.translation().x(), 0.05871f, 1e-5f);
   EXPECT_NEAR(m.pose.translation().z(), 0.57514f, 1e-5f);
   EXPECT_NEAR(centreOnGround(m, CameraIntrinsics{}.upper).x(), 27.5155f, 0.01f);
@@ -123,9 +125,10 @@ TEST(CameraConfiguration, ShippedRobotFiles)
   {
     SCOPED_TRACE(robot);
     Cycle cycle(Config::fromRoot(TESSERA_SOURCE_DIR "/Config", ConfigSelection{robot, "Default", "Default"}),
-                ModulesConfig{{}, {{"RobotDimensions", "ConfigurationDataProvider"},
-                                   {"CameraCalibration", "ConfigurationDataProvider"},
-                                   {"CameraIntrinsics", "ConfigurationDataProvider"}}});
+                ModulesConfig{{},
+                              {{"RobotDimensions", "ConfigurationDataProvider"},
+                               {"CameraCalibration", "ConfigurationDataProvider"},
+                               {"CameraIntrinsics", "ConfigurationDataProvider"}}});
     const CameraIntrinsics& intrinsics = cycle.blackboard().get<CameraIntrinsics>();
     EXPECT_NEAR(intrinsics.upper.focalLength(), focal, 0.01f);
     EXPECT_NEAR(intrinsics.upper.focalLengthHeight(), focalHeight, 0.01f);

@@ -1,9 +1,9 @@
 // HistogramProvider through a Cycle: two tiles over a two-coloured image with counts
 // worked out by hand, the pixel step, thresholds from the parameters, invalid inputs,
 // and a bad parameter reported with its name.
+#include "Modules/Perception/HistogramProvider/HistogramProvider.h"
 #include "Framework/ConfigError.h"
 #include "Framework/Cycle.h"
-#include "Modules/Perception/HistogramProvider/HistogramProvider.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,8 @@ using namespace tessera;
 
 namespace
 {
-/** 64 x 40: columns 0..31 white (Y 220), 32..63 dark with Cb 90, Cr 200 (Y 40), neutral chroma 128 on the left. */
+/** 64 x 40: columns 0..31 white (Y 220), 32..63 dark with Cb 90, Cr 200 (Y 40), neutral chroma 128
+ * on the left. */
 Image twoColourImage()
 {
   Image image;
@@ -100,7 +101,8 @@ TEST(HistogramProvider, NothingValidWithoutValidTilesOrForAnotherCamera)
 
 TEST(HistogramProvider, BadParametersNameTheParameter)
 {
-  const auto message = [](const nlohmann::json& parameters) {
+  const auto message = [](const nlohmann::json& parameters)
+  {
     try
     {
       makeCycle(parameters);

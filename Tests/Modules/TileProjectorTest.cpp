@@ -2,9 +2,9 @@
 // partly out of the image dropped, tiles behind the camera, the mirror property (pose p
 // sees tile i where the mirrored pose sees tile i + N/2, at the same pixels), every
 // found tile checked by casting rays back through its quad, and no tile showing the field.
+#include "Modules/Perception/TileProjector/TileProjector.h"
 #include "Framework/Cycle.h"
 #include "Modules/Configuration/BackgroundWallProvider/BackgroundWallProvider.h"
-#include "Modules/Perception/TileProjector/TileProjector.h"
 #include "Tools/Geometry/CameraChain.h"
 #include "Tools/Geometry/Projection.h"
 
@@ -33,7 +33,8 @@ CameraMatrix levelCamera(float height)
   return m;
 }
 
-/** 2012 field; a rectangle 0.3 m beyond the carpet (8 x 6 m), 1.2 m tiles, one row 0.5 .. 1.5 m: 24 columns. */
+/** 2012 field; a rectangle 0.3 m beyond the carpet (8 x 6 m), 1.2 m tiles, one row 0.5 .. 1.5 m: 24
+ * columns. */
 BackgroundWallProviderParameters handWall()
 {
   BackgroundWallProviderParameters p;
@@ -47,9 +48,9 @@ class TileProjectorTest : public ::testing::Test
 {
 protected:
   explicit TileProjectorTest(const BackgroundWallProviderParameters& wall = handWall())
-      : cycle(configWith(wall), ModulesConfig{{"CameraMatrix", "CameraInfo", "RobotPose", "FieldDimensions"},
-                                              {{"BackgroundWall", "BackgroundWallProvider"},
-                                               {"BackgroundTiles", "TileProjector"}}})
+      : cycle(configWith(wall),
+              ModulesConfig{{"CameraMatrix", "CameraInfo", "RobotPose", "FieldDimensions"},
+                            {{"BackgroundWall", "BackgroundWallProvider"}, {"BackgroundTiles", "TileProjector"}}})
   {
     cycle.blackboard().provide<CameraInfo>() = simpleCamera();
     cycle.blackboard().provide<CameraMatrix>() = levelCamera(0.5f);
@@ -152,6 +153,10 @@ TEST_F(TileProjectorTest, InvalidPoseOrCameraGivesNothingValid)
 {
   EXPECT_FALSE(project(Pose2f(), false).isValid);
   EXPECT_TRUE(project(Pose2f(), false).tiles.empty());
+  cycle.blackboard().provide<CameraMatrix>().camera = CameraId::lower; // but CameraInfo is the upper camera's
+  EXPECT_FALSE(project(Pose2f()).isValid);
+  cycle.blackboard().provide<CameraMatrix>().camera = CameraId::upper;
+  EXPECT_TRUE(project(Pose2f()).isValid);
   cycle.blackboard().provide<CameraMatrix>().isValid = false;
   EXPECT_FALSE(project(Pose2f()).isValid);
 }
@@ -167,12 +172,11 @@ struct Scene
 
 Scene randomScene(std::mt19937& rng)
 {
-  std::uniform_real_distribution<float> x(-3.f, 3.f), y(-2.f, 2.f), angle(-pi, pi), yaw(-1.f, 1.f),
-      pitch(-0.4f, 0.4f);
+  std::uniform_real_distribution<float> x(-3.f, 3.f), y(-2.f, 2.f), angle(-pi, pi), yaw(-1.f, 1.f), pitch(-0.4f, 0.4f);
   Scene s;
   s.pose = Pose2f(angle(rng), x(rng), y(rng));
-  s.camera.pose = cameraPoseInRobot(Eigen::Isometry3f(Eigen::Translation3f(0.f, 0.f, 0.3f)), yaw(rng), pitch(rng),
-                                    {}, {}, CameraId::upper);
+  s.camera.pose = cameraPoseInRobot(Eigen::Isometry3f(Eigen::Translation3f(0.f, 0.f, 0.3f)), yaw(rng), pitch(rng), {},
+                                    {}, CameraId::upper);
   s.camera.isValid = true;
   return s;
 }
@@ -197,7 +201,7 @@ TEST_F(TileProjectorRingTest, MirroredPoseSeesTheMirrorTilesAtTheSamePixels)
 {
   std::mt19937 rng(42);
   const BackgroundWall& wall = cycle.blackboard().get<BackgroundWall>();
-  int seen = 0;
+  int seen = 0, ceiling = 0;
   for(int k = 0; k < 100; ++k)
   {
     const Scene s = randomScene(rng);
@@ -218,8 +222,11 @@ TEST_F(TileProjectorRingTest, MirroredPoseSeesTheMirrorTilesAtTheSamePixels)
       }
     }
     seen += static_cast<int>(original.tiles.size());
+    for(const VisibleTile& t : original.tiles)
+      ceiling += t.row == 2;
   }
   EXPECT_GT(seen, 300);
+  EXPECT_GT(ceiling, 20); // the ceiling's inner edge is over the carpet, but above the camera
 }
 
 TEST_F(TileProjectorRingTest, RaysBackThroughEachQuadHitItsTile)
@@ -265,36 +272,44 @@ TEST_F(TileProjectorRingTest, RaysBackThroughEachQuadHitItsTile)
         if(ray.direction.z() < 0.f)
         {
           const Eigen::Vector3f ground = ray.origin - ray.origin.z() / ray.direction.z() * ray.direction;
-          EXPECT_TRUE(std::abs(ground.x()) > field.carpetHalfLength() || std::abs(ground.y()) > field.carpetHalfWidth());
+          EXPECT_TRUE(std::abs(ground.x()) > field.carpetHalfLength() ||
+                      std::abs(ground.y()) > field.carpetHalfWidth());
         }
       }
     }
   }
 }
 
-TEST_F(TileProjectorTest, TilesOverTheCarpetAreNeverProjected)
+TEST_F(TileProjectorTest, TilesThatWouldShowTheFieldAreNeverProjected)
 {
-  // A hand-made wall whose one tile stands on the carpet, right in front of the robot.
+  // A hand-made wall in front of a level camera 0.5 m up (carpet edge at x = 3.7):
+  //  tile 0 at x = 2, z 0.1 .. 1.1: the ray to its bottom corners meets the ground at
+  //    2 * 0.5 / 0.4 = 2.5 m, on the carpet: dropped;
+  //  tile 1 at x = 3.8, z 0.1 .. 1.1: meets it at 4.75 m, off the carpet: kept;
+  //  tile 2 at x = 3.8, z -0.2 .. 0.8: below the ground, meets it at 3.8 * 0.5 / 0.7 = 2.71 m: dropped;
+  //  tile 3 at x = 2, z 0.5 .. 1.5: on the carpet but never below the camera, so its pixels
+  //    are at or above the horizon and show what lies beyond: kept.
   Cycle local(Config::fromRoot(TESSERA_SOURCE_DIR "/Config"),
               ModulesConfig{{"CameraMatrix", "CameraInfo", "RobotPose", "FieldDimensions", "BackgroundWall"},
                             {{"BackgroundTiles", "TileProjector"}}});
   BackgroundWall& wall = local.blackboard().provide<BackgroundWall>();
   wall.rows = 1;
-  wall.columns = 2;
-  WallTile onCarpet;
-  onCarpet.corners = {Eigen::Vector3f(3.f, 0.5f, 0.5f), Eigen::Vector3f(3.f, -0.5f, 0.5f),
-                      Eigen::Vector3f(3.f, -0.5f, 1.5f), Eigen::Vector3f(3.f, 0.5f, 1.5f)};
-  WallTile beyond = onCarpet;
-  beyond.index = 1;
-  beyond.column = 1;
-  for(Eigen::Vector3f& c : beyond.corners)
-    c.x() = 3.8f;
-  wall.tiles = {onCarpet, beyond};
+  wall.columns = 4;
+  const auto tileAt = [](int index, float x, float bottom)
+  {
+    WallTile t;
+    t.index = t.column = index;
+    t.corners = {Eigen::Vector3f(x, 0.5f, bottom), Eigen::Vector3f(x, -0.5f, bottom),
+                 Eigen::Vector3f(x, -0.5f, bottom + 1.f), Eigen::Vector3f(x, 0.5f, bottom + 1.f)};
+    t.centre = Eigen::Vector3f(x, 0.f, bottom + 0.5f);
+    return t;
+  };
+  wall.tiles = {tileAt(0, 2.f, 0.1f), tileAt(1, 3.8f, 0.1f), tileAt(2, 3.8f, -0.2f), tileAt(3, 2.f, 0.5f)};
   local.blackboard().provide<CameraInfo>() = simpleCamera();
   local.blackboard().provide<CameraMatrix>() = levelCamera(0.5f);
   local.blackboard().provide<RobotPose>().isValid = true;
   local.run();
   const BackgroundTiles& tiles = local.blackboard().get<BackgroundTiles>();
-  ASSERT_EQ(tiles.tiles.size(), 1u);
-  EXPECT_EQ(tiles.tiles[0].index, 1);
+  ASSERT_EQ(tiles.tiles.size(), 2u);
+  EXPECT_EQ(tiles.tiles[0].index + tiles.tiles[1].index, 1 + 3);
 }

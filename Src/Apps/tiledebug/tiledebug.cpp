@@ -38,8 +38,10 @@ void usage()
 {
   std::cerr << "usage: tiledebug [--config DIR] [--robot R] [--location L] [--scenario S]\n"
                "                 (--scene SCENE.json [--player TEAM:NUMBER] | --image FILE)\n"
-               "                 [--pose X Y ROTATION] [--head YAW PITCH] [--camera upper|lower] [--out FILE.png]\n"
-               "With --scene the pose is in the scene's global frame (team 1 plays towards +x) and defaults\n"
+               "                 [--pose X Y ROTATION] [--head YAW PITCH] [--camera upper|lower] [--out "
+               "FILE.png]\n"
+               "With --scene the pose is in the scene's global frame (team 1 plays towards +x) and "
+               "defaults\n"
                "to the player's start pose; with --image it is the field pose the image was taken from.\n"
                "Writes FILE.png (default tiledebug.png) and prints the tiles found.\n";
 }
@@ -101,8 +103,8 @@ cv::Mat yuyvToBgr(const Image& image)
     for(int x = 0; x < image.width; ++x)
     {
       const cv::Scalar c = yuvToBgr(image.y(x, y), image.u(x, y), image.v(x, y));
-      bgr.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<std::uint8_t>(c[0]), static_cast<std::uint8_t>(c[1]),
-                                          static_cast<std::uint8_t>(c[2]));
+      bgr.at<cv::Vec3b>(y, x) =
+          cv::Vec3b(static_cast<std::uint8_t>(c[0]), static_cast<std::uint8_t>(c[1]), static_cast<std::uint8_t>(c[2]));
     }
   return bgr;
 }
@@ -114,15 +116,20 @@ cv::Mat drawPicture(const Image& image, const CameraMatrix& cameraMatrix, const 
   cv::Mat camera = yuyvToBgr(image);
   if(scale != 1)
     cv::resize(camera, camera, cv::Size(), scale, scale, cv::INTER_NEAREST);
-  const auto point = [&](const Eigen::Vector2f& p) {
-    return cv::Point(static_cast<int>(std::lround(p.x() * scale * 16.f)), static_cast<int>(std::lround(p.y() * scale * 16.f)));
+  const auto point = [&](const Eigen::Vector2f& p)
+  {
+    return cv::Point(static_cast<int>(std::lround(p.x() * scale * 16.f)),
+                     static_cast<int>(std::lround(p.y() * scale * 16.f)));
   };
 
   // The field's outer lines and centre line as the camera matrix projects them: where they
   // miss the lines in the picture, the camera matrix (or the pose) is off.
   const float hl = field.halfLength(), hw = field.halfWidth();
-  const Eigen::Vector2f lines[][2] = {{{-hl, -hw}, {hl, -hw}}, {{hl, -hw}, {hl, hw}}, {{hl, hw}, {-hl, hw}},
-                                      {{-hl, hw}, {-hl, -hw}}, {{0.f, -hw}, {0.f, hw}}};
+  const Eigen::Vector2f lines[][2] = {{{-hl, -hw}, {hl, -hw}},
+                                      {{hl, -hw}, {hl, hw}},
+                                      {{hl, hw}, {-hl, hw}},
+                                      {{-hl, hw}, {-hl, -hw}},
+                                      {{0.f, -hw}, {0.f, hw}}};
   for(const auto& line : lines)
   {
     std::optional<Eigen::Vector2f> last;
@@ -142,7 +149,8 @@ cv::Mat drawPicture(const Image& image, const CameraMatrix& cameraMatrix, const 
     cv::line(camera, point({0.f, *h.yAt(0.f)}), point({static_cast<float>(cameraInfo.width), *h.yAt(cameraInfo.width)}),
              cv::Scalar(0, 255, 255), 1, cv::LINE_AA, 4);
 
-  // Tiles in image order, left to right (decreasing bearing), so that the charts read like the image.
+  // Tiles in image order, left to right (decreasing bearing), so that the charts read like the
+  // image.
   std::vector<std::size_t> order(tiles.tiles.size());
   for(std::size_t i = 0; i < order.size(); ++i)
     order[i] = order.size() - 1 - i;
@@ -170,14 +178,17 @@ cv::Mat drawPicture(const Image& image, const CameraMatrix& cameraMatrix, const 
   camera.copyTo(picture(cv::Rect(0, 0, camera.cols, camera.rows)));
   cv::putText(picture,
               std::to_string(tiles.tiles.size()) + " tiles" + (tiles.isValid ? "" : " (no valid pose)") +
-                  ", 14 bins: black, white, then dark / middle / light x (Cb-, Cr-) (Cb+, Cr-) (Cb-, Cr+) (Cb+, Cr+)",
-              cv::Point(4, camera.rows + 13), cv::FONT_HERSHEY_SIMPLEX, 0.33, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+                  ", 14 bins: black, white, then dark / middle / light x (Cb-, Cr-) (Cb+, Cr-) "
+                  "(Cb-, Cr+) (Cb+, Cr+)",
+              cv::Point(4, camera.rows + 13), cv::FONT_HERSHEY_SIMPLEX, 0.33, cv::Scalar(255, 255, 255), 1,
+              cv::LINE_AA);
   for(std::size_t k = 0; k < order.size() && histograms.isValid; ++k)
   {
     const std::size_t i = order[k];
     const VisibleTile& t = tiles.tiles[i];
     const ColourHistogram& histogram = histograms.histograms[i];
-    const cv::Point origin(static_cast<int>(k % perRow) * cellWidth, camera.rows + 18 + static_cast<int>(k / perRow) * cellHeight);
+    const cv::Point origin(static_cast<int>(k % perRow) * cellWidth,
+                           camera.rows + 18 + static_cast<int>(k / perRow) * cellHeight);
     const cv::Rect frame(origin.x + margin / 2, origin.y + margin / 2, cellWidth - margin, cellHeight - margin);
     cv::rectangle(picture, frame, tileColour(t.index), 2);
     cv::putText(picture, std::to_string(t.index), origin + cv::Point(margin, 16), cv::FONT_HERSHEY_SIMPLEX, 0.4,
@@ -247,14 +258,15 @@ int main(int argc, char** argv)
       return usage(), std::cerr << "tiledebug: give either --scene or --image\n", 2;
 
     // The compass's first two steps, fed as the platform would feed them.
-    Cycle cycle(config, ModulesConfig{{"Image", "CameraInfo", "JointAngles", "TorsoMatrix", "RobotPose", "FieldDimensions"},
-                                      {{"RobotDimensions", "ConfigurationDataProvider"},
-                                       {"CameraCalibration", "ConfigurationDataProvider"},
-                                       {"CameraIntrinsics", "ConfigurationDataProvider"},
-                                       {"BackgroundWall", "BackgroundWallProvider"},
-                                       {"CameraMatrix", "CameraMatrixProvider"},
-                                       {"BackgroundTiles", "TileProjector"},
-                                       {"TileHistograms", "HistogramProvider"}}});
+    Cycle cycle(config,
+                ModulesConfig{{"Image", "CameraInfo", "JointAngles", "TorsoMatrix", "RobotPose", "FieldDimensions"},
+                              {{"RobotDimensions", "ConfigurationDataProvider"},
+                               {"CameraCalibration", "ConfigurationDataProvider"},
+                               {"CameraIntrinsics", "ConfigurationDataProvider"},
+                               {"BackgroundWall", "BackgroundWallProvider"},
+                               {"CameraMatrix", "CameraMatrixProvider"},
+                               {"BackgroundTiles", "TileProjector"},
+                               {"TileHistograms", "HistogramProvider"}}});
     Blackboard& b = cycle.blackboard();
     const CameraInfo info = b.get<CameraIntrinsics>()[camera];
     b.provide<CameraInfo>() = info;
@@ -280,17 +292,20 @@ int main(int argc, char** argv)
       if(givenHead)
       {
         robot.command.headYaw = robot.headYaw = std::clamp(headYaw, NaoHeadLimits::minYaw, NaoHeadLimits::maxYaw);
-        robot.command.headPitch = robot.headPitch = std::clamp(headPitch, NaoHeadLimits::minPitch, NaoHeadLimits::maxPitch);
+        robot.command.headPitch = robot.headPitch =
+            std::clamp(headPitch, NaoHeadLimits::minPitch, NaoHeadLimits::maxPitch);
       }
       // The global frame serves as the field frame: the tiles' indices are global ones.
       robotPose.pose = robot.pose;
-      const Eigen::Isometry3f ground = Eigen::Translation3f(robot.pose.translation.x(), robot.pose.translation.y(), 0.f) *
-                                       Eigen::AngleAxisf(robot.pose.rotation, Eigen::Vector3f::UnitZ());
+      const Eigen::Isometry3f ground =
+          Eigen::Translation3f(robot.pose.translation.x(), robot.pose.translation.y(), 0.f) *
+          Eigen::AngleAxisf(robot.pose.rotation, Eigen::Vector3f::UnitZ());
       torso.pose = ground.inverse() * world.torsoPose(index);
       joints.headYaw = robot.headYaw;
       joints.headPitch = robot.headPitch;
       Renderer renderer(scene, b.get<RobotDimensions>());
-      renderer.renderCamera(world.cameraPose(index, camera == CameraId::upper), info, world.renderState(), index, image);
+      renderer.renderCamera(world.cameraPose(index, camera == CameraId::upper), info, world.renderState(), index,
+                            image);
     }
     else
     {
@@ -329,9 +344,9 @@ int main(int argc, char** argv)
       for(std::size_t k = 0; k < bins.size(); ++k)
         bins[k] = k;
       std::sort(bins.begin(), bins.end(), [&](std::size_t x, std::size_t y) { return h[x] > h[y]; });
-      std::cout << std::fixed << std::setprecision(1) << std::setw(7) << t.index << std::setw(4) << t.row << std::setw(7)
-                << t.column << std::setw(13) << t.bearing * 180.f / pi << std::setw(12) << std::setprecision(2)
-                << t.distance << std::setw(8) << static_cast<int>(h.pixelCount) << "  ";
+      std::cout << std::fixed << std::setprecision(1) << std::setw(7) << t.index << std::setw(4) << t.row
+                << std::setw(7) << t.column << std::setw(13) << t.bearing * 180.f / pi << std::setw(12)
+                << std::setprecision(2) << t.distance << std::setw(8) << static_cast<int>(h.pixelCount) << "  ";
       for(std::size_t k = 0; k < 3; ++k)
         std::cout << bins[k] << ":" << std::setprecision(2) << h[bins[k]] << " ";
       std::cout << "\n";
@@ -339,23 +354,27 @@ int main(int argc, char** argv)
     // What the thresholds act on: the spread of luma and chroma radius over the tiles' pixels.
     std::vector<float> lumas, radii;
     for(const VisibleTile& t : tiles.tiles)
-      scanPolygon(t.quad, image.width, image.height, [&](int row, int begin, int end) {
-        for(int x = begin; x < end; ++x)
-        {
-          lumas.push_back(image.y(x, row));
-          radii.push_back(std::hypot(image.u(x, row) - 128.f, image.v(x, row) - 128.f));
-        }
-      });
+      scanPolygon(t.quad, image.width, image.height,
+                  [&](int row, int begin, int end)
+                  {
+                    for(int x = begin; x < end; ++x)
+                    {
+                      lumas.push_back(image.y(x, row));
+                      radii.push_back(std::hypot(image.u(x, row) - 128.f, image.v(x, row) - 128.f));
+                    }
+                  });
     if(!lumas.empty())
     {
       std::sort(lumas.begin(), lumas.end());
       std::sort(radii.begin(), radii.end());
-      const auto at = [](const std::vector<float>& v, float q) { return v[static_cast<std::size_t>(q * (v.size() - 1))]; };
+      const auto at = [](const std::vector<float>& v, float q)
+      { return v[static_cast<std::size_t>(q * (v.size() - 1))]; };
       std::cout << std::setprecision(1) << "  tile pixels: Y 10/50/90% " << at(lumas, 0.1f) << " / " << at(lumas, 0.5f)
                 << " / " << at(lumas, 0.9f) << ", chroma radius 10/50/90% " << at(radii, 0.1f) << " / "
                 << at(radii, 0.5f) << " / " << at(radii, 0.9f) << "\n";
     }
-    const cv::Mat picture = drawPicture(image, b.get<CameraMatrix>(), info, b.get<FieldDimensions>(), tiles, histograms);
+    const cv::Mat picture =
+        drawPicture(image, b.get<CameraMatrix>(), info, b.get<FieldDimensions>(), tiles, histograms);
     if(!cv::imwrite(out, picture))
       throw std::runtime_error(out + ": cannot be written");
     std::cout << "tiledebug: wrote " << out << " (" << picture.cols << "x" << picture.rows << ")\n";

@@ -17,12 +17,16 @@ bool isAchromatic(float chromaRadius, int cb, int cr)
   return static_cast<double>(dcb * dcb + dcr * dcr) < radius * radius;
 }
 
-std::uint8_t colourClass(int cb, int cr) { return static_cast<std::uint8_t>(2 * (cr >= 128) + (cb >= 128)); }
+std::uint8_t colourClass(int cb, int cr)
+{
+  return static_cast<std::uint8_t>(2 * (cr >= 128) + (cb >= 128));
+}
 } // namespace
 
 ColourClassifier::ColourClassifier(const ColourThresholds& thresholds) : thresholds_(thresholds), chromaCodes_(65536)
 {
-  const auto check = [](bool ok, const std::string& what) {
+  const auto check = [](bool ok, const std::string& what)
+  {
     if(!ok)
       throw std::invalid_argument("ColourThresholds: " + what);
   };
@@ -48,10 +52,12 @@ ColourClassifier::ColourClassifier(const ColourThresholds& thresholds) : thresho
   // layer 2), so the bin is constant within a class; any member of it stands for it.
   for(int y = 0; y < 256; ++y)
   {
-    const int lumaClass = (y >= thresholds.whiteMinY) + (y >= thresholds.middleLayerMinY) + (y >= thresholds.lightLayerMinY);
+    const int lumaClass =
+        (y >= thresholds.whiteMinY) + (y >= thresholds.middleLayerMinY) + (y >= thresholds.lightLayerMinY);
     lumaClasses_[static_cast<std::size_t>(y)] = static_cast<std::uint8_t>(lumaClass);
     for(std::uint8_t code = 0; code <= achromatic; ++code)
-      lumaClassBins_[static_cast<std::size_t>(code * lumaClasses + lumaClass)] = bins_[static_cast<std::size_t>(code << 8 | y)];
+      lumaClassBins_[static_cast<std::size_t>(code * lumaClasses + lumaClass)] =
+          bins_[static_cast<std::size_t>(code << 8 | y)];
   }
 }
 

@@ -17,10 +17,10 @@ namespace tessera
 {
 struct ColourThresholds
 {
-  float chromaRadius = 8.f;  // achromatic below this chroma radius (of 128); camera noise is a few units
-  int whiteMinY = 128;       // achromatic pixels at or above this Y are white
-  int middleLayerMinY = 86;  // chromatic pixels at or above this Y are at least in the middle layer
-  int lightLayerMinY = 171;  // ... and at or above this one in the light layer
+  float chromaRadius = 8.f; // achromatic below this chroma radius (of 128); camera noise is a few units
+  int whiteMinY = 128;      // achromatic pixels at or above this Y are white
+  int middleLayerMinY = 86; // chromatic pixels at or above this Y are at least in the middle layer
+  int lightLayerMinY = 171; // ... and at or above this one in the light layer
 };
 TESSERA_SERIALIZE(ColourThresholds, chromaRadius, whiteMinY, middleLayerMinY, lightLayerMinY)
 
@@ -37,7 +37,10 @@ public:
   static constexpr std::uint8_t achromatic = 4;
   std::uint8_t chromaCode(int cb, int cr) const { return chromaCodes_[static_cast<std::size_t>(cb << 8 | cr)]; }
   /** The bin of a pixel of luma y whose chroma code is known. */
-  std::uint8_t bin(std::uint8_t chromaCode, int y) const { return bins_[static_cast<std::size_t>(chromaCode << 8 | y)]; }
+  std::uint8_t bin(std::uint8_t chromaCode, int y) const
+  {
+    return bins_[static_cast<std::size_t>(chromaCode << 8 | y)];
+  }
   std::uint8_t operator()(int y, int cb, int cr) const { return bin(chromaCode(cb, cr), y); }
 
   const ColourThresholds& thresholds() const { return thresholds_; }
@@ -59,8 +62,8 @@ public:
 
 private:
   ColourThresholds thresholds_;
-  std::vector<std::uint8_t> chromaCodes_;      // 256 * 256
-  std::array<std::uint8_t, 5 * 256> bins_{};   // per chroma code and Y
+  std::vector<std::uint8_t> chromaCodes_;    // 256 * 256
+  std::array<std::uint8_t, 5 * 256> bins_{}; // per chroma code and Y
   std::array<std::uint8_t, 256> lumaClasses_{};
   std::array<std::uint8_t, 5 * lumaClasses> lumaClassBins_{};
 };

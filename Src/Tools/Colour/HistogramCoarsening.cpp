@@ -66,16 +66,16 @@ std::vector<ColourHistogram> coarsenRing(std::span<const ColourHistogram> ring, 
     throw std::invalid_argument("coarsenRing: factor " + std::to_string(factor) + " must divide columns " +
                                 std::to_string(columns));
   if(ring.size() % static_cast<std::size_t>(columns) != 0)
-    throw std::invalid_argument("coarsenRing: " + std::to_string(ring.size()) +
-                                " histograms are not whole rows of " + std::to_string(columns));
+    throw std::invalid_argument("coarsenRing: " + std::to_string(ring.size()) + " histograms are not whole rows of " +
+                                std::to_string(columns));
   const std::size_t rows = ring.size() / static_cast<std::size_t>(columns);
   const int coarseColumns = columns / factor;
   std::vector<ColourHistogram> result;
   result.reserve(rows * static_cast<std::size_t>(coarseColumns));
   for(std::size_t row = 0; row < rows; ++row)
     for(int c = 0; c < coarseColumns; ++c)
-      result.push_back(mergeHistograms(ring.subspan(row * columns + static_cast<std::size_t>(c * factor),
-                                                    static_cast<std::size_t>(factor))));
+      result.push_back(mergeHistograms(
+          ring.subspan(row * columns + static_cast<std::size_t>(c * factor), static_cast<std::size_t>(factor))));
   return result;
 }
 } // namespace tessera

@@ -28,45 +28,46 @@ void countPolygon(const Image& image, std::span<const Eigen::Vector2f> polygon, 
   constexpr int pairKeys = (ColourClassifier::achromatic + 1) * classes * classes;
   std::array<std::uint32_t, pairKeys> pairsA{}, pairsB{};
   std::array<std::uint32_t, 16> singles{}; // pixels counted alone: span ends and subsampled pixels
-  const auto pairKey = [&](const std::uint8_t* p) {
-    return (chroma[p[1] << 8 | p[3]] * classes + lumaClass[p[0]]) * classes + lumaClass[p[2]];
-  };
-  scanPolygon(polygon, image.width, image.height, [&](int row, int begin, int end) {
-    if(row % pixelStep != 0)
-      return;
-    const std::uint8_t* const line = pixels + static_cast<std::size_t>(row) * rowBytes;
-    if(pixelStep == 1)
-    {
-      int x = begin;
-      if(x & 1) // the second pixel of a pair: Y at 2x, Cb at 2x - 1, Cr at 2x + 1
-      {
-        const std::uint8_t* p = line + 2 * x - 2;
-        ++singles[bins[chroma[p[1] << 8 | p[3]] << 8 | p[2]]];
-        ++x;
-      }
-      for(; x + 3 < end; x += 4)
-      {
-        ++pairsA[static_cast<std::size_t>(pairKey(line + 2 * x))];
-        ++pairsB[static_cast<std::size_t>(pairKey(line + 2 * x + 4))];
-      }
-      if(x + 1 < end)
-      {
-        ++pairsA[static_cast<std::size_t>(pairKey(line + 2 * x))];
-        x += 2;
-      }
-      if(x < end) // the first pixel of a pair
-      {
-        const std::uint8_t* p = line + 2 * x;
-        ++singles[bins[chroma[p[1] << 8 | p[3]] << 8 | p[0]]];
-      }
-      return;
-    }
-    for(int x = (begin + pixelStep - 1) / pixelStep * pixelStep; x < end; x += pixelStep)
-    {
-      const std::uint8_t* pair = line + 2 * (x & ~1);
-      ++singles[bins[chroma[pair[1] << 8 | pair[3]] << 8 | pair[(x & 1) * 2]]];
-    }
-  });
+  const auto pairKey = [&](const std::uint8_t* p)
+  { return (chroma[p[1] << 8 | p[3]] * classes + lumaClass[p[0]]) * classes + lumaClass[p[2]]; };
+  scanPolygon(polygon, image.width, image.height,
+              [&](int row, int begin, int end)
+              {
+                if(row % pixelStep != 0)
+                  return;
+                const std::uint8_t* const line = pixels + static_cast<std::size_t>(row) * rowBytes;
+                if(pixelStep == 1)
+                {
+                  int x = begin;
+                  if(x & 1) // the second pixel of a pair: Y at 2x, Cb at 2x - 1, Cr at 2x + 1
+                  {
+                    const std::uint8_t* p = line + 2 * x - 2;
+                    ++singles[bins[chroma[p[1] << 8 | p[3]] << 8 | p[2]]];
+                    ++x;
+                  }
+                  for(; x + 3 < end; x += 4)
+                  {
+                    ++pairsA[static_cast<std::size_t>(pairKey(line + 2 * x))];
+                    ++pairsB[static_cast<std::size_t>(pairKey(line + 2 * x + 4))];
+                  }
+                  if(x + 1 < end)
+                  {
+                    ++pairsA[static_cast<std::size_t>(pairKey(line + 2 * x))];
+                    x += 2;
+                  }
+                  if(x < end) // the first pixel of a pair
+                  {
+                    const std::uint8_t* p = line + 2 * x;
+                    ++singles[bins[chroma[p[1] << 8 | p[3]] << 8 | p[0]]];
+                  }
+                  return;
+                }
+                for(int x = (begin + pixelStep - 1) / pixelStep * pixelStep; x < end; x += pixelStep)
+                {
+                  const std::uint8_t* pair = line + 2 * (x & ~1);
+                  ++singles[bins[chroma[pair[1] << 8 | pair[3]] << 8 | pair[(x & 1) * 2]]];
+                }
+              });
   for(int key = 0; key < pairKeys; ++key)
   {
     const std::uint32_t n = pairsA[static_cast<std::size_t>(key)] + pairsB[static_cast<std::size_t>(key)];

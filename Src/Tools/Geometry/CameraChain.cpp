@@ -3,8 +3,8 @@
 namespace tessera
 {
 Eigen::Isometry3f cameraPoseInRobot(const Eigen::Isometry3f& torsoInRobot, float headYaw, float headPitch,
-                                    const RobotDimensions& robotDimensions,
-                                    const CameraCalibration& cameraCalibration, CameraId camera)
+                                    const RobotDimensions& robotDimensions, const CameraCalibration& cameraCalibration,
+                                    CameraId camera)
 {
   const bool upper = camera == CameraId::upper;
   const CameraMount& mount = robotDimensions.camera(upper);

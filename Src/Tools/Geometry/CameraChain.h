@@ -11,8 +11,9 @@
 
 namespace tessera
 {
-/** The camera's pose (camera frame -> robot frame) for a torso pose (torso frame -> robot frame). */
+/** The camera's pose (camera frame -> robot frame) for a torso pose (torso frame -> robot frame).
+ */
 Eigen::Isometry3f cameraPoseInRobot(const Eigen::Isometry3f& torsoInRobot, float headYaw, float headPitch,
-                                    const RobotDimensions& robotDimensions,
-                                    const CameraCalibration& cameraCalibration, CameraId camera);
+                                    const RobotDimensions& robotDimensions, const CameraCalibration& cameraCalibration,
+                                    CameraId camera);
 } // namespace tessera

@@ -67,7 +67,8 @@ void scanPolygon(std::span<const Eigen::Vector2f> corners, int width, int height
   }
 
   // ceil(num / den) for den > 0.
-  const auto ceilDiv = [](std::int64_t num, std::int64_t den) { return num >= 0 ? (num + den - 1) / den : -((-num) / den); };
+  const auto ceilDiv = [](std::int64_t num, std::int64_t den)
+  { return num >= 0 ? (num + den - 1) / den : -((-num) / den); };
   // Rows whose centre r * s + s / 2 lies in [minY, maxY).
   const int firstRow = static_cast<int>(std::clamp<std::int64_t>(ceilDiv(minY - s / 2, s), 0, height));
   const int endRow = static_cast<int>(std::clamp<std::int64_t>(ceilDiv(maxY - s / 2, s), 0, height));

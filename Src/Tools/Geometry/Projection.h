@@ -36,7 +36,8 @@ std::optional<Eigen::Vector2f> robotToImage(const Eigen::Vector3f& pointInRobot,
 /** A field point (z up from the ground) -> the robot frame of a robot standing at robotPose. */
 Eigen::Vector3f fieldToRobot(const Eigen::Vector3f& pointInField, const Pose2f& robotPose);
 
-/** A field point -> pixel, for a robot at robotPose; nothing if it is not in front of the camera. */
+/** A field point -> pixel, for a robot at robotPose; nothing if it is not in front of the camera.
+ */
 std::optional<Eigen::Vector2f> fieldToImage(const Eigen::Vector3f& pointInField, const Pose2f& robotPose,
                                             const CameraMatrix& cameraMatrix, const CameraInfo& cameraInfo,
                                             float minDepth = minProjectionDepth);
@@ -47,17 +48,19 @@ Eigen::Vector3f imageToCameraDirection(const Eigen::Vector2f& pixel, const Camer
 /** The ray through a pixel, in the robot frame. */
 Ray imageToRay(const Eigen::Vector2f& pixel, const CameraMatrix& cameraMatrix, const CameraInfo& cameraInfo);
 
-/** Where the ray crosses the plane z = height (robot frame); nothing if it never does going forward. */
+/** Where the ray crosses the plane z = height (robot frame); nothing if it never does going
+ * forward. */
 std::optional<Eigen::Vector3f> rayToPlane(const Ray& ray, float height = 0.f);
 
-/** The ground point (robot frame, z = height) seen at a pixel; nothing if the pixel is at or above the horizon. */
+/** The ground point (robot frame, z = height) seen at a pixel; nothing if the pixel is at or above
+ * the horizon. */
 std::optional<Eigen::Vector2f> imageToGround(const Eigen::Vector2f& pixel, const CameraMatrix& cameraMatrix,
                                              const CameraInfo& cameraInfo, float height = 0.f);
 
 /** The horizon: the image line of the rays parallel to the ground, a * x + b * y + c = 0. */
 struct Horizon
 {
-  bool exists = false;                          // false if the camera looks straight up or down
+  bool exists = false;                            // false if the camera looks straight up or down
   Eigen::Vector3f line = Eigen::Vector3f::Zero(); // (a, b, c), (a, b) of unit length
   bool looksUp = false; // without a horizon: true if every ray rises, false if every ray descends
 

@@ -1,6 +1,6 @@
 // Histogram distances and coarsening against numbers worked out by hand.
-#include "Tools/Colour/HistogramCoarsening.h"
 #include "Tools/Colour/HistogramDistance.h"
+#include "Tools/Colour/HistogramCoarsening.h"
 
 #include <gtest/gtest.h>
 
@@ -26,9 +26,9 @@ TEST(HistogramDistance, HalfOverlap)
   // a = (0.5, 0.5, 0, ...), b = (0.5, 0, 0.5, ...)
   const ColourHistogram a = histogram({{0, 0.5f}, {1, 0.5f}});
   const ColourHistogram b = histogram({{0, 0.5f}, {2, 0.5f}});
-  EXPECT_FLOAT_EQ(chiSquareDistance(a, b), 1.f);              // 0.25 / 0.5 + 0.25 / 0.5
-  EXPECT_FLOAT_EQ(l1Distance(a, b), 1.f);                     // 0.5 + 0.5
-  EXPECT_FLOAT_EQ(intersectionDistance(a, b), 0.5f);          // 1 - 0.5
+  EXPECT_FLOAT_EQ(chiSquareDistance(a, b), 1.f);                 // 0.25 / 0.5 + 0.25 / 0.5
+  EXPECT_FLOAT_EQ(l1Distance(a, b), 1.f);                        // 0.5 + 0.5
+  EXPECT_FLOAT_EQ(intersectionDistance(a, b), 0.5f);             // 1 - 0.5
   EXPECT_FLOAT_EQ(bhattacharyyaDistance(a, b), std::sqrt(0.5f)); // sqrt(1 - sqrt(0.25))
 }
 
@@ -36,9 +36,8 @@ TEST(HistogramDistance, EqualAndDisjoint)
 {
   const ColourHistogram a = histogram({{3, 0.25f}, {7, 0.75f}});
   const ColourHistogram b = histogram({{4, 1.f}});
-  for(HistogramDistance kind :
-      {HistogramDistance::chiSquare, HistogramDistance::bhattacharyya, HistogramDistance::intersection,
-       HistogramDistance::l1})
+  for(HistogramDistance kind : {HistogramDistance::chiSquare, HistogramDistance::bhattacharyya,
+                                HistogramDistance::intersection, HistogramDistance::l1})
     EXPECT_NEAR(histogramDistance(kind, a, a), 0.f, 1e-6f);
   EXPECT_FLOAT_EQ(chiSquareDistance(a, b), 2.f);
   EXPECT_FLOAT_EQ(l1Distance(a, b), 2.f);
@@ -63,8 +62,8 @@ TEST(HistogramCoarsening, MergeWeighsByPixelCount)
 {
   // 100 white pixels and 300 pixels half black, half bin 5: 400 pixels, 100 white,
   // 150 black, 150 in bin 5.
-  const ColourHistogram merged = mergeHistograms(std::vector<ColourHistogram>{
-      histogram({{1, 1.f}}, 100.f), histogram({{0, 0.5f}, {5, 0.5f}}, 300.f)});
+  const ColourHistogram merged = mergeHistograms(
+      std::vector<ColourHistogram>{histogram({{1, 1.f}}, 100.f), histogram({{0, 0.5f}, {5, 0.5f}}, 300.f)});
   EXPECT_FLOAT_EQ(merged.pixelCount, 400.f);
   EXPECT_FLOAT_EQ(merged[1], 0.25f);
   EXPECT_FLOAT_EQ(merged[0], 0.375f);
@@ -89,8 +88,8 @@ TEST(HistogramCoarsening, OnlyWholeCoarseTiles)
   EXPECT_EQ(coarsenTiles(fine, 1).size(), 4u);
   EXPECT_THROW(coarsenTiles(fine, 0), std::invalid_argument);
   // Wrapping columns (e.g. 0 after the last) group by column / factor like any other.
-  const std::vector<PlacedHistogram> wrap{{0, 7, histogram({{0, 1.f}})}, {0, 0, histogram({{0, 1.f}})},
-                                          {0, 1, histogram({{1, 1.f}})}};
+  const std::vector<PlacedHistogram> wrap{
+      {0, 7, histogram({{0, 1.f}})}, {0, 0, histogram({{0, 1.f}})}, {0, 1, histogram({{1, 1.f}})}};
   const auto wrapped = coarsenTiles(wrap, 2);
   ASSERT_EQ(wrapped.size(), 1u);
   EXPECT_EQ(wrapped[0].column, 0);

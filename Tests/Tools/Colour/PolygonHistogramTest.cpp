@@ -62,8 +62,8 @@ bool referenceInside(const std::vector<Eigen::Vector2f>& polygon, int x, int y)
   return inside;
 }
 
-BinCounts referenceCounts(const Image& image, const std::vector<Eigen::Vector2f>& polygon,
-                          const ColourThresholds& t, int step)
+BinCounts referenceCounts(const Image& image, const std::vector<Eigen::Vector2f>& polygon, const ColourThresholds& t,
+                          int step)
 {
   BinCounts counts{};
   for(int y = 0; y < image.height; y += step)
@@ -106,9 +106,8 @@ TEST(PolygonHistogram, HalvesOfTwoColours)
       p[1] = 90;
       p[3] = 200;
     }
-  const ColourHistogram h =
-      polygonHistogram(image, std::vector<Eigen::Vector2f>{{10.f, 0.f}, {30.f, 0.f}, {30.f, 10.f}, {10.f, 10.f}},
-                       ColourClassifier());
+  const ColourHistogram h = polygonHistogram(
+      image, std::vector<Eigen::Vector2f>{{10.f, 0.f}, {30.f, 0.f}, {30.f, 10.f}, {10.f, 10.f}}, ColourClassifier());
   EXPECT_EQ(h.pixelCount, 200.f);
   EXPECT_FLOAT_EQ(h[ColourHistogram::white], 0.5f);
   EXPECT_FLOAT_EQ(h[ColourHistogram::colourBin(0, true, false)], 0.5f);
@@ -134,9 +133,9 @@ TEST(PolygonHistogram, PixelsOfAPairShareChroma)
 
 TEST(PolygonHistogram, EmptyPolygonGivesEmptyHistogram)
 {
-  const ColourHistogram h = polygonHistogram(uniformImage(16, 16, 100, 128, 128),
-                                             std::vector<Eigen::Vector2f>{{3.1f, 3.1f}, {3.2f, 3.1f}, {3.2f, 3.2f}},
-                                             ColourClassifier());
+  const ColourHistogram h =
+      polygonHistogram(uniformImage(16, 16, 100, 128, 128),
+                       std::vector<Eigen::Vector2f>{{3.1f, 3.1f}, {3.2f, 3.1f}, {3.2f, 3.2f}}, ColourClassifier());
   EXPECT_EQ(h.pixelCount, 0.f);
   for(float b : h.bins)
     EXPECT_EQ(b, 0.f);

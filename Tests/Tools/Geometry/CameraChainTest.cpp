@@ -44,7 +44,8 @@ TEST(CameraChain, HeadStraightUpperCamera)
 TEST(CameraChain, HeadPitchedUpperCamera)
 {
   const Eigen::Isometry3f c = cameraPoseInRobot(standing, 0.f, 0.5f, {}, {}, CameraId::upper);
-  // x = 0.05871 cos 0.5 + 0.06364 sin 0.5 = 0.082034; z = 0.5115 - 0.05871 sin 0.5 + 0.06364 cos 0.5 = 0.539202
+  // x = 0.05871 cos 0.5 + 0.06364 sin 0.5 = 0.082034; z = 0.5115 - 0.05871 sin 0.5 + 0.06364 cos
+  // 0.5 = 0.539202
   expectNear(c.translation(), {0.082034f, 0.f, 0.539202f}, 1e-5f);
   // 0.082034 + 0.539202 / tan(0.520944) = 1.021712
   EXPECT_NEAR(axisOnGround(c).x(), 1.021712f, 1e-4f);

@@ -15,15 +15,17 @@ std::vector<int> coverage(const std::vector<Eigen::Vector2f>& polygon, int width
 {
   std::vector<int> mask(static_cast<std::size_t>(width * height), 0);
   int lastRow = -1;
-  scanPolygon(polygon, width, height, [&](int row, int begin, int end) {
-    EXPECT_GE(row, lastRow);
-    lastRow = row;
-    EXPECT_GE(begin, 0);
-    EXPECT_LE(end, width);
-    EXPECT_LT(begin, end);
-    for(int x = begin; x < end; ++x)
-      ++mask[static_cast<std::size_t>(row * width + x)];
-  });
+  scanPolygon(polygon, width, height,
+              [&](int row, int begin, int end)
+              {
+                EXPECT_GE(row, lastRow);
+                lastRow = row;
+                EXPECT_GE(begin, 0);
+                EXPECT_LE(end, width);
+                EXPECT_LT(begin, end);
+                for(int x = begin; x < end; ++x)
+                  ++mask[static_cast<std::size_t>(row * width + x)];
+              });
   return mask;
 }
 

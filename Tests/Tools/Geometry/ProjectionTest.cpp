@@ -16,8 +16,8 @@ CameraInfo simpleCamera()
   CameraInfo info;
   info.width = 640;
   info.height = 480;
-  info.openingAngleWidth = 2.f * std::atan(1.f);     // tan(half) = 320 / 320
-  info.openingAngleHeight = 2.f * std::atan(0.75f);  // tan(half) = 240 / 320
+  info.openingAngleWidth = 2.f * std::atan(1.f);    // tan(half) = 320 / 320
+  info.openingAngleHeight = 2.f * std::atan(0.75f); // tan(half) = 240 / 320
   return info;
 }
 

@@ -57,7 +57,10 @@ std::vector<Eigen::Vector2f> outline(const BackgroundWallProviderParameters& p, 
   return points;
 }
 
-Eigen::Vector3f at(const Eigen::Vector2f& p, float z) { return {p.x(), p.y(), z}; }
+Eigen::Vector3f at(const Eigen::Vector2f& p, float z)
+{
+  return {p.x(), p.y(), z};
+}
 } // namespace
 
 BackgroundWall makeBackgroundWall(const BackgroundWallProviderParameters& p, const FieldDimensions& field,

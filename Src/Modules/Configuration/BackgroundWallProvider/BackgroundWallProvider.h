@@ -47,8 +47,8 @@ TESSERA_SERIALIZE(CeilingRow, enabled, bottom, top, innerScale)
 struct BackgroundWallProviderParameters
 {
   WallShape shape = WallShape::rectangle;
-  float offset = 0.5f; // rectangle: how far beyond the carpet's edge (m)
-  float radius = 6.f;  // circle (m)
+  float offset = 0.5f;    // rectangle: how far beyond the carpet's edge (m)
+  float radius = 6.f;     // circle (m)
   float tileWidth = 0.5f; // wanted width; each side (or the circle) gets a whole number of tiles
   std::vector<WallRow> rows = std::vector<WallRow>(1); // one row of WallRow{} by default
   CeilingRow ceiling;

@@ -29,7 +29,8 @@ void TileProjector::update()
   out.tiles.clear();
   out.camera = cameraInfo->camera;
   out.robotPose = robotPose->pose;
-  out.isValid = robotPose->isValid && cameraMatrix->isValid;
+  // A camera matrix of the other camera would put the tiles at the wrong pixels.
+  out.isValid = robotPose->isValid && cameraMatrix->isValid && cameraMatrix->camera == cameraInfo->camera;
   if(!out.isValid)
     return;
 
@@ -40,22 +41,31 @@ void TileProjector::update()
   const float carpetX = fieldDimensions->carpetHalfLength(), carpetY = fieldDimensions->carpetHalfWidth();
   const Pose2f& pose = robotPose->pose;
   const Eigen::Matrix3f toCamera = cameraMatrix->pose.linear().transpose();
-  const Eigen::Vector3f cameraInRobot = cameraMatrix->pose.translation();
-
+  const Eigen::Vector3f& camera = cameraMatrix->pose.translation();
+  const auto overCarpet = [&](const Eigen::Vector2f& inRobot)
+  {
+    const Eigen::Vector2f onField = pose * inRobot;
+    return std::abs(onField.x()) <= carpetX && std::abs(onField.y()) <= carpetY;
+  };
   for(const WallTile& tile : backgroundWall->tiles)
   {
     VisibleTile visible;
     bool inView = true;
     for(std::size_t k = 0; k < 4 && inView; ++k)
     {
-      const Eigen::Vector3f& corner = tile.corners[k];
-      // A corner below the ground or over the carpet would let the tile show the field:
-      // the wall provider never builds one; a hand-made wall may.
-      inView = corner.z() >= 0.f && (std::abs(corner.x()) > carpetX || std::abs(corner.y()) > carpetY);
+      const Eigen::Vector3f corner = fieldToRobot(tile.corners[k], pose);
+      // A ray to a corner below the camera descends and meets the ground beyond it; there
+      // it must be off the carpet, or the tile would show the field. (Rays to corners at or
+      // above the camera never meet the ground.) The wall provider builds no such tile; a
+      // hand-made wall may.
+      if(corner.z() < camera.z())
+      {
+        const float t = camera.z() / (camera.z() - corner.z());
+        inView = !overCarpet(Eigen::Vector2f(camera.head<2>() + t * (corner - camera).head<2>()));
+      }
       const std::optional<Eigen::Vector2f> pixel =
-          cameraToImage(toCamera * (fieldToRobot(corner, pose) - cameraInRobot), *cameraInfo, p.minDepth);
-      inView = inView && pixel && pixel->x() >= minX && pixel->x() <= maxX && pixel->y() >= minY &&
-               pixel->y() <= maxY;
+          inView ? cameraToImage(toCamera * (corner - camera), *cameraInfo, p.minDepth) : std::nullopt;
+      inView = pixel && pixel->x() >= minX && pixel->x() <= maxX && pixel->y() >= minY && pixel->y() <= maxY;
       if(inView)
         visible.quad[k] = *pixel;
     }
@@ -69,9 +79,9 @@ void TileProjector::update()
     visible.distance = centre.head<2>().norm();
     out.tiles.push_back(visible);
   }
-  std::sort(out.tiles.begin(), out.tiles.end(), [](const VisibleTile& a, const VisibleTile& b) {
-    return a.bearing != b.bearing ? a.bearing < b.bearing : a.row < b.row;
-  });
+  std::sort(out.tiles.begin(), out.tiles.end(),
+            [](const VisibleTile& a, const VisibleTile& b)
+            { return a.bearing != b.bearing ? a.bearing < b.bearing : a.row < b.row; });
 }
 
 MAKE_MODULE(TileProjector)
