@@ -1,9 +1,11 @@
 // Provides the BackgroundTiles of this frame (Bader et al. 2012, Sec. 4.1): the wall
 // tiles that, seen from the estimated robot pose (RobotPose, possibly last frame's),
 // lie wholly inside the image and in front of the camera, projected with the
-// CameraMatrix and CameraInfo and ordered by bearing. Partly visible tiles are dropped.
-// Without a valid pose or camera matrix nothing valid is provided: the tiles would land
-// at arbitrary places.
+// CameraMatrix and CameraInfo and ordered by bearing. Partly visible tiles are dropped,
+// and so is a tile whose pixels would show the carpet (a ray to a corner below the camera
+// meeting the ground on the carpet): the wall provider builds none, but a wall may be
+// hand-made. Without a valid pose or camera matrix nothing valid is provided: the tiles
+// would land at arbitrary places.
 #pragma once
 
 #include "Framework/Module.h"
