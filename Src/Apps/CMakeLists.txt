@@ -7,6 +7,10 @@ endfunction()
 
 tessera_app(tessera-graph TesseraModules)
 tessera_app(replay TesseraPlatformLog TesseraModules)
+# The robot's program. Platform/Nao frames LoLA's MessagePack stream with the log reader's
+# value scanner, hence its dependency on Platform/Log.
+target_link_libraries(TesseraPlatformNao PUBLIC TesseraPlatformLog)
+tessera_app(tessera TesseraPlatformNao TesseraPlatformLog TesseraModules)
 
 if(NOT TESSERA_ROBOT_ONLY)
   # Apps that need OpenCV, ODE or OSMesa.

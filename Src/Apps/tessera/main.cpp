@@ -1,0 +1,181 @@
+// tessera: the robot's program. Runs the module cycle on a NAO, one cycle a camera frame,
+// with the configuration in the Config folder beside its bin folder; or replays a log
+// through the same cycle (--replay), e.g. the cross-built binary on a desktop under qemu.
+#include "Framework/CommandLine.h"
+#include "Framework/Cycle.h"
+#include "Platform/Log/Expectations.h"
+#include "Platform/Log/LogReplay.h"
+#include "Platform/Log/Logger.h"
+#include "Platform/Nao/NaoRobot.h"
+#include "Representations/Infrastructure/FrameInfo.h"
+
+#include <algorithm>
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+using namespace tessera;
+
+namespace
+{
+const char* usage = "usage: tessera [options]               run the cycle on the robot (cameras, LoLA)\n"
+                    "       tessera --replay LOG [options]  run the cycle on a recorded log instead\n"
+                    "  --record LOG     record what logger.json names, a frame a cycle\n"
+                    "  --expect FILE    with --replay: compare with regression expectations (exit 1: differ)\n"
+                    "  --frames N       stop after N cycles\n"
+                    "  --camera C       upper (default), lower, or both (alternately, a cycle each)\n"
+                    "  --no-lola        no joint or inertial sensors (NAO V4/V5, camera tests): head straight\n"
+                    "  --pose X Y ROT   where the robot was placed (m, m, rad; own field frame); the compass\n"
+                    "                   learns while it stands there\n"
+                    "  --config DIR --robot R --location L --scenario S   the configuration; by default Config/\n"
+                    "                   beside bin/, else ./Config; a replay defaults to the log's selection\n";
+
+// A signal reaches the whole process, so its flag is the one process-wide state here.
+volatile std::sig_atomic_t stopRequested = 0;
+void requestStop(int)
+{
+  stopRequested = 1;
+}
+
+/** Config/ beside the binary's folder (the deployed layout ~/bin/tessera, ~/Config), else "". */
+std::string configBesideBinary()
+{
+  std::error_code error;
+  const std::filesystem::path binary = std::filesystem::read_symlink("/proc/self/exe", error);
+  if(error)
+    return "";
+  for(const std::filesystem::path& candidate :
+      {binary.parent_path().parent_path() / "Config", binary.parent_path() / "Config"})
+    if(std::filesystem::is_regular_file(candidate / "settings.json", error))
+      return candidate.string();
+  return "";
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  try
+  {
+    CommandLine line(argc, argv);
+    if(line.flag("--help") || line.flag("-h"))
+    {
+      std::cout << usage;
+      return 0;
+    }
+    const std::string replayFile = line.value("--replay", "");
+    const std::string recordFile = line.value("--record", "");
+    const std::string expectFile = line.value("--expect", "");
+    const double maxFrames = line.number("--frames", -1);
+    NaoRobotOptions options;
+    const std::string camera = line.value("--camera", "upper");
+    if(camera == "upper")
+      options.cameras = {CameraId::upper};
+    else if(camera == "lower")
+      options.cameras = {CameraId::lower};
+    else if(camera == "both")
+      options.cameras = {CameraId::upper, CameraId::lower};
+    else
+      throw CommandLineError("--camera: '" + camera + "' is none of upper, lower, both");
+    options.lola = !line.flag("--no-lola");
+    if(const auto pose = line.numbers("--pose", 3))
+      options.knownPose = Pose2f(normalizeAngle(static_cast<float>((*pose)[2])), static_cast<float>((*pose)[0]),
+                                 static_cast<float>((*pose)[1]));
+    std::vector<std::string> configArgs;
+    for(const char* option : {"--config", "--robot", "--location", "--scenario"})
+      if(const auto value = line.option(option))
+        configArgs.insert(configArgs.end(), {option, *value});
+    line.positional(0, 0);
+    if(!expectFile.empty() && replayFile.empty())
+      throw CommandLineError("--expect compares a replay: it needs --replay LOG");
+
+    // The configuration: Config/ beside bin/ unless --config says otherwise; a replay
+    // defaults to the log's robot, location and scenario; the command line wins.
+    std::vector<std::string> selection;
+    if(std::find(configArgs.begin(), configArgs.end(), "--config") == configArgs.end())
+      if(const std::string beside = configBesideBinary(); !beside.empty())
+        selection = {"--config", beside};
+    if(!replayFile.empty())
+    {
+      const nlohmann::json recorded = LogReader(replayFile).header().settings;
+      for(const char* key : {"robot", "location", "scenario"})
+        if(recorded.contains(key) && recorded[key].is_string())
+          selection.insert(selection.end(), {std::string("--") + key, recorded[key].get<std::string>()});
+    }
+    selection.insert(selection.end(), configArgs.begin(), configArgs.end());
+    const Config config = Config::fromCommandLine(selection);
+
+    std::signal(SIGINT, requestStop);
+    std::signal(SIGTERM, requestStop);
+    long long cycles = 0;
+    auto more = [&] { return !stopRequested && (maxFrames < 0 || cycles < static_cast<long long>(maxFrames)); };
+    if(!replayFile.empty())
+    {
+      LogReplay replay(replayFile, config);
+      if(!replay.log().damage().empty())
+        std::cerr << "tessera: warning: " << replay.log().damage() << "\n";
+      std::unique_ptr<Logger> logger;
+      if(!recordFile.empty())
+        logger = std::make_unique<Logger>(replay.cycle().config(), recordFile,
+                                          nlohmann::json{{"app", "tessera"}, {"replay", replayFile}});
+      std::optional<Expectations> expected;
+      if(!expectFile.empty())
+        expected = Expectations::load(expectFile);
+      std::size_t differences = 0;
+      while(more() && replay.step())
+      {
+        ++cycles;
+        const Blackboard& blackboard = replay.cycle().blackboard();
+        if(logger)
+          logger->record(blackboard, replay.currentFrame().frame);
+        if(expected)
+          for(const std::string& difference :
+              expected->check(static_cast<std::size_t>(cycles - 1), replay.currentFrame().frame, blackboard))
+            if(++differences <= 50)
+              std::cout << "DIFFERS " << difference << "\n";
+      }
+      std::cout << "tessera: replayed " << cycles << " of " << replay.frameCount() << " frames of " << replayFile
+                << "\n";
+      if(!expected)
+        return 0;
+      if(static_cast<std::size_t>(cycles) != expected->frameCount())
+      {
+        std::cout << "DIFFERS: replayed " << cycles << " frames, the expectations hold " << expected->frameCount()
+                  << "\n";
+        ++differences;
+      }
+      std::cout << (differences ? "FAILED" : "PASSED") << ": " << cycles << " frames against " << expectFile << ", "
+                << differences << " differences\n";
+      return differences ? 1 : 0;
+    }
+
+    Cycle cycle(config);
+    NaoPlatformParameters parameters;
+    config.loadInto("naoPlatform", parameters);
+    NaoRobot robot(parameters, cycle.blackboard().get<CameraIntrinsics>(), cycle.blackboard().get<RobotDimensions>(),
+                   cycle.graph().modules().platform, options);
+    std::unique_ptr<Logger> logger;
+    if(!recordFile.empty())
+      logger = std::make_unique<Logger>(config, recordFile, nlohmann::json{{"app", "tessera"}});
+    std::cout << "tessera: robot " << config.selection().robot << ", location " << config.selection().location
+              << ", scenario " << config.selection().scenario << " (" << config.root().string() << "); "
+              << robot.describe() << std::endl;
+    while(more())
+    {
+      robot.writeFrame(cycle.blackboard());
+      cycle.run();
+      if(logger)
+        logger->record(cycle.blackboard(), cycle.blackboard().get<FrameInfo>().frame);
+      robot.applyRequests(cycle.blackboard());
+      ++cycles;
+    }
+    std::cout << "tessera: stopped after " << cycles << " cycles" << std::endl;
+    return 0;
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "tessera: " << e.what() << "\n";
+    return 1;
+  }
+}
