@@ -16,6 +16,7 @@ if(NOT TESSERA_ROBOT_ONLY)
   # Apps that need OpenCV, ODE or OSMesa.
   tessera_app(logtool TesseraPlatformLog opencv_imgproc opencv_imgcodecs)
   tessera_app(simshot TesseraSimulator)
+  tessera_app(simmatch TesseraPlatformSim TesseraPlatformLog)
   tessera_app(simrecord TesseraPlatformSim TesseraPlatformLog)
   tessera_app(tiledebug TesseraSimulator TesseraModules)
 endif()

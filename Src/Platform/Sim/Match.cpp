@@ -1,0 +1,248 @@
+#include "Platform/Sim/Match.h"
+
+#include "Framework/Cycle.h"
+#include "Platform/Log/Logger.h"
+#include "Platform/Sim/SimulatedRobot.h"
+#include "Representations/Configuration/FieldDimensions.h"
+#include "Representations/Infrastructure/GroundTruthRobotPose.h"
+#include "Representations/Modeling/RobotPose.h"
+#include "Representations/Modeling/SideConfidence.h"
+
+#include <chrono>
+#include <sys/resource.h>
+#include <memory>
+
+namespace tessera
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point from) { return std::chrono::duration<double>(Clock::now() - from).count(); }
+
+double cpuSeconds()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+std::string available(const std::filesystem::path& folder)
+{
+  std::string names;
+  if(std::filesystem::is_directory(folder))
+    for(const auto& entry : std::filesystem::directory_iterator(folder))
+      if(entry.is_directory())
+        names += (names.empty() ? "" : ", ") + entry.path().filename().string();
+  return names.empty() ? "none" : names;
+}
+
+/** The robots of the scene that play: the first `perTeam` of each team, in the scene's order. */
+void keepPlayers(Scene& scene, int perTeam)
+{
+  if(perTeam <= 0)
+    return;
+  std::vector<SceneRobot> kept;
+  int count[2] = {0, 0};
+  for(const SceneRobot& r : scene.robots)
+    if(count[r.team - 1] < perTeam)
+    {
+      kept.push_back(r);
+      ++count[r.team - 1];
+    }
+  scene.robots = kept;
+}
+
+struct Player
+{
+  std::unique_ptr<Cycle> cycle;
+  std::unique_ptr<SimulatedRobot> body;
+  std::unique_ptr<Logger> logger;
+};
+
+template <typename T> const T* find(const Blackboard& b)
+{
+  return b.contains(representationName<T>()) ? &b.get<T>() : nullptr;
+}
+} // namespace
+
+std::vector<Disturbance> disturbancesOf(const std::vector<RefereeEvent>& events, int index)
+{
+  std::vector<Disturbance> result;
+  for(const RefereeEvent& e : events)
+  {
+    if(e.robot != index)
+      continue;
+    if(e.type == RefereeEventType::fall)
+      result.push_back({DisturbanceType::fall, e.time, e.end});
+    else if(e.type == RefereeEventType::penalty)
+      result.push_back({DisturbanceType::penalty, e.time, e.end});
+    else if(e.type == RefereeEventType::placement)
+      result.push_back({DisturbanceType::placement, e.time, e.time});
+  }
+  return result;
+}
+
+MatchResult runMatch(const MatchSetup& setup)
+{
+  MatchResult result;
+  Scene scene = loadScene(setup.scene);
+  scene.seed = setup.seed;
+  if(setup.rules)
+    scene.match = *setup.rules;
+  if(setup.duration)
+    scene.match.duration = *setup.duration;
+  scene.match.validate(setup.scene.string() + " (with the command line's options)");
+  keepPlayers(scene, setup.playersPerTeam);
+  if(scene.robots.empty())
+    throw std::invalid_argument(setup.scene.string() + ": has no robots to play a match with");
+
+  std::string location = setup.location;
+  if(location.empty())
+    location = std::filesystem::is_directory(setup.configRoot / "Locations" / scene.name) ? scene.name : "Default";
+  for(const auto& [kind, name] : {std::pair<std::string, std::string>{"Robots", setup.robot},
+                                  {"Locations", location}, {"Scenarios", setup.scenario}})
+    if(!std::filesystem::is_directory(setup.configRoot / kind / name))
+      throw ConfigError((setup.configRoot / kind / name).string() + ": no such configuration (available: " +
+                        available(setup.configRoot / kind) + ")");
+  const Config config = Config::fromRoot(setup.configRoot, {setup.robot, location, setup.scenario});
+  RobotDimensions dimensions;
+  config.loadInto("robotDimensions", dimensions);
+
+  result.scenario = setup.scenario;
+  result.robotConfig = setup.robot;
+  result.location = location;
+  result.seed = setup.seed;
+
+  World world(scene, dimensions);
+  Renderer renderer(scene, dimensions);
+  Referee referee(world, setup.seed);
+  const ModulesConfig modules = ModulesConfig::load(config);
+
+  std::vector<Player> players;
+  for(std::size_t i = 0; i < world.robots().size(); ++i)
+  {
+    Player p;
+    p.cycle = std::make_unique<Cycle>(config, modules);
+    const Blackboard& b = p.cycle->blackboard();
+    if(const FieldDimensions* f = find<FieldDimensions>(b))
+      if(std::abs(f->fieldLength - scene.field.fieldLength) > 1e-3f || std::abs(f->fieldWidth - scene.field.fieldWidth) > 1e-3f ||
+         f->goalColour != scene.field.goalColour)
+        throw ConfigError("location '" + location + "' configures a " + std::to_string(f->fieldLength) + " x " +
+                          std::to_string(f->fieldWidth) + " m field with " + f->goalColour + " goals, but " +
+                          setup.scene.string() + " has " + std::to_string(scene.field.fieldLength) + " x " +
+                          std::to_string(scene.field.fieldWidth) + " m with " + scene.field.goalColour +
+                          "; select a matching location (--location)");
+    p.body = std::make_unique<SimulatedRobot>(world, renderer, static_cast<int>(i), b.get<CameraIntrinsics>(),
+                                              modules.platform);
+    const SimulatedNao& nao = world.robots()[i];
+    if(!setup.logDirectory.empty())
+    {
+      std::filesystem::create_directories(setup.logDirectory);
+      p.logger = std::make_unique<Logger>(
+          config, setup.logDirectory / ("team" + std::to_string(nao.team) + "-" + std::to_string(nao.number) + ".log"),
+          nlohmann::json{{"app", "simmatch"}, {"scene", setup.scene.string()}, {"scenario", setup.scenario},
+                         {"seed", setup.seed}, {"player", {nao.team, nao.number}}});
+    }
+    players.push_back(std::move(p));
+    result.robots.push_back({nao.team, nao.number, {}});
+  }
+
+  const double duration = scene.match.duration;
+  const double snapshotTime = setup.snapshotTime >= 0.0 ? setup.snapshotTime : 0.5 * duration;
+  int bestTiles = -1; // the fallback snapshot: the frame with the most tiles
+  bool snapshotTaken = false;
+  const auto start = Clock::now();
+  const double cpuStart = cpuSeconds();
+  double lastProgress = -1.0;
+  for(std::int64_t frame = 0; !referee.finished(); ++frame)
+  {
+    const double t = static_cast<double>(frame) / setup.frameRate;
+    const auto physics = Clock::now();
+    while(world.time() < t - 1e-9 && !referee.finished())
+    {
+      referee.prepareStep();
+      world.step();
+      referee.update();
+    }
+    result.physicsTime += seconds(physics);
+    if(referee.finished())
+      break;
+    for(std::size_t i = 0; i < players.size(); ++i)
+    {
+      Player& p = players[i];
+      Blackboard& b = p.cycle->blackboard();
+      const auto render = Clock::now();
+      p.body->writeFrame(b, CameraId::upper);
+      result.renderTime += seconds(render);
+      b.provide<GameState>() = referee.gameState(static_cast<int>(i));
+      const auto cycle = Clock::now();
+      p.cycle->run();
+      result.cycleTime += seconds(cycle);
+      p.body->applyRequests(b);
+      if(p.logger)
+        p.logger->record(b, frame);
+      ++result.frames;
+
+      RobotFrame f;
+      f.time = world.time();
+      f.phase = referee.phase();
+      f.penalized = referee.penalized(static_cast<int>(i));
+      const GroundTruthRobotPose& truth = b.get<GroundTruthRobotPose>();
+      f.truth = truth.pose;
+      f.upright = truth.upright;
+      if(const RobotPose* pose = find<RobotPose>(b))
+      {
+        f.estimate = pose->pose;
+        f.estimateValid = pose->isValid;
+      }
+      if(const SideConfidence* side = find<SideConfidence>(b))
+        f.sideConfidence = side->confidence;
+      const OrientationPDF* pdf = find<OrientationPDF>(b);
+      if(pdf)
+      {
+        f.compassValid = pdf->isValid;
+        f.compassTiles = pdf->tilesUsed;
+        f.compassPeak = pdf->peak;
+        f.compassTrueMass = massNear(pdf->density, f.truth.rotation);
+      }
+      result.robots[i].track.frames.push_back(f);
+
+      // The camera figure: robot 0's first good frame after snapshotTime, else its frame with the most tiles.
+      if(i == 0 && !snapshotTaken && pdf && f.phase == GamePhase::playing && !f.penalized && f.compassValid &&
+         find<BackgroundTiles>(b) && find<TileHistograms>(b) && find<BackgroundModel>(b))
+      {
+        snapshotTaken = f.time >= snapshotTime && f.compassTiles >= setup.statistics.minCompassTiles;
+        if(snapshotTaken || f.compassTiles > bestTiles)
+        {
+          bestTiles = f.compassTiles;
+          result.snapshot = {true, static_cast<int>(i), f.time, b.get<Image>(), b.get<BackgroundTiles>(),
+                             b.get<TileHistograms>(), b.get<BackgroundModel>(), *pdf, f.truth, f.estimate};
+        }
+      }
+    }
+    if(setup.progress && world.time() - lastProgress >= 0.5)
+    {
+      lastProgress = world.time();
+      setup.progress(world.time(), duration);
+    }
+  }
+  result.wallTime = seconds(start);
+  result.cpuTime = cpuSeconds() - cpuStart;
+  result.simulatedTime = world.time();
+  if(setup.progress)
+    setup.progress(world.time(), duration);
+
+  result.events = referee.events();
+  for(std::size_t i = 0; i < result.robots.size(); ++i)
+    result.robots[i].track.disturbances = disturbancesOf(result.events, static_cast<int>(i));
+  for(int team = 1; team <= 2; ++team)
+  {
+    result.score[team - 1] = referee.score(team);
+    result.ownGoals[team - 1] = referee.ownGoals(team);
+  }
+  result.scene = scene;
+  return result;
+}
+} // namespace tessera

@@ -1,0 +1,139 @@
+// The referee of a simulated match: the SPL's human referees and GameController in one.
+// After every World step it advances the game phases INITIAL -> READY -> SET -> PLAYING
+// (-> READY after a goal) -> FINISHED, detects goals and own goals, puts a ball that left
+// the field back, calls penalties (the robot is taken off to a bench beside the carpet for
+// removalTime s and put back at the side line: a kidnap), places robots standing at
+// illegal positions at SET, and counts falls. gameState() is what each robot's
+// GameController packet says. Rules come from the scene (Scene::match, MatchRules.h).
+//
+// Definitions (also written into the match report):
+// - Goal: the ball wholly behind a goal line (its centre more than a radius beyond the
+//   line's outer edge), between the posts' inner faces and below the crossbar, while
+//   PLAYING. It counts for the team attacking that goal, whoever touched the ball last.
+// - Own goal: a goal whose last toucher plays for the team defending that goal. It
+//   scores for the other team and is counted against the toucher's team as an own goal.
+// - Last touch: at each step, of the upright robots whose ground point is within
+//   touchDistance of the ball centre (horizontally), the nearest one.
+// - Out: the ball wholly beyond a side line, or beyond a goal line outside the goal. It is
+//   put back ballOutInset inside the side line on the side it left, ballOutBack metres
+//   towards the goal of the team that touched it last (SPL 2012 throw-in), lying still.
+// - Placement at the end of READY: a robot is legal on its own half, inside the field, and,
+//   for the team not kicking off, outside the centre circle; others are put at the
+//   placement position of their number.
+// - Penalties: leaving the field (ground point beyond the lines by leavingMargin, READY or
+//   PLAYING), illegal defender (a field player in its own penalty area while PLAYING),
+//   and random "illegal" calls at a rate. Return: on the side line at the height of the
+//   own penalty mark, on the side away from the ball, facing into the field.
+// - Robots may not walk in INITIAL, SET and FINISHED, nor while penalized: the referee
+//   holds them (a real robot would be penalized for it; here its walk is suppressed).
+#pragma once
+
+#include "Representations/Infrastructure/GameState.h"
+#include "Simulator/MatchRules.h"
+#include "Simulator/World.h"
+
+#include <random>
+#include <string>
+#include <vector>
+
+namespace tessera
+{
+enum class RefereeEventType
+{
+  phase,     // the game phase changed (what: its name)
+  goal,      // what: "goal" or "own goal"; team: the team credited with it
+  ballOut,   // the ball was put back
+  penalty,   // robot penalized at time, returned at end; what: the reason
+  fall,      // robot fell at time, upright again at end; what: "collision" or "stumble"
+  placement  // robot put at its placement position at SET
+};
+NLOHMANN_JSON_SERIALIZE_ENUM(RefereeEventType, {{RefereeEventType::phase, "phase"},
+                                                {RefereeEventType::goal, "goal"},
+                                                {RefereeEventType::ballOut, "ballOut"},
+                                                {RefereeEventType::penalty, "penalty"},
+                                                {RefereeEventType::fall, "fall"},
+                                                {RefereeEventType::placement, "placement"}})
+
+struct RefereeEvent
+{
+  RefereeEventType type = RefereeEventType::phase;
+  double time = 0.0; // s
+  double end = -1.0; // s, for penalties and falls (negative: not over yet); else = time
+  int robot = -1;    // index into World::robots(), -1: none
+  int team = 0;      // the robot's team, the team credited with a goal, or 0
+  int number = 0;    // the robot's player number, or 0
+  std::string what;
+};
+TESSERA_SERIALIZE(RefereeEvent, type, time, end, robot, team, number, what)
+
+class Referee
+{
+public:
+  static constexpr float touchDistance = World::footprintRadius + 0.06f; // m, ground point to ball centre
+
+  /** Referees `world` by its scene's rules; `seed` drives the random penalties and stumbles. */
+  Referee(World& world, std::uint32_t seed);
+  Referee(World& world, const MatchRules& rules, std::uint32_t seed);
+
+  /** Before World::step(): holds robots that may not walk. */
+  void prepareStep();
+  /** After World::step(): falls, touches, goals, out balls, penalties, phases. */
+  void update();
+
+  GamePhase phase() const { return phase_; }
+  bool finished() const { return phase_ == GamePhase::finished; }
+  /** What robot `index`'s GameController packet says now. */
+  GameState gameState(int index) const;
+  bool penalized(int index) const { return robots[static_cast<std::size_t>(index)].penalizedUntil >= 0.0; }
+  int score(int team) const { return score_[team - 1]; }
+  int ownGoals(int team) const { return ownGoals_[team - 1]; }
+  int kickOffTeam() const { return kickOffTeam_; }
+  int lastTouch() const { return lastTouch_; }
+  const std::vector<RefereeEvent>& events() const { return events_; }
+  const MatchRules& rules() const { return rules_; }
+
+  /** Calls a penalty on robot `index` now (takes it off the field); `reason` goes into the event. */
+  void penalize(int index, const std::string& reason);
+
+  /** Robot pose in its team's field frame <-> global frame (team 2 sees the field turned by pi). */
+  static Pose2f toTeam(int team, const Pose2f& global) { return team == 2 ? global.mirrored() : global; }
+  /** Whether a robot of `team` may stand at `teamPose` at kick-off (see the definitions above). */
+  bool legalKickOffPosition(int team, const Pose2f& teamPose) const;
+
+private:
+  struct RobotState
+  {
+    double penalizedUntil = -1.0; // s; negative: not penalized
+    double settledSince = -1.0;   // s; standing still at a legal position since then (READY)
+    int falls = 0;                // World's fall count last seen
+    int openFall = -1, openPenalty = -1; // events still running
+  };
+
+  void setPhase(GamePhase phase);
+  void trackFalls();
+  void trackTouch();
+  bool checkGoal();
+  void checkBallOut();
+  void callPenalties();
+  void returnPenalized();
+  void stumble();
+  bool allSettled();
+  void placeForKickOff();
+  void centreBall();
+  Pose2f benchPose(int index) const;
+  Pose2f returnPose(int index) const;
+  double now() const { return world.time(); }
+
+  World& world;
+  MatchRules rules_;
+  std::mt19937 random;
+  GamePhase phase_ = GamePhase::initial;
+  double phaseStart = 0.0;
+  int kickOffTeam_ = 1;
+  int score_[2] = {0, 0};
+  int ownGoals_[2] = {0, 0};
+  int lastTouch_ = -1;
+  std::vector<RobotState> robots;
+  std::vector<RefereeEvent> events_;
+};
+} // namespace tessera
