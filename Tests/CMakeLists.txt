@@ -25,15 +25,14 @@ if(NOT TESSERA_ROBOT_ONLY)
   tessera_test(Platform/Sim TesseraPlatformSim TesseraPlatformLog)
 endif()
 
-if(TESSERA_BUILD_BENCHMARKS)  # Tests/Benchmarks/*.cpp -> bench (not part of ctest)
+# Tests/Benchmarks/*.cpp -> bench (not part of ctest). Benchmarks compare with OpenCV and
+# measure the simulator, so a robot-only build has none.
+if(TESSERA_BUILD_BENCHMARKS AND NOT TESSERA_ROBOT_ONLY)
   find_package(benchmark REQUIRED)
   file(GLOB_RECURSE bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/*.cpp)
   add_executable(bench ${bench_sources})
-  set(bench_libs TesseraModules)
-  if(NOT TESSERA_ROBOT_ONLY)
-    list(APPEND bench_libs TesseraPlatformSim opencv_imgproc)
-  endif()
-  target_link_libraries(bench PRIVATE benchmark::benchmark benchmark::benchmark_main ${bench_libs})
+  target_link_libraries(bench PRIVATE benchmark::benchmark benchmark::benchmark_main
+                        TesseraModules TesseraPlatformSim opencv_imgproc)
   target_compile_definitions(bench PRIVATE TESSERA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 
