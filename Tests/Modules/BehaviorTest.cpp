@@ -1,7 +1,8 @@
 // Behavior through a Cycle with hand-made RobotPose, BallModel and GameState: the speeds
 // it asks for in simple situations against numbers worked out by hand (ball ahead: full
 // speed forward; ball behind: full turn; SET, INITIAL, FINISHED and penalized: zero), the
-// kick only when the ball lies at the feet and the kick points between the posts, and, in
+// kick only when the ball lies at the feet and the kick points between the posts (or, where
+// the goal opens too narrowly, at the point in front of it), and, in
 // closed loop with an ideal walk integrated here (no simulator), the striker getting
 // behind a ball it stands in front of without touching it, the keeper staying at its goal
 // and READY ending at the kick-off position.
@@ -128,24 +129,43 @@ TEST_F(BehaviorTest, StandsInInitialSetAndFinishedAndWhilePenalized)
 
 TEST_F(BehaviorTest, KicksOnlyWhenTheBallIsAtTheFeetAndTheKickPointsBetweenThePosts)
 {
-  // Facing the goal centre, ball 0.19 m ahead: kick, standing.
+  // Facing the goal centre, ball 0.19 m ahead: the mouth less 0.1 m inside each post opens
+  // 2 atan(0.6 / 1.81) = 0.64 rad from the ball; a heading within 0.32 - 0.1 of its middle
+  // is aimed. Kick, standing.
   const MotionRequest& aimed = run(Pose2f(0.f, 1.f, 0.f), Eigen::Vector2f(1.19f, 0.f));
   EXPECT_TRUE(aimed.kick);
   EXPECT_EQ(aimed.walkSpeed.translation, Eigen::Vector2f::Zero());
   EXPECT_EQ(status().activity, Activity::kicking);
 
-  // Facing 0.3 rad left with the ball in front of the feet: the kick's line crosses the goal
-  // line at y = 0.057 + tan(0.3) * 1.82 = 0.62, beyond 0.7 - 0.25 = 0.45: no kick; it turns
-  // right towards the goal instead.
+  // Facing 0.3 rad left with the ball in front of the feet, at (1.182, 0.056): the posts less
+  // the margins lie at atan2(0.544, 1.818) = 0.291 and atan2(-0.656, 1.818) = -0.346 rad,
+  // the middle at -0.028, 0.328 rad off the heading, more than 0.318 - 0.1: no kick; it
+  // turns right towards the middle instead (1.5 rad/s per rad).
   const Pose2f turned(0.3f, 1.f, 0.f);
   const MotionRequest& off = run(turned, turned * Eigen::Vector2f(0.19f, 0.f));
   EXPECT_FALSE(off.kick);
-  EXPECT_LT(off.walkSpeed.rotation, -0.3f);
+  EXPECT_NEAR(off.walkSpeed.rotation, -1.5f * 0.328f, 0.01f);
   EXPECT_EQ(status().activity, Activity::approachingBall);
 
-  // 0.15 rad left: crosses at y = 0.028 + tan(0.15) * 1.82 = 0.30, inside: kick.
+  // 0.15 rad left: the middle at -0.014, 0.164 rad off, within 0.32 - 0.1: kick.
   const Pose2f slightly(0.15f, 1.f, 0.f);
   EXPECT_TRUE(run(slightly, slightly * Eigen::Vector2f(0.19f, 0.f)).kick);
+
+  // From (2.6, 1.5) the mouth less its margins opens atan2(-0.9, 0.4) - atan2(-2.1, 0.4)
+  // = 0.23 rad < 0.3, and the ball is 0.4 m before the goal line: no shot, no kick, a dribble
+  // to (3 - 1.2, 0) in front of the goal, at atan2(-1.5, -0.8) = -2.061 rad: full speed ahead.
+  const Eigen::Vector2f steep(2.6f, 1.5f);
+  const float toFront = std::atan2(-1.5f, -0.8f);
+  const Pose2f behindSteep(toFront, steep - 0.19f * Eigen::Vector2f(std::cos(toFront), std::sin(toFront)));
+  const MotionRequest& dribble = run(behindSteep, steep);
+  EXPECT_FALSE(dribble.kick);
+  EXPECT_EQ(status().activity, Activity::dribbling);
+  EXPECT_FLOAT_EQ(dribble.walkSpeed.translation.x(), 0.25f);
+  EXPECT_NEAR(dribble.walkSpeed.rotation, 0.f, 1e-4f);
+  EXPECT_NEAR(status().target.translation.x(), 1.8f, 1e-5f);
+  // From 5 m straight in front of the goal it opens 2 atan(0.6 / 5) = 0.24 rad: no shot,
+  // but, far from the goal line, a long kick at the goal's centre.
+  EXPECT_TRUE(run(Pose2f(0.f, -2.19f, 0.f), Eigen::Vector2f(-2.f, 0.f)).kick);
 
   // Aimed, but the ball 8 cm to the side of the kicking line or rolling: no kick.
   EXPECT_FALSE(run(Pose2f(0.f, 1.f, 0.f), Eigen::Vector2f(1.19f, 0.08f)).kick);
@@ -176,8 +196,10 @@ TEST_F(BehaviorTest, StrikerInFrontOfTheBallGoesAroundItWithoutTouchingItAndKick
   const Eigen::Vector2f local = pose.inverse() * ball;
   EXPECT_GT(local.x(), 0.12f);
   EXPECT_LT(std::abs(local.y()), 0.05f);
-  const float yAtGoalLine = ball.y() + std::tan(pose.rotation) * (3.f - ball.x());
-  EXPECT_LT(std::abs(yAtGoalLine), 0.45f) << "heading " << pose.rotation;
+  // Even scattered by 0.1 rad either way the ball passes inside the posts (|y| < 0.7 at x = 3).
+  for(const float scatter : {-0.1f, 0.f, 0.1f})
+    EXPECT_LT(std::abs(ball.y() + std::tan(pose.rotation + scatter) * (3.f - ball.x())), 0.7f)
+        << "heading " << pose.rotation << " scattered by " << scatter;
   // Around a 0.4 m circle and in, at 0.15 .. 0.25 m/s: some 10 to 25 s.
   EXPECT_GT(frames, 30 * 5);
 }

@@ -30,6 +30,7 @@ enum class Activity
   goingAroundBall,   // on a circle around the ball, to get behind it
   approachingBall,   // behind the ball, walking to the kick pose
   kicking,           // the ball lies in front of the feet and the kick aims at the goal
+  dribbling,         // walking the ball to the front of the goal (no shot from where it lies)
   guardingGoal       // keeper: on the line between the ball and the own goal
 };
 NLOHMANN_JSON_SERIALIZE_ENUM(Activity, {{Activity::standing, "standing"},
@@ -39,6 +40,7 @@ NLOHMANN_JSON_SERIALIZE_ENUM(Activity, {{Activity::standing, "standing"},
                                         {Activity::goingAroundBall, "goingAroundBall"},
                                         {Activity::approachingBall, "approachingBall"},
                                         {Activity::kicking, "kicking"},
+                                        {Activity::dribbling, "dribbling"},
                                         {Activity::guardingGoal, "guardingGoal"}})
 
 struct BehaviorStatus

@@ -88,7 +88,20 @@ void Behavior::striker()
   const Pose2f& pose = robotPose->pose;
   const Eigen::Vector2f ballField = ballOnField();
   const Eigen::Vector2f goal(fieldDimensions->halfLength(), 0.f); // the goal the robot believes is the opponent's
-  const float kickDirection = angleOf(goal - ballField);
+  // The goal's mouth as seen from the ball, less a margin inside each post. A shot goes at
+  // its middle, where it opens wide enough for the kick's scatter. Where it does not, a long
+  // kick at the goal's centre from afar still brings the ball closer; near the goal line, at
+  // a steep angle, the fixed-strength kick would send the ball along the line or across the
+  // field, so the robot dribbles it to the front of the goal instead.
+  const float postY = 0.5f * fieldDimensions->goalInnerWidth - p.kickPostMargin;
+  const float leftPost = angleOf(Eigen::Vector2f(goal.x(), postY) - ballField);
+  const float rightPost = angleOf(Eigen::Vector2f(goal.x(), -postY) - ballField);
+  const float opening = normalizeAngle(leftPost - rightPost);
+  const bool shoot = ballField.x() < goal.x() && opening > p.kickMinOpening;
+  const bool dribble = !shoot && goal.x() - ballField.x() < p.dribbleDistance;
+  const float kickDirection = shoot     ? normalizeAngle(rightPost + 0.5f * opening)
+                              : dribble ? angleOf(Eigen::Vector2f(goal.x() - p.passDistance, 0.f) - ballField)
+                                        : angleOf(goal - ballField);
   const Eigen::Vector2f along(std::cos(kickDirection), std::sin(kickDirection));
 
   // The robot in the kick frame: origin at the ball, x along the kick. Directly behind the
@@ -107,21 +120,35 @@ void Behavior::striker()
     return walkTo(facing(waypoint, ballField), Activity::goingAroundBall, false);
   }
 
-  // Aimed when the kick's line, along the robot's heading, crosses the goal line inside the posts.
-  const float toGoalLine = goal.x() - ballField.x();
-  const float heading = pose.rotation;
-  const float halfOpening = 0.5f * fieldDimensions->goalInnerWidth - p.kickAimMargin;
-  const bool aimed = angleDistance(heading, kickDirection) < p.kickMaxAngle ||
-                     (std::cos(heading) > 0.f && toGoalLine > 0.f &&
-                      std::abs(ballField.y() + std::tan(heading) * toGoalLine) < halfOpening);
   const Eigen::Vector2f& b = ball.position;
-  if(aimed && b.x() > p.kickMinX && b.x() < p.kickMaxX && std::abs(b.y()) < p.kickMaxY &&
-     ball.velocity.norm() < p.kickMaxBallSpeed)
+  const float headingError = normalizeAngle(kickDirection - pose.rotation);
+  if(dribble)
   {
-    behaviorStatus->activity = Activity::kicking;
-    motionRequest->walkSpeed = Pose2f();
-    motionRequest->kick = true;
-    return;
+    // Walking into the ball pushes it ahead; the sideways step keeps it in front of the body's centre.
+    if(b.x() > 0.f && b.x() < p.dribbleMaxX && std::abs(b.y()) < p.dribbleMaxY &&
+       std::abs(headingError) < p.dribbleMaxAngle)
+    {
+      behaviorStatus->activity = Activity::dribbling;
+      behaviorStatus->hasTarget = true;
+      behaviorStatus->target = Pose2f(kickDirection, goal.x() - p.passDistance, 0.f);
+      motionRequest->walkSpeed = Pose2f(std::clamp(p.rotationGain * headingError, -p.maxTurn, p.maxTurn), p.maxForward,
+                                        std::clamp(p.translationGain * b.y(), -p.maxSideways, p.maxSideways));
+      return;
+    }
+  }
+  else
+  {
+    // A shot is aimed when the kick's scatter stays inside the opening; a long kick when it
+    // points at the goal's centre closely enough.
+    const bool aimed = std::abs(headingError) < (shoot ? 0.5f * opening - p.kickScatter : p.kickMaxAngle);
+    if(aimed && b.x() > p.kickMinX && b.x() < p.kickMaxX && std::abs(b.y()) < p.kickMaxY &&
+       ball.velocity.norm() < p.kickMaxBallSpeed)
+    {
+      behaviorStatus->activity = Activity::kicking;
+      motionRequest->walkSpeed = Pose2f();
+      motionRequest->kick = true;
+      return;
+    }
   }
   walkTo(Pose2f(kickDirection, ballField - p.kickOffset * along), Activity::approachingBall, false);
 }

@@ -2,7 +2,9 @@
 // GameState and FieldDimensions: a simple soccer behaviour with roles by player number.
 //   striker:   gets behind the ball on the line from the goal it believes is the opponent's
 //              (going around the ball if it stands in front of it), and kicks when the ball
-//              lies in front of its feet and the kick points between the posts;
+//              lies in front of its feet and the kick points between the posts; where the
+//              goal opens too narrowly for a shot it kicks from afar at the goal's centre
+//              and, near the goal at a steep angle, dribbles the ball to the front of it;
 //   keeper:    stands in front of the goal it believes is its own, on the line to the ball,
 //              and clears the ball out of its penalty area;
 //   defender:  on the line between the ball and the own goal, further out than the keeper;
@@ -47,8 +49,15 @@ struct BehaviorParameters
   float kickMinX = 0.12f;      // the ball in the robot frame where a kick hits it (m)
   float kickMaxX = 0.26f;
   float kickMaxY = 0.05f;
-  float kickAimMargin = 0.25f; // m the kick's line must stay inside a post (the kick's direction scatters)
-  float kickMaxAngle = 0.1f;   // rad off the goal centre that is always aimed well enough
+  float kickPostMargin = 0.1f; // m inside each post the ball must pass (its radius, and some)
+  float kickScatter = 0.1f;    // rad the kick's direction may scatter (the simulated kick: 0.08 std dev)
+  float kickMinOpening = 0.3f;  // rad the goal, less those margins, must open as seen from the ball for a shot
+  float kickMaxAngle = 0.1f;   // rad off the goal's centre within which a long kick (no shot, from afar) is aimed
+  float dribbleDistance = 2.f; // m before the goal line within which a ball that is no shot is dribbled
+  float passDistance = 1.2f;   // m in front of the goal's centre: where the ball is dribbled to
+  float dribbleMaxX = 0.6f;    // the ball in the robot frame while dribbling (m)
+  float dribbleMaxY = 0.1f;
+  float dribbleMaxAngle = 0.3f; // rad off the dribble's direction
   float kickMaxBallSpeed = 0.3f; // m/s: a faster ball would have rolled away when the foot arrives
   float orbitRadius = 0.4f;    // m, circle around the ball on which a robot in front of it gets behind it
   float orbitStep = 0.8f;      // rad ahead on that circle the robot walks to
@@ -66,7 +75,8 @@ struct BehaviorParameters
 };
 TESSERA_SERIALIZE(BehaviorParameters, roles, maxForward, maxBackward, maxSideways, maxTurn, translationGain,
                   rotationGain, farDistance, positionTolerance, angleTolerance, searchTurnSpeed, kickOffset, kickMinX,
-                  kickMaxX, kickMaxY, kickAimMargin, kickMaxAngle, kickMaxBallSpeed, orbitRadius, orbitStep, behindAngle,
+                  kickMaxX, kickMaxY, kickPostMargin, kickScatter, kickMinOpening, kickMaxAngle, dribbleDistance, passDistance, dribbleMaxX, dribbleMaxY,
+                  dribbleMaxAngle, kickMaxBallSpeed, orbitRadius, orbitStep, behindAngle,
                   behindHysteresis, keeperDistance, defenderDistance, defenderBallDistance, supporterBack,
                   supporterSide, playBallDistance, clearMargin)
 
