@@ -23,7 +23,7 @@
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
-usage() { sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { awk 'NR > 1 && !/^#/ { exit } NR > 1 { sub(/^# ?/, ""); print }' "${BASH_SOURCE[0]}" >&2; exit 2; }
 
 version="${1:-}"
 case "$version" in v4|v6) shift ;; *) usage ;; esac
@@ -76,11 +76,11 @@ fi
 rm -rf "$stage"
 mkdir -p "$stage/bin"
 touch "$stage/.tessera-stage"
-cp "$bin/tessera" "$bin/replay" "$stage/bin/"
+cp -p "$bin/tessera" "$bin/replay" "$stage/bin/"
 rsync -a --exclude 'Locations/*/backgroundModel.json' "$config/" "$stage/Config/"
 model="Locations/$location/backgroundModel.json"
 if [ -f "$config/$model" ]; then
-  cp "$config/$model" "$stage/Config/$model"
+  cp -p "$config/$model" "$stage/Config/$model" # its time decides against the robot's copy
   model_note="with the background model of $location"
 else
   model_note="no background model learned at $location yet"
@@ -105,6 +105,7 @@ ssh_options=(-o ConnectTimeout=5)
 sync() { # sync FROM TO [rsync options]: one part of the stage to the robot
   local from="$1" to="$2"
   shift 2
+  echo "  $to"
   rsync -rlptz --itemize-changes "$@" -e "ssh ${ssh_options[*]}" "$from" "$target:$to"
 }
 copy_all() { # copy_all [rsync options]
@@ -112,11 +113,12 @@ copy_all() { # copy_all [rsync options]
   # Models are left alone here: no deletion of a model the robot learned, no overwrite below.
   sync "$stage/Config/" Config/ --delete --filter='P Locations/*/backgroundModel.json' \
     --exclude='Locations/*/backgroundModel.json' "$@"
-  if [ -f "$stage/Config/$model" ]; then
-    sync "$stage/Config/$model" "Config/$model" --update "$@"
+  if [ -f "$stage/Config/$model" ]; then # --update: a newer model on the robot stays
+    sync "$stage/Config/" Config/ --update --include='Locations/' --include="Locations/$location/" \
+      --include="$model" --exclude='*' "$@"
   fi
   if [ "$version" = v6 ]; then
-    sync "$stage/.config/systemd/user/tessera.service" .config/systemd/user/tessera.service "$@"
+    sync "$stage/.config/" .config/ "$@"
   fi
 }
 

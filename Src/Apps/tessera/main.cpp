@@ -3,6 +3,7 @@
 // through the same cycle (--replay), e.g. the cross-built binary on a desktop under qemu.
 #include "Framework/CommandLine.h"
 #include "Framework/Cycle.h"
+#include "Modules/Modeling/BackgroundMatcher/BackgroundMatcher.h"
 #include "Platform/Log/Expectations.h"
 #include "Platform/Log/LogReplay.h"
 #include "Platform/Log/Logger.h"
@@ -26,6 +27,7 @@ const char* usage = "usage: tessera [options]               run the cycle on the
                     "  --frames N       stop after N cycles\n"
                     "  --camera C       upper (default), lower, or both (alternately, a cycle each)\n"
                     "  --no-lola        no joint or inertial sensors (NAO V4/V5, camera tests): head straight\n"
+                    "  --no-save-model  do not save the learned background model (saved by default on the robot)\n"
                     "  --pose X Y ROT   where the robot was placed (m, m, rad; own field frame); the compass\n"
                     "                   learns while it stands there\n"
                     "  --config DIR --robot R --location L --scenario S   the configuration; by default Config/\n"
@@ -79,6 +81,7 @@ int main(int argc, char** argv)
     else
       throw CommandLineError("--camera: '" + camera + "' is none of upper, lower, both");
     options.lola = !line.flag("--no-lola");
+    const bool saveModel = !line.flag("--no-save-model");
     if(const auto pose = line.numbers("--pose", 3))
       options.knownPose = Pose2f(normalizeAngle(static_cast<float>((*pose)[2])), static_cast<float>((*pose)[0]),
                                  static_cast<float>((*pose)[1]));
@@ -150,7 +153,17 @@ int main(int argc, char** argv)
       return differences ? 1 : 0;
     }
 
-    Cycle cycle(config);
+    // The robot keeps what it learns: BackgroundMatcher saves its knowledge base (per
+    // location, below the configuration root), whatever else its parameters say.
+    Config robotConfig = config;
+    if(saveModel)
+    {
+      BackgroundMatcherParameters matcher;
+      config.loadInto("backgroundMatcher", matcher);
+      matcher.saveModel = true;
+      robotConfig.setOverride("backgroundMatcher", nlohmann::json(matcher));
+    }
+    Cycle cycle(robotConfig);
     NaoPlatformParameters parameters;
     config.loadInto("naoPlatform", parameters);
     NaoRobot robot(parameters, cycle.blackboard().get<CameraIntrinsics>(), cycle.blackboard().get<RobotDimensions>(),
@@ -160,7 +173,8 @@ int main(int argc, char** argv)
       logger = std::make_unique<Logger>(config, recordFile, nlohmann::json{{"app", "tessera"}});
     std::cout << "tessera: robot " << config.selection().robot << ", location " << config.selection().location
               << ", scenario " << config.selection().scenario << " (" << config.root().string() << "); "
-              << robot.describe() << std::endl;
+              << robot.describe()
+              << (saveModel ? "; the background model is saved" : "; the background model is not saved") << std::endl;
     while(more())
     {
       robot.writeFrame(cycle.blackboard());
