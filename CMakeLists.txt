@@ -68,7 +68,8 @@ tessera_library(TesseraTools Src/Tools TesseraFramework)
 tessera_library(TesseraRepresentations Src/Representations TesseraTools)
 tessera_library(TesseraModulesLib Src/Modules TesseraRepresentations)
 tessera_library(TesseraPlatformLog Src/Platform/Log TesseraRepresentations)
-tessera_library(TesseraPlatformNao Src/Platform/Nao TesseraRepresentations)
+# The NAO platform reads LoLA's MessagePack with the log reader's value scanner.
+tessera_library(TesseraPlatformNao Src/Platform/Nao TesseraRepresentations TesseraPlatformLog)
 
 # Modules register themselves from static objects in their own source files; nothing
 # references those objects, so the archive is linked whole or the linker would drop them.

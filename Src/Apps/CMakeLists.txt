@@ -7,9 +7,7 @@ endfunction()
 
 tessera_app(tessera-graph TesseraModules)
 tessera_app(replay TesseraPlatformLog TesseraModules)
-# The robot's program. Platform/Nao frames LoLA's MessagePack stream with the log reader's
-# value scanner, hence its dependency on Platform/Log.
-target_link_libraries(TesseraPlatformNao PUBLIC TesseraPlatformLog)
+# The robot's program: the cycle on the NAO, or replaying a log.
 tessera_app(tessera TesseraPlatformNao TesseraPlatformLog TesseraModules)
 
 if(NOT TESSERA_ROBOT_ONLY)
