@@ -27,6 +27,8 @@ void MatchRules::validate(const std::string& origin) const
   nonNegative("penalties.removalTime", penalties.removalTime);
   nonNegative("penalties.leavingMargin", penalties.leavingMargin);
   nonNegative("penalties.illegalRate", penalties.illegalRate);
+  if(startPositions != "sideLines" && startPositions != "scene")
+    fail("startPositions", "expected \"sideLines\" or \"scene\", got \"" + startPositions + "\"");
   if(kickOffTeam != 1 && kickOffTeam != 2)
     fail("kickOffTeam", "expected 1 or 2");
   for(const auto* placement : {&kickOffPlacement, &defendingPlacement})

@@ -29,6 +29,9 @@ struct MatchRules
   float readyTime = 45.f;    // s at most in READY (SPL); it ends earlier once every robot stands at a legal position
   float settledTime = 1.f;   // s a robot must stand still at a legal position to count as placed in READY
   float setTime = 5.f;       // s in SET
+  // Where robots stand in INITIAL: "sideLines" (the SPL's: on the side lines of the own half,
+  // facing the field, two by two by number) or "scene" (the scene's robot poses).
+  std::string startPositions = "sideLines";
   int kickOffTeam = 1;       // kicks off first; after a goal the team that conceded it
   bool manualPlacement = true; // at SET the referee places robots standing at illegal positions
   // Where manual placement puts a robot, by player number (1 is the keeper): [x, y, rotation]
@@ -45,6 +48,6 @@ struct MatchRules
   /** Checks ranges and sizes; throws ConfigError naming `origin` and the key. */
   void validate(const std::string& origin) const;
 };
-TESSERA_SERIALIZE(MatchRules, duration, initialTime, readyTime, settledTime, setTime, kickOffTeam, manualPlacement,
+TESSERA_SERIALIZE(MatchRules, duration, initialTime, readyTime, settledTime, setTime, startPositions, kickOffTeam, manualPlacement,
                   kickOffPlacement, defendingPlacement, ballOutBack, ballOutInset, randomFallRate, penalties)
 } // namespace tessera

@@ -33,7 +33,11 @@ Referee::Referee(World& world, const MatchRules& rules, std::uint32_t seed)
 {
   rules_.validate("match rules");
   for(std::size_t i = 0; i < robots.size(); ++i)
+  {
     robots[i].falls = world.robots()[i].falls;
+    if(rules_.startPositions == "sideLines")
+      world.placeRobot(static_cast<int>(i), sideLinePose(static_cast<int>(i)));
+  }
   events_.push_back({RefereeEventType::phase, now(), now(), -1, 0, 0, phaseName(phase_)});
 }
 
@@ -379,6 +383,17 @@ Pose2f Referee::benchPose(int index) const
   const SimulatedNao& robot = world.robots()[static_cast<std::size_t>(index)];
   const float x = -f.halfLength() + 0.45f * static_cast<float>(robot.number);
   const Pose2f teamPose(-0.5f * pi, x, f.carpetHalfWidth() + 0.35f);
+  return toTeam(robot.team, teamPose);
+}
+
+Pose2f Referee::sideLinePose(int index) const
+{
+  const FieldDimensions& f = world.scene().field;
+  const SimulatedNao& robot = world.robots()[static_cast<std::size_t>(index)];
+  const int pair = (std::clamp(robot.number, 1, 6) + 1) / 2; // 1, 2, 3
+  const float side = robot.number % 2 == 1 ? 1.f : -1.f;     // odd numbers on the left
+  const Pose2f teamPose(-side * 0.5f * pi, -f.halfLength() + 0.25f * static_cast<float>(pair) * f.halfLength(),
+                        side * f.halfWidth());
   return toTeam(robot.team, teamPose);
 }
 

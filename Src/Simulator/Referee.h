@@ -24,6 +24,9 @@
 //   PLAYING), illegal defender (a field player in its own penalty area while PLAYING),
 //   and random "illegal" calls at a rate. Return: on the side line at the height of the
 //   own penalty mark, on the side away from the ball, facing into the field.
+// - Start: in INITIAL robots stand on the side lines of their own half facing the field,
+//   players 1 and 2 a quarter of the half from the goal line, 3 and 4 half-way, 5 and 6
+//   three quarters (odd numbers on the left), unless the rules keep the scene's poses.
 // - Robots may not walk in INITIAL, SET and FINISHED, nor while penalized: the referee
 //   holds them (a real robot would be penalized for it; here its walk is suppressed).
 #pragma once
@@ -121,6 +124,7 @@ private:
   void placeForKickOff();
   void centreBall();
   Pose2f benchPose(int index) const;
+  Pose2f sideLinePose(int index) const;
   Pose2f returnPose(int index) const;
   double now() const { return world.time(); }
 

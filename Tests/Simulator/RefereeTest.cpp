@@ -20,6 +20,7 @@ Scene scene(const std::vector<SceneRobot>& robots)
   Scene s = loadScene(TESSERA_SOURCE_DIR "/Scenes/Lab2012.json");
   s.robots = robots;
   s.match = MatchRules{};
+  s.match.startPositions = "scene";
   s.fall.fallProbability = 0.f;
   return s;
 }
@@ -395,6 +396,29 @@ TEST(Referee, RandomCallsAndStumblesComeAtTheirRates)
   EXPECT_NE(nlohmann::json(different.events()), nlohmann::json(referee.events()));
 }
 
+TEST(Referee, InitialOnTheSideLinesOfTheOwnHalf)
+{
+  Scene s = scene({keeper1, keeper2, {1, 2, Pose2f(0.f, -1.f, 0.f)}, {2, 4, Pose2f(pi, 1.f, 0.f)}});
+  s.match.startPositions = "sideLines";
+  World world(s);
+  Referee referee(world, 1);
+  // 6 x 4 m field: half length 3 m; pairs at -3 + 0.75 k, odd numbers on the left (y = +2) facing right.
+  const Pose2f& k1 = world.robots()[0].pose;
+  EXPECT_NEAR(k1.translation.x(), -2.25f, 1e-5f);
+  EXPECT_NEAR(k1.translation.y(), 2.f, 1e-5f);
+  EXPECT_NEAR(angleDistance(k1.rotation, -0.5f * pi), 0.f, 1e-5f);
+  const Pose2f& s1 = world.robots()[2].pose; // team 1 number 2: the right side line
+  EXPECT_NEAR(s1.translation.x(), -2.25f, 1e-5f);
+  EXPECT_NEAR(s1.translation.y(), -2.f, 1e-5f);
+  EXPECT_NEAR(angleDistance(s1.rotation, 0.5f * pi), 0.f, 1e-5f);
+  // Team 2 number 4: its own right side line half-way, which is global (1.5, 2), facing -y.
+  const Pose2f& t4 = world.robots()[3].pose;
+  EXPECT_NEAR(t4.translation.x(), 1.5f, 1e-5f);
+  EXPECT_NEAR(t4.translation.y(), 2.f, 1e-5f);
+  EXPECT_NEAR(angleDistance(t4.rotation, -0.5f * pi), 0.f, 1e-5f);
+  EXPECT_TRUE(referee.legalKickOffPosition(2, Referee::toTeam(2, t4)));
+}
+
 TEST(Referee, MatchSectionOfASceneIsCheckedAndLoaded)
 {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "tessera-referee-test";
@@ -425,6 +449,7 @@ TEST(Referee, MatchSectionOfASceneIsCheckedAndLoaded)
   EXPECT_NE(message(R"({"duraton": 90})").find("did you mean 'duration'"), std::string::npos);
   EXPECT_NE(message(R"({"duration": -1})").find("match.duration"), std::string::npos);
   EXPECT_NE(message(R"({"kickOffTeam": 3})").find("match.kickOffTeam"), std::string::npos);
+  EXPECT_NE(message(R"({"startPositions": "bench"})").find("match.startPositions"), std::string::npos);
   EXPECT_NE(message(R"({"penalties": {"removalTime": "long"}})").find("removalTime"), std::string::npos);
   EXPECT_NE(message(R"({"defendingPlacement": [[0.5, 0, 0], [-0.5, 0, 0], [-0.5, 0, 0], [-0.5, 0, 0], [-0.5, 0, 0], [-0.5, 0, 0]]})")
                 .find("defendingPlacement[0]"),

@@ -361,7 +361,8 @@ int main(int argc, char** argv)
     for(const std::string& scenario : o.scenarios)
     {
       std::vector<nlohmann::json> matches;
-      nlohmann::json timing = {{"matches", nlohmann::json::array()}, {"jobs", o.jobs},
+      nlohmann::json timing = {{"matches", nlohmann::json::array()},
+                               {"jobs", std::min<std::size_t>(static_cast<std::size_t>(o.jobs), jobs.size())},
                                {"cores", std::thread::hardware_concurrency()}, {"totalWallTime", totalWall}};
       std::vector<std::uint32_t> seeds;
       for(const Job& job : jobs)

@@ -355,8 +355,7 @@ void drawTimeline(const MatchResult& match, const StatisticsParameters& paramete
     cv::rectangle(img, sideBox, grey, 1);
     cv::putText(img, "team " + std::to_string(robot.team) + " #" + std::to_string(robot.number) + "  error (deg)",
                 cv::Point(left, y0 - 3), cv::FONT_HERSHEY_SIMPLEX, 0.42, black, 1, cv::LINE_AA);
-    cv::putText(img, "side conf.", cv::Point(4, sideTop + sideHeight / 2 + 4), cv::FONT_HERSHEY_SIMPLEX, 0.35, black, 1,
-                cv::LINE_AA);
+    cv::putText(img, "side confidence", cv::Point(left, sideTop - 2), cv::FONT_HERSHEY_SIMPLEX, 0.35, black, 1, cv::LINE_AA);
 
     const cv::Scalar colour = robotColour(robot.team, robot.number);
     std::vector<cv::Point> side;
@@ -459,7 +458,8 @@ void drawCamera(const MatchResult& match, const std::filesystem::path& file)
   cv::polylines(picture, curve, false, white, 1, cv::LINE_AA);
   const auto marker = [&](float angle, const cv::Scalar& c, const std::string& label, int row) {
     cv::line(picture, cv::Point(dx(angle), box.y), cv::Point(dx(angle), box.y + box.height), c, 1);
-    cv::putText(picture, label, cv::Point(dx(angle) + 3, box.y + 12 + 12 * row), cv::FONT_HERSHEY_SIMPLEX, 0.35, c, 1, cv::LINE_AA);
+    const int x = dx(angle) + 3 > box.x + box.width - 60 ? dx(angle) - 60 : dx(angle) + 3; // stay inside the picture
+    cv::putText(picture, label, cv::Point(x, box.y + 12 + 12 * row), cv::FONT_HERSHEY_SIMPLEX, 0.35, c, 1, cv::LINE_AA);
   };
   marker(s.truth.rotation, cv::Scalar(0, 220, 0), "true", 0);
   marker(s.truth.rotation + pi, cv::Scalar(60, 60, 255), "mirror", 0);

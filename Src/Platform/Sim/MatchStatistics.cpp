@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <sstream>
 
 namespace tessera
 {
@@ -215,9 +216,19 @@ DirectionStatistics computeStatistics(std::span<const RobotTrack> tracks, const 
   return s;
 }
 
+namespace
+{
+std::string text(double value)
+{
+  std::ostringstream s;
+  s << value;
+  return s.str();
+}
+} // namespace
+
 nlohmann::json statisticsDefinitions(const StatisticsParameters& p)
 {
-  const std::string l = std::to_string(p.metresPerRadian);
+  const std::string l = text(p.metresPerRadian);
   return {
       {"flipped", "the pose estimate e is closer to the mirror image m of the true pose t (through the field centre) "
                   "than to t, with d(a, b)^2 = |a.xy - b.xy|^2 + (" + l + " m/rad * angle(a - b))^2"},
@@ -235,8 +246,8 @@ nlohmann::json statisticsDefinitions(const StatisticsParameters& p)
                                "degrees of the true orientation (it rejects the mirrored direction)"},
       {"recovery", "after a fall (from when the robot is upright again), a penalty (from its return to the field) or a "
                    "placement: recovered once the estimate is valid and not flipped for " +
-                       std::to_string(p.recoveryHold) + " s without a break (READY, SET or PLAYING, not penalized), "
-                       "starting within " + std::to_string(p.maxRecoveryTime) + " s; recovery time = start of that "
+                       text(p.recoveryHold) + " s without a break (READY, SET or PLAYING, not penalized), "
+                       "starting within " + text(p.maxRecoveryTime) + " s; recovery time = start of that "
                        "stretch - end of the disturbance. Interrupted (the next disturbance or the end of the match "
                        "came first) events are left out of recoveryRate = recovered / (recovered + not recovered)"},
       {"goal", "the ball wholly behind a goal line, between the posts and below the crossbar, while PLAYING; it counts "
