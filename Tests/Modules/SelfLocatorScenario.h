@@ -22,7 +22,7 @@ namespace tessera::test
 enum class Compass
 {
   none,      // the OrientationPDF is flat and invalid
-  synthetic, // peaked at the true orientation (10 deg), with a floor
+  synthetic, // peaked at the true orientation (10 deg; plus compassOffset), with a floor
   matcher    // the real matchBackground on a learned synthetic ring (BackgroundMatcherScene.h)
 };
 
@@ -34,7 +34,8 @@ struct ScenarioSettings
   Compass compass = Compass::none;
   Pose2f start{0.f, -1.f, 0.f};
   bool walk = true;
-  FieldDimensions field; // the 2012 field
+  FieldDimensions field;
+  std::function<float(std::int64_t frame)> compassOffset; // rad the synthetic density's peak is off the truth // the 2012 field
 };
 
 class LocalizationScenario
@@ -173,9 +174,10 @@ private:
     if(settings.compass == Compass::synthetic)
     {
       const float sigma = degToRad(10.f);
+      const float peak = truth.rotation + (settings.compassOffset ? settings.compassOffset(frame) : 0.f);
       for(int k = 0; k < orientationBins; ++k)
       {
-        const float d = angleDistance(binOrientation(k), truth.rotation);
+        const float d = angleDistance(binOrientation(k), peak);
         pdf.density[static_cast<std::size_t>(k)] = 0.02f + std::exp(-0.5f * d * d / (sigma * sigma));
       }
       normalize(pdf.density);

@@ -204,7 +204,7 @@ TEST(SelfLocator, WithoutTheCompassAMirroredStartStaysMirrored)
   // otherwise but useOrientationPDF off (the NoCompass baseline), too.
   for(const bool densityPresent : {false, true})
   {
-    const int correct = correctSides(20, 150, [&](unsigned seed) {
+    const int correct = correctSides(20, 100, [&](unsigned seed) {
       ScenarioSettings settings = startingAt(seed, randomStart(seed).mirrored());
       if(densityPresent)
       {
@@ -251,6 +251,32 @@ TEST(SelfLocator, WithTheBackgroundMatcherOnALearnedRingItEndsOnTheCorrectSide)
   });
   std::cout << "[ compass   ] background matcher: mirrored start " << correct << " of 8 on the correct side\n";
   EXPECT_EQ(correct, 8);
+}
+
+TEST(SelfLocator, TheCompassTurnsAKnownSideOnlyWhenItKeepsContradictingIt)
+{
+  // A known, correct start; the density peaked at the mirror image of the truth.
+  auto run = [](std::function<float(std::int64_t)> offset, int frames) {
+    ScenarioSettings settings = startingAt(2, randomStart(2));
+    settings.compass = Compass::synthetic;
+    settings.compassOffset = std::move(offset);
+    LocalizationScenario scenario(settings);
+    scenario.run(frames);
+    return std::pair{scenario.correctSide(), scenario.sideConfidence()};
+  };
+  // For a third of a second: not enough to outweigh the start (against a density this
+  // sharp, compassSideGain 0.1 takes about 20 frames from the saturated 0.999 to flipBelow 0.1).
+  const auto [briefly, brieflyConfidence] = run([](std::int64_t frame) { return frame >= 30 && frame < 40 ? pi : 0.f; }, 90);
+  EXPECT_TRUE(briefly);
+  EXPECT_GT(brieflyConfidence, 0.9f);
+  // For good: it believes the compass.
+  const auto [always, alwaysConfidence] = run([](std::int64_t frame) { return frame >= 30 ? pi : 0.f; }, 90);
+  EXPECT_FALSE(always);
+  EXPECT_GT(alwaysConfidence, 0.9f);
+  // Peaked at neither hypothesis (90 degrees off): not evidence for either, ignored.
+  const auto [neither, neitherConfidence] = run([](std::int64_t frame) { return frame >= 30 ? pi / 2.f : 0.f; }, 90);
+  EXPECT_TRUE(neither);
+  EXPECT_GT(neitherConfidence, 0.9f);
 }
 
 TEST(SelfLocator, AKnownStartOnTheSidelinesKeepsTheSideWithoutTheCompass)

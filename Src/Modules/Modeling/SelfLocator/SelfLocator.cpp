@@ -95,8 +95,17 @@ float SelfLocator::uniform(float from, float to) { return std::uniform_real_dist
 
 bool SelfLocator::compassUsable() const
 {
+  const SelfLocatorParameters& p = *parameters;
   const OrientationPDF& pdf = *orientationPDF;
-  return parameters->useOrientationPDF && pdf.isValid && pdf.informativeness >= parameters->minInformativeness;
+  if(!p.useOrientationPDF || !pdf.isValid || pdf.informativeness < p.minInformativeness)
+    return false;
+  // The percepts leave two orientations, the estimate's and its mirror image's; a density
+  // that supports neither (e.g. matched against a partly learned background) is not
+  // evidence for either and is left out.
+  if(!estimateKnown || !lastEstimate)
+    return true;
+  const float deviation = angleDistance(pdf.peak, lastEstimate->rotation);
+  return std::min(deviation, pi - deviation) <= p.maxCompassDeviation;
 }
 
 void SelfLocator::place(InitialPlacement placement)
@@ -390,7 +399,7 @@ void SelfLocator::estimate(bool compass)
     centre = *lastEstimate;
   centre = meanNear(centre, nullptr);
   Eigen::Matrix3f covariance = Eigen::Matrix3f::Identity();
-  const Pose2f mean = meanNear(centre, &covariance);
+  Pose2f mean = meanNear(centre, &covariance);
   const std::optional<Pose2f> previous = lastEstimate;
   lastEstimate = mean;
 
@@ -415,6 +424,18 @@ void SelfLocator::estimate(bool compass)
                 logit(1.f - tessera::mirroredProbability(orientationPDF->density, mean.rotation, p.sideWindow));
   const float bound = logit(p.maxSideConfidence);
   sideOdds = std::clamp(sideOdds, -bound, bound);
+  if(logistic(sideOdds) < p.flipBelow)
+  {
+    // The compass has outweighed what was known: the truth is the mirror image.
+    for(Particle& particle : samples)
+      particle.pose = particle.pose.mirrored();
+    mean = mean.mirrored();
+    lastEstimate = mean;
+    sideOdds = -sideOdds;
+    robotPose->pose = mean;
+    const Eigen::Matrix3f flip = Eigen::Vector3f(-1.f, -1.f, 1.f).asDiagonal();
+    robotPose->covariance = flip * robotPose->covariance * flip;
+  }
   // The particles bound it too: where they keep both hypotheses, the mass at the mirror
   // image is as likely as theirs says (with half a particle of prior on each).
   const float prior = 0.5f / static_cast<float>(samples.size());
@@ -533,10 +554,6 @@ void SelfLocator::resample(int replaced, const Observations& o, bool compass)
       pointer += step;
     }
   }
-  if(compass && p.mirrorInjection > 0.f)
-    for(Particle& particle : scratch)
-      if(uniform(0.f, 1.f) < p.mirrorInjection)
-        particle.pose = particle.pose.mirrored();
   while(scratch.size() < n)
     scratch.push_back({drawFromPercepts(o, compass), 1.f});
   for(Particle& particle : scratch)
@@ -646,7 +663,7 @@ void SelfLocator::update()
   for(const Particle& particle : samples)
     squares += static_cast<double>(particle.weight) * particle.weight;
   const double effective = squares > 0.0 ? 1.0 / squares : 0.0;
-  if(replaced > 0 || effective < p.resampleThreshold * static_cast<double>(samples.size()) || compass)
+  if(replaced > 0 || effective < p.resampleThreshold * static_cast<double>(samples.size()))
     resample(replaced, o, compass);
 }
 

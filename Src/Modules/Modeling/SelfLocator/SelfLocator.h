@@ -9,9 +9,11 @@
 //   crossbar showed it), line points against a precomputed distance map of the markings,
 //   the centre circle. All of them are point-symmetric: a particle and its mirror image
 //   through the field centre score alike, only the compass tells them apart.
-// Compass: used while the OrientationPDF is valid and informative and `useOrientationPDF`
-//   is on (off: the NoCompass baseline). Meanwhile a few particles are mirrored each frame
-//   so that the other hypothesis stays present for the compass to weigh.
+// Compass: used while the OrientationPDF is valid, informative and peaked near the
+//   estimate's orientation or its mirror image's, and `useOrientationPDF` is on (off: the
+//   NoCompass baseline). It weights the particles, and it feeds the belief in the playing
+//   direction; once that belief says the estimate is the mirror image of the truth, the
+//   particles are mirrored (the percepts cannot tell, so they explain both alike).
 // Augmented MCL: long- and short-term averages of how well the particles explain the
 //   percepts; when the short one drops below the long one (the robot was moved), some
 //   particles are replaced by poses drawn from the percepts (sensor resetting): two posts
@@ -94,9 +96,10 @@ struct SelfLocatorParameters
   bool useOrientationPDF = true;
   float minInformativeness = 0.05f; // a flatter density is ignored
   float orientationFloor = 0.1f;    // the density is mixed with this much of a flat one
-  float mirrorInjection = 0.03f;    // fraction of particles mirrored each frame while the compass is used
+  float maxCompassDeviation = 0.5f; // rad: a density peaked further from the estimate and its mirror image is ignored
   float sideWindow = 1.5707964f;    // rad either side of the estimate's orientation that counts as it
-  float compassSideGain = 0.3f;     // of the compass's log-odds of the side added each frame
+  float compassSideGain = 0.1f;     // of the compass's log-odds of the side added each frame
+  float flipBelow = 0.1f;           // side confidence below which the particles are mirrored
   float knownSideConfidence = 0.99f; // after a placement on the own half
   float maxSideConfidence = 0.999f;  // the belief in the side saturates here, so it can turn quickly
 
@@ -121,7 +124,7 @@ TESSERA_SERIALIZE(SelfLocatorParameters, particles, seed, initialPlacement, star
                   translationDiffusion, rotationDiffusion, outlierProbability, postBearingDeviation,
                   postDistanceDeviation, postMinDistanceDeviation, lineDeviation, lineDeviationPerMetre, maxLinePoints,
                   effectiveLinePoints, circleDeviation, useOrientationPDF, minInformativeness, orientationFloor,
-                  mirrorInjection, sideWindow, compassSideGain, knownSideConfidence, maxSideConfidence, alphaSlow, alphaFast, resetRatio, expectedLikelihood, maxResetFraction, goalWidthTolerance,
+                  maxCompassDeviation, sideWindow, compassSideGain, flipBelow, knownSideConfidence, maxSideConfidence, alphaSlow, alphaFast, resetRatio, expectedLikelihood, maxResetFraction, goalWidthTolerance,
                   resampleThreshold, clusterRadius, clusterAngle, keepClusterRatio, validityRate, minValidity)
 
 /**
