@@ -2,8 +2,8 @@
 // points worked out by hand, the goal posts' foot points, samples along the markings,
 // and the precomputed map against the exact distance at random points (within the
 // bilinear bound) and beyond its border (an upper bound).
-#include "Framework/Config.h"
 #include "Tools/Field/FieldModel.h"
+#include "Framework/Config.h"
 #include "Tools/Field/LineDistanceMap.h"
 
 #include <gtest/gtest.h>
@@ -17,7 +17,8 @@ namespace
 {
 FieldDimensions currentField()
 {
-  return readJsonFile(TESSERA_SOURCE_DIR "/Config/Locations/Hall2024/fieldDimensions.json").get<FieldDimensions>();
+  return readJsonFile(TESSERA_SOURCE_DIR "/Config/Locations/Hall2024/fieldDimensions.json")
+      .get<FieldDimensions>();
 }
 } // namespace
 
@@ -60,10 +61,12 @@ TEST(FieldModel, GoalPostsStandOnTheGoalLinesAsSeenFromTheField)
 {
   const FieldModel field{FieldDimensions{}};
   // Centres at x = 3 - 0.05 + 0.05, y = 1.4 / 2 + 0.05.
-  const std::array<Eigen::Vector2f, 4> expected = {Eigen::Vector2f(3.f, 0.75f), Eigen::Vector2f(3.f, -0.75f),
-                                                   Eigen::Vector2f(-3.f, -0.75f), Eigen::Vector2f(-3.f, 0.75f)};
-  const std::array<PostSide, 4> sides = {PostSide::left, PostSide::right, PostSide::left, PostSide::right};
-  for(std::size_t i = 0; i < 4; ++i)
+  const std::array<Eigen::Vector2f, 4> expected = {
+      Eigen::Vector2f(3.f, 0.75f), Eigen::Vector2f(3.f, -0.75f), Eigen::Vector2f(-3.f, -0.75f),
+      Eigen::Vector2f(-3.f, 0.75f)};
+  const std::array<PostSide, 4> sides = {PostSide::left, PostSide::right, PostSide::left,
+                                         PostSide::right};
+  for (std::size_t i = 0; i < 4; ++i)
   {
     EXPECT_NEAR((field.posts[i].position - expected[i]).norm(), 0.f, 1e-6f) << i;
     EXPECT_EQ(field.posts[i].side, sides[i]) << i;
@@ -80,10 +83,10 @@ TEST(FieldModel, SamplesLieOnTheMarkingsAndCoverThem)
   const std::vector<FieldModel::Sample> samples = field.sample(0.1f);
   std::vector<int> perLine(field.lines.size(), 0);
   int onCircle = 0;
-  for(const FieldModel::Sample& sample : samples)
+  for (const FieldModel::Sample& sample : samples)
   {
     EXPECT_LT(field.distanceToMarkings(sample.point), 1e-5f);
-    if(sample.line >= 0)
+    if (sample.line >= 0)
     {
       ++perLine[static_cast<std::size_t>(sample.line)];
       const FieldLine& line = field.lines[static_cast<std::size_t>(sample.line)];
@@ -95,28 +98,31 @@ TEST(FieldModel, SamplesLieOnTheMarkingsAndCoverThem)
       EXPECT_NEAR(sample.point.norm(), 0.75f, 1e-5f);
     }
   }
-  for(std::size_t i = 0; i < field.lines.size(); ++i)
+  for (std::size_t i = 0; i < field.lines.size(); ++i)
   {
     const float length = (field.lines[i].to - field.lines[i].from).norm();
     EXPECT_GE(perLine[i], 2) << i;
     EXPECT_LE(length / static_cast<float>(perLine[i] - 1), 0.15f) << i; // about 0.1 apart
   }
   EXPECT_EQ(onCircle, static_cast<int>(std::lround(2.f * 3.14159265f * 0.75f / 0.1f)));
-  // 5 outer/centre lines, 3 a penalty area, 3 a goal area, 2 bars a penalty mark, 1 more at the centre.
+  // 5 outer/centre lines, 3 a penalty area, 3 a goal area, 2 bars a penalty mark, 1 more at the
+  // centre.
   EXPECT_EQ(field.lines.size(), 5u + 2u * (3u + 3u + 2u) + 1u);
 }
 
 TEST(LineDistanceMap, AgreesWithTheExactDistanceWithinTheBilinearBound)
 {
-  for(const FieldDimensions& dimensions : {FieldDimensions{}, currentField()})
+  for (const FieldDimensions& dimensions : {FieldDimensions{}, currentField()})
   {
     const FieldModel field{dimensions};
     const LineDistanceMap map(field, 0.02f, 0.5f);
     std::mt19937 random(3);
-    std::uniform_real_distribution<float> x(-field.carpetHalfLength - 0.5f, field.carpetHalfLength + 0.5f);
-    std::uniform_real_distribution<float> y(-field.carpetHalfWidth - 0.5f, field.carpetHalfWidth + 0.5f);
+    std::uniform_real_distribution<float> x(-field.carpetHalfLength - 0.5f,
+                                            field.carpetHalfLength + 0.5f);
+    std::uniform_real_distribution<float> y(-field.carpetHalfWidth - 0.5f,
+                                            field.carpetHalfWidth + 0.5f);
     float worst = 0.f;
-    for(int i = 0; i < 5000; ++i)
+    for (int i = 0; i < 5000; ++i)
     {
       const Eigen::Vector2f p(x(random), y(random));
       worst = std::max(worst, std::abs(map.distance(p) - field.distanceToMarkings(p)));
@@ -124,7 +130,8 @@ TEST(LineDistanceMap, AgreesWithTheExactDistanceWithinTheBilinearBound)
     EXPECT_LE(worst, 0.02f / std::sqrt(2.f) + 1e-4f);
     // Beyond the map: the value at the border plus the way there, so never less than the
     // truth (triangle inequality) and never more than twice the way out on top.
-    for(const Eigen::Vector2f& p : {Eigen::Vector2f(10.f, 0.f), Eigen::Vector2f(-7.f, 6.f), Eigen::Vector2f(0.f, -9.f)})
+    for (const Eigen::Vector2f& p :
+         {Eigen::Vector2f(10.f, 0.f), Eigen::Vector2f(-7.f, 6.f), Eigen::Vector2f(0.f, -9.f)})
     {
       const float exact = field.distanceToMarkings(p);
       const float way = std::hypot(std::max(0.f, std::abs(p.x()) - field.carpetHalfLength - 0.5f),

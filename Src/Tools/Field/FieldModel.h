@@ -32,11 +32,16 @@ struct FieldPost
 /** Half the size of the penalty and centre marks' crosses (rules: 0.1 m crosses). */
 constexpr float markHalfSize = 0.05f;
 
-/** x of the goal posts' centres: their field-side faces flush with the goal line's field-side edge. */
-inline float goalPostCentreX(const FieldDimensions& f) { return f.halfLength() - f.lineWidth + f.goalPostRadius; }
+/** x of the goal posts' centres: their field-side faces flush with the goal line's field-side edge.
+ */
+inline float goalPostCentreX(const FieldDimensions& f)
+{
+  return f.halfLength() - f.lineWidth + f.goalPostRadius;
+}
 
 /** Distance from p to the segment a-b. */
-float distanceToSegment(const Eigen::Vector2f& p, const Eigen::Vector2f& a, const Eigen::Vector2f& b);
+float distanceToSegment(const Eigen::Vector2f& p, const Eigen::Vector2f& a,
+                        const Eigen::Vector2f& b);
 
 struct FieldModel
 {

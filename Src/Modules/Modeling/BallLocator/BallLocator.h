@@ -18,14 +18,15 @@ namespace tessera
 {
 struct BallLocatorParameters
 {
-  float accelerationDeviation = 1.f;    // m/s^2: unmodelled kicks and pushes (process noise)
-  float deceleration = 0.7f;            // m/s^2 of a freely rolling ball (the simulator's carpet)
-  float measurementDeviation = 0.03f;   // m at the robot
+  float accelerationDeviation = 1.f;  // m/s^2: unmodelled kicks and pushes (process noise)
+  float deceleration = 0.7f;          // m/s^2 of a freely rolling ball (the simulator's carpet)
+  float measurementDeviation = 0.03f; // m at the robot
   float measurementDeviationPerMetre = 0.05f; // m more per metre of distance
-  float initialVelocityDeviation = 1.f; // m/s, when the filter starts from one percept
-  float gate = 13.8f;                   // squared Mahalanobis distance (2 dof, 0.1%) beyond which a percept restarts it
-  float validFor = 2.f;                 // s after the last percept that the model is valid
-  float maxSpeed = 8.f;                 // m/s; faster is a bad estimate
+  float initialVelocityDeviation = 1.f;       // m/s, when the filter starts from one percept
+  // squared Mahalanobis distance (2 dof, 0.1%) beyond which a percept restarts it
+  float gate = 13.8f;
+  float validFor = 2.f; // s after the last percept that the model is valid
+  float maxSpeed = 8.f; // m/s; faster is a bad estimate
 };
 TESSERA_SERIALIZE(BallLocatorParameters, accelerationDeviation, deceleration, measurementDeviation,
                   measurementDeviationPerMetre, initialVelocityDeviation, gate, validFor, maxSpeed)

@@ -75,64 +75,73 @@ struct SelfLocatorParameters
   bool resetOnGameState = true;            // place again on entering INITIAL / return from penalty
 
   // Motion model: noise of the odometry offset per frame.
-  float translationNoise = 0.1f;     // relative to the distance walked
-  float rotationNoise = 0.1f;        // relative to the rotation
-  float rotationPerMetre = 0.1f;     // rad of rotation error per metre walked
+  float translationNoise = 0.1f;       // relative to the distance walked
+  float rotationNoise = 0.1f;          // relative to the rotation
+  float rotationPerMetre = 0.1f;       // rad of rotation error per metre walked
   float translationDiffusion = 0.004f; // m every frame, keeps the particles from collapsing
   float rotationDiffusion = 0.004f;    // rad every frame
 
   // Sensor models (Gaussian errors; each percept may be an outlier with this probability).
   float outlierProbability = 0.1f;
-  float postBearingDeviation = 0.05f;  // rad
-  float postDistanceDeviation = 0.15f; // relative to the distance
+  float postBearingDeviation = 0.05f;    // rad
+  float postDistanceDeviation = 0.15f;   // relative to the distance
   float postMinDistanceDeviation = 0.1f; // m
-  float lineDeviation = 0.05f;         // m at the robot
-  float lineDeviationPerMetre = 0.05f; // m more per metre of distance
-  int maxLinePoints = 40;              // an even subset of the percept's points
-  float effectiveLinePoints = 10.f;    // the line points of a frame count as at most this many independent ones
-  float circleDeviation = 0.15f;       // m, of the centre, plus lineDeviationPerMetre per metre
+  float lineDeviation = 0.05f;           // m at the robot
+  float lineDeviationPerMetre = 0.05f;   // m more per metre of distance
+  int maxLinePoints = 40;                // an even subset of the percept's points
+  // the line points of a frame count as at most this many independent ones
+  float effectiveLinePoints = 10.f;
+  float circleDeviation = 0.15f; // m, of the centre, plus lineDeviationPerMetre per metre
 
   // Compass (OrientationPDF).
   bool useOrientationPDF = true;
   float minInformativeness = 0.05f; // a flatter density is ignored
   float orientationFloor = 0.1f;    // the density is mixed with this much of a flat one
-  float maxCompassDeviation = 0.5f; // rad: a density peaked further from the estimate and its mirror image is ignored
-  float sideWindow = 1.5707964f;    // rad either side of the estimate's orientation that counts as it
-  float compassSideGain = 0.1f;     // of the compass's log-odds of the side added each frame
-  float flipBelow = 0.1f;           // side confidence below which the particles are mirrored
+  // rad: a density peaked further from the estimate and its mirror image is ignored
+  float maxCompassDeviation = 0.5f;
+  float sideWindow = 1.5707964f; // rad either side of the estimate's orientation that counts as it
+  float compassSideGain = 0.1f;  // of the compass's log-odds of the side added each frame
+  float flipBelow = 0.1f;        // side confidence below which the particles are mirrored
   float knownSideConfidence = 0.99f; // after a placement on the own half
-  float maxSideConfidence = 0.999f;  // the belief in the side saturates here, so it can turn quickly
+  float maxSideConfidence = 0.999f; // the belief in the side saturates here, so it can turn quickly
 
   // Augmented MCL with sensor resetting.
-  float alphaSlow = 0.01f;       // rate of the long-term average of the percepts' likelihood
-  float alphaFast = 0.2f;        // rate of the short-term average
-  float resetRatio = 0.9f;       // short below this times long: start resetting
-  float expectedLikelihood = 0.8f; // per percept, at the right pose: where the long-term average starts
-  float maxResetFraction = 0.2f; // of the particles replaced in one frame
+  float alphaSlow = 0.01f; // rate of the long-term average of the percepts' likelihood
+  float alphaFast = 0.2f;  // rate of the short-term average
+  float resetRatio = 0.9f; // short below this times long: start resetting
+  // per percept, at the right pose: where the long-term average starts
+  float expectedLikelihood = 0.8f;
+  float maxResetFraction = 0.2f;   // of the particles replaced in one frame
   float goalWidthTolerance = 0.3f; // m: two posts this close to the goal's width apart are one goal
 
   // Resampling and estimate.
-  float resampleThreshold = 0.6f; // effective sample size below this fraction of particles: resample
-  float clusterRadius = 0.5f;     // m: particles this close (and clusterAngle) form a cluster
-  float clusterAngle = 0.5f;      // rad
-  float keepClusterRatio = 1.5f;  // the last estimate's cluster stays unless another is this much heavier
-  float validityRate = 0.1f;      // per frame with percepts, of the validity's running average
-  float minValidity = 0.5f;       // after a uniform start, RobotPose is valid from this on
+  // effective sample size below this fraction of particles: resample
+  float resampleThreshold = 0.6f;
+  float clusterRadius = 0.5f; // m: particles this close (and clusterAngle) form a cluster
+  float clusterAngle = 0.5f;  // rad
+  // the last estimate's cluster stays unless another is this much heavier
+  float keepClusterRatio = 1.5f;
+  float validityRate = 0.1f; // per frame with percepts, of the validity's running average
+  float minValidity = 0.5f;  // after a uniform start, RobotPose is valid from this on
 };
-TESSERA_SERIALIZE(SelfLocatorParameters, particles, seed, initialPlacement, startPose, startDeviation,
-                  startRotationDeviation, resetOnGameState, translationNoise, rotationNoise, rotationPerMetre,
-                  translationDiffusion, rotationDiffusion, outlierProbability, postBearingDeviation,
-                  postDistanceDeviation, postMinDistanceDeviation, lineDeviation, lineDeviationPerMetre, maxLinePoints,
-                  effectiveLinePoints, circleDeviation, useOrientationPDF, minInformativeness, orientationFloor,
-                  maxCompassDeviation, sideWindow, compassSideGain, flipBelow, knownSideConfidence, maxSideConfidence, alphaSlow, alphaFast, resetRatio, expectedLikelihood, maxResetFraction, goalWidthTolerance,
-                  resampleThreshold, clusterRadius, clusterAngle, keepClusterRatio, validityRate, minValidity)
+TESSERA_SERIALIZE(SelfLocatorParameters, particles, seed, initialPlacement, startPose,
+                  startDeviation, startRotationDeviation, resetOnGameState, translationNoise,
+                  rotationNoise, rotationPerMetre, translationDiffusion, rotationDiffusion,
+                  outlierProbability, postBearingDeviation, postDistanceDeviation,
+                  postMinDistanceDeviation, lineDeviation, lineDeviationPerMetre, maxLinePoints,
+                  effectiveLinePoints, circleDeviation, useOrientationPDF, minInformativeness,
+                  orientationFloor, maxCompassDeviation, sideWindow, compassSideGain, flipBelow,
+                  knownSideConfidence, maxSideConfidence, alphaSlow, alphaFast, resetRatio,
+                  expectedLikelihood, maxResetFraction, goalWidthTolerance, resampleThreshold,
+                  clusterRadius, clusterAngle, keepClusterRatio, validityRate, minValidity)
 
 /**
  * The pose that sees the posts of one goal at `left` and `right` (robot frame; left as
  * seen from the field, so at the larger bearing) if they are the opponent goal's; the
  * second pose is its mirror image, which sees the own goal the same way.
  */
-std::array<Pose2f, 2> posesFromGoal(const Eigen::Vector2f& left, const Eigen::Vector2f& right, const FieldModel& field);
+std::array<Pose2f, 2> posesFromGoal(const Eigen::Vector2f& left, const Eigen::Vector2f& right,
+                                    const FieldModel& field);
 
 /**
  * The pose that sees a post standing at `post` (field frame) at `bearing` and `distance`,
@@ -144,7 +153,8 @@ struct Particle
 {
   Pose2f pose;
   float weight = 1.f;
-  Eigen::Vector2f heading = Eigen::Vector2f::UnitX(); // (cos, sin) of the rotation, while estimating
+  // (cos, sin) of the rotation, while estimating
+  Eigen::Vector2f heading = Eigen::Vector2f::UnitX();
 };
 
 class SelfLocator : public Module
@@ -208,8 +218,9 @@ private:
   float slowAverage = 0.f, fastAverage = 0.f; // of the per-percept likelihood
   bool averagesStarted = false;
   std::optional<Pose2f> lastEstimate;
-  bool estimateKnown = false; // the start was a known placement, or the validity reached minValidity
-  float sideOdds = 0.f;       // log-odds that the estimate is not the mirror image of the truth
+  // the start was a known placement, or the validity reached minValidity
+  bool estimateKnown = false;
+  float sideOdds = 0.f; // log-odds that the estimate is not the mirror image of the truth
   float validity = 0.f;
   float clusterRadiusSquared = 0.f, clusterCosine = 1.f;
 };

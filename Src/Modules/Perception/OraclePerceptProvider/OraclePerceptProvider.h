@@ -38,12 +38,13 @@ struct OraclePerceptProviderParameters
   float postDistanceDeviation = 0.05f; // relative to the distance
   float postMissRate = 0.1f;           // chance that a post in view is not reported
   float maxPostDistance = 6.f;         // m
-  bool sideFromCrossbar = true;  // left/right known when the crossbar next to the post is in the image
-  float falsePostRate = 0.f;     // chance per frame of one post where there is none (in view, random)
+  // left/right known when the crossbar next to the post is in the image
+  bool sideFromCrossbar = true;
+  float falsePostRate = 0.f; // chance per frame of one post where there is none (in view, random)
 
   // Field lines: points every linePointSpacing along the markings, noisy in the robot frame.
-  float linePointSpacing = 0.1f; // m, on the field
-  float lineDeviation = 0.02f;   // m at the robot
+  float linePointSpacing = 0.1f;       // m, on the field
+  float lineDeviation = 0.02f;         // m at the robot
   float lineDeviationPerMetre = 0.02f; // m more per metre of distance
   float lineMissRate = 0.2f;
   float maxLineDistance = 3.f; // m
@@ -53,15 +54,17 @@ struct OraclePerceptProviderParameters
   float circleDeviation = 0.05f; // m, of its centre, plus lineDeviationPerMetre per metre
 
   // Ball: the centre's ground point, noisy in the robot frame.
-  float ballDeviation = 0.02f;   // m at the robot
+  float ballDeviation = 0.02f; // m at the robot
   float ballDeviationPerMetre = 0.03f;
   float ballMissRate = 0.1f;
   float maxBallDistance = 5.f;
 };
-TESSERA_SERIALIZE(OraclePerceptProviderParameters, seed, postBearingDeviation, postDistanceDeviation, postMissRate,
-                  maxPostDistance, sideFromCrossbar, falsePostRate, linePointSpacing, lineDeviation,
-                  lineDeviationPerMetre, lineMissRate, maxLineDistance, maxLinePoints, minCirclePoints,
-                  circleMissRate, circleDeviation, ballDeviation, ballDeviationPerMetre, ballMissRate, maxBallDistance)
+TESSERA_SERIALIZE(OraclePerceptProviderParameters, seed, postBearingDeviation,
+                  postDistanceDeviation, postMissRate, maxPostDistance, sideFromCrossbar,
+                  falsePostRate, linePointSpacing, lineDeviation, lineDeviationPerMetre,
+                  lineMissRate, maxLineDistance, maxLinePoints, minCirclePoints, circleMissRate,
+                  circleDeviation, ballDeviation, ballDeviationPerMetre, ballMissRate,
+                  maxBallDistance)
 
 class OraclePerceptProvider : public Module
 {
