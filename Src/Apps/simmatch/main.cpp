@@ -40,6 +40,7 @@ const char* usage =
     "  --out        default Build/Reports/simmatch\n"
     "  --log        a log per robot (logger.json's selection) in DIR/match-<seed>/logs\n"
     "  --snapshot   time (s) of the camera figure (default mid-match); --min-tiles N for the compass statistics\n"
+    "  --report-only  plays nothing: writes the reports again from DIR's match-*/match.json (same options)\n"
     "A progress bar (simulated time, real-time factor) is drawn when stderr is a terminal.\n";
 
 struct Options
@@ -54,6 +55,7 @@ struct Options
   int players = 0;
   std::filesystem::path out = "Build/Reports/simmatch";
   bool log = false;
+  bool reportOnly = false;
   double snapshot = -1.0;
   std::filesystem::path configRoot = "Config";
   std::string robot = "Default", location;
@@ -136,6 +138,8 @@ Options parse(const std::vector<std::string>& args)
       o.out = value();
     else if(a == "--log")
       o.log = true;
+    else if(a == "--report-only")
+      o.reportOnly = true;
     else if(a == "--snapshot")
       o.snapshot = parseNumber(a, value());
     else if(a == "--min-tiles")
@@ -288,6 +292,8 @@ int main(int argc, char** argv)
     std::map<pid_t, std::size_t> byPid;
     bool failed = false;
     auto lastDraw = start - std::chrono::seconds(1);
+    if(o.reportOnly)
+      done = jobs.size();
     while(done < jobs.size())
     {
       while(running < static_cast<std::size_t>(o.jobs) && next < jobs.size())
@@ -391,7 +397,7 @@ int main(int argc, char** argv)
       writeJsonFile(folder / "timing.json", timing);
       writeTextFile(folder / "report.md", reportMarkdown(report, timing));
       std::cout << "simmatch: " << scene.name << ", scenario " << scenario << ", " << matches.size() << " match"
-                << (matches.size() == 1 ? "" : "es") << " of " << duration << " s, " << perTeam << " robots a team"
+                << (matches.size() == 1 ? "" : "es") << " of " << duration << " s, " << perTeam << (perTeam == 1 ? " robot" : " robots") << " a team"
                 << std::fixed << std::setprecision(2) << ", real-time factor " << rtf << "x\n"
                 << summaryTable(report) << "report: " << (folder / "report.md").string() << "\n\n";
       reports.push_back(report);

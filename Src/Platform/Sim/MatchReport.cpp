@@ -630,7 +630,7 @@ std::string reportMarkdown(const nlohmann::json& report, const nlohmann::json& t
      << "\n\n";
   md << matches << " match" << (matches == 1 ? "" : "es") << " of " << report.value("duration", 0.0)
      << " simulated s, seeds " << report["seeds"].dump() << ", " << report.value("playersPerTeam", 0)
-     << " robots a team, robot configuration " << report.value("robot", std::string()) << ", location "
+     << (report.value("playersPerTeam", 0) == 1 ? " robot" : " robots") << " a team, robot configuration " << report.value("robot", std::string()) << ", location "
      << report.value("location", std::string()) << ".\n\n";
 
   md << "## Summary (mean ± standard deviation over matches)\n\n";
@@ -643,6 +643,38 @@ std::string reportMarkdown(const nlohmann::json& report, const nlohmann::json& t
     rows.push_back(row);
   }
   md << markdownTable({"", "team 1", "team 2", "all robots"}, rows) << "\n";
+
+  // The issue's targets, judged on the means over the matches.
+  {
+    const nlohmann::json& all = report["summary"]["all"];
+    auto mean = [&](const char* key) { return all[key]["mean"].is_number() ? all[key]["mean"].get<double>() : nan; };
+    auto verdict = [](bool known, bool met) { return !known ? std::string("–") : met ? std::string("met") : std::string("missed"); };
+    const double correct = mean("correctShare"), ownGoals = mean("ownGoals"), recovery = mean("recoveryRate");
+    double rtf = nan;
+    if(timing.contains("matches") && !timing["matches"].empty())
+    {
+      rtf = 0.0;
+      for(const nlohmann::json& m : timing["matches"])
+        rtf += m["realTimeFactor"].get<double>() / static_cast<double>(timing["matches"].size());
+    }
+    const int perTeam = report.value("playersPerTeam", 0);
+    const double rtfTarget = perTeam <= 1 ? 3.0 : perTeam >= 4 ? 1.0 : nan;
+    md << "## Targets (issue 7; all robots, mean over the matches)\n\n";
+    std::ostringstream rtfText;
+    rtfText << std::fixed << std::setprecision(2) << rtf << "x";
+    md << markdownTable({"target", "measured", ""},
+                        {{"correct playing direction >= 99 % of playing time", format(correct, Headline::share),
+                          verdict(std::isfinite(correct), correct >= 0.99)},
+                         {"no own goals", format(ownGoals, Headline::count), verdict(std::isfinite(ownGoals), ownGoals == 0.0)},
+                         {"recovery to the correct side after >= 99 % of falls and penalties", format(recovery, Headline::share),
+                          verdict(std::isfinite(recovery), recovery >= 0.99)},
+                         {perTeam <= 1 ? "real-time factor >= 3x (1 robot a team, upper camera at 30 Hz)"
+                                       : perTeam >= 4 ? "real-time factor >= 1x (4 robots a team, upper camera at 30 Hz)"
+                                                      : "real-time factor (no target for this team size)",
+                          std::isfinite(rtf) ? rtfText.str() : "–", verdict(std::isfinite(rtf) && std::isfinite(rtfTarget), rtf >= rtfTarget)}})
+       << "\nThe real-time factor is wall-clock and depends on what else runs on the machine; timing.json also has "
+          "simulated seconds per CPU second.\n\n";
+  }
 
   md << "## Matches\n\n";
   for(const nlohmann::json& m : report["matches"])
