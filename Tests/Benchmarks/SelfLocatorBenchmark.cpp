@@ -12,8 +12,8 @@ namespace
 {
 Module& moduleOf(Cycle& cycle, const std::string& name)
 {
-  for (const ModuleGraph::Node& node : cycle.graph().nodes())
-    if (node.name == name)
+  for(const ModuleGraph::Node& node : cycle.graph().nodes())
+    if(node.name == name)
       return *node.module;
   throw std::runtime_error("no module " + name);
 }
@@ -29,15 +29,14 @@ test::ScenarioSettings settings(int particles, bool compass)
 
 void selfLocatorUpdate(benchmark::State& state)
 {
-  test::LocalizationScenario scenario(
-      settings(static_cast<int>(state.range(0)), state.range(1) != 0));
+  test::LocalizationScenario scenario(settings(static_cast<int>(state.range(0)), state.range(1) != 0));
   // Converged, and at a frame that sees posts and lines.
   scenario.run(90);
   const Blackboard& b = scenario.cycle.blackboard();
-  while (b.get<GoalPercept>().posts.empty() || b.get<LinePercept>().points.size() < 20)
+  while(b.get<GoalPercept>().posts.empty() || b.get<LinePercept>().points.size() < 20)
     scenario.step();
   Module& locator = moduleOf(scenario.cycle, "SelfLocator");
-  for (auto _ : state)
+  for(auto _ : state)
   {
     locator.update();
     benchmark::DoNotOptimize(b.get<RobotPose>().pose.translation.x());
@@ -54,7 +53,7 @@ void scenarioFrame(benchmark::State& state)
 {
   test::LocalizationScenario scenario(settings(200, true));
   scenario.run(30);
-  for (auto _ : state)
+  for(auto _ : state)
     scenario.step();
 }
 BENCHMARK(scenarioFrame)->Unit(benchmark::kMicrosecond);
@@ -62,7 +61,7 @@ BENCHMARK(scenarioFrame)->Unit(benchmark::kMicrosecond);
 void lineDistanceMap(benchmark::State& state)
 {
   const FieldModel field{FieldDimensions{}};
-  for (auto _ : state)
+  for(auto _ : state)
   {
     LineDistanceMap map(field);
     benchmark::DoNotOptimize(map.distance({0.f, 0.f}));

@@ -16,9 +16,8 @@ namespace
 {
 struct Locator
 {
-  Cycle cycle{
-      Config::fromRoot(TESSERA_SOURCE_DIR "/Config"),
-      ModulesConfig{{"BallPercept", "OdometryData", "FrameInfo"}, {{"BallModel", "BallLocator"}}}};
+  Cycle cycle{Config::fromRoot(TESSERA_SOURCE_DIR "/Config"),
+              ModulesConfig{{"BallPercept", "OdometryData", "FrameInfo"}, {{"BallModel", "BallLocator"}}}};
   double time = 0.0;
   Pose2f odometry;
 
@@ -33,7 +32,7 @@ struct Locator
     b.provide<OdometryData>().odometry = odometry;
     BallPercept& percept = b.provide<BallPercept>();
     percept.seen = seen.has_value();
-    if (seen)
+    if(seen)
       percept.position = *seen;
     cycle.run();
     return b.get<BallModel>();
@@ -49,7 +48,7 @@ TEST(BallLocator, AStillBallIsAveragedToWithinItsStandardError)
   const Eigen::Vector2f truth(1.5f, -0.4f);
   const int frames = 300;
   BallModel model;
-  for (int i = 0; i < frames; ++i)
+  for(int i = 0; i < frames; ++i)
     model = locator.frame(truth + Eigen::Vector2f(noise(random), noise(random)));
   ASSERT_TRUE(model.isValid);
   // The filter forgets slowly (process noise), so it does not reach 0.05 / sqrt(300) = 0.003;
@@ -62,18 +61,18 @@ TEST(BallLocator, AStillBallIsAveragedToWithinItsStandardError)
 TEST(BallLocator, TheRobotsOwnMotionMovesTheBallInItsFrame)
 {
   Locator locator;
-  for (int i = 0; i < 30; ++i)
+  for(int i = 0; i < 30; ++i)
     locator.frame(Eigen::Vector2f(2.f, 0.5f));
   // Unseen while walking 1 m forward (0.2 m/s, 150 frames): the ball, still on the field,
   // comes 1 m closer.
   BallModel model;
-  for (int i = 0; i < 150; ++i)
+  for(int i = 0; i < 150; ++i)
     model = locator.frame(std::nullopt, Pose2f(0.f, 0.2f / 30.f, 0.f));
   EXPECT_NEAR(model.position.x(), 1.f, 0.02f);
   EXPECT_NEAR(model.position.y(), 0.5f, 0.02f);
   // Turning left by 90 degrees on the spot: what was 1 ahead and 0.5 left is now 0.5 ahead
   // and 1 to the right, (x, y) -> (y, -x).
-  for (int i = 0; i < 30; ++i)
+  for(int i = 0; i < 30; ++i)
     model = locator.frame(std::nullopt, Pose2f(pi / 2.f / 30.f, 0.f, 0.f));
   EXPECT_NEAR(model.position.x(), 0.5f, 0.02f);
   EXPECT_NEAR(model.position.y(), -1.f, 0.02f);
@@ -86,7 +85,7 @@ TEST(BallLocator, ARollingBallSlowsDownAndStopsWhereTheDecelerationSays)
   Locator locator;
   BallModel model;
   const int seenFrames = 24; // 0.8 s
-  for (int i = 0; i < seenFrames; ++i)
+  for(int i = 0; i < seenFrames; ++i)
   {
     const float t = static_cast<float>(i) / 30.f;
     model = locator.frame(Eigen::Vector2f(1.f + t - 0.35f * t * t, 0.f));
@@ -94,7 +93,7 @@ TEST(BallLocator, ARollingBallSlowsDownAndStopsWhereTheDecelerationSays)
   const float t = static_cast<float>(seenFrames - 1) / 30.f;
   EXPECT_NEAR(model.velocity.x(), 1.f - 0.7f * t, 0.1f);
   EXPECT_NEAR(model.velocity.y(), 0.f, 0.05f);
-  for (int i = 0; i < 60; ++i)
+  for(int i = 0; i < 60; ++i)
     model = locator.frame(std::nullopt);
   EXPECT_NEAR(model.position.x(), 1.f + 1.f / 1.4f, 0.05f);
   EXPECT_NEAR(model.velocity.norm(), 0.f, 1e-6f);
@@ -103,7 +102,7 @@ TEST(BallLocator, ARollingBallSlowsDownAndStopsWhereTheDecelerationSays)
 TEST(BallLocator, AKickedBallStartsAfreshAndAnOldOneTimesOut)
 {
   Locator locator;
-  for (int i = 0; i < 30; ++i)
+  for(int i = 0; i < 30; ++i)
     locator.frame(Eigen::Vector2f(0.3f, 0.f));
   // Suddenly 2 m away: not the same ball as predicted, so the model jumps there.
   BallModel model = locator.frame(Eigen::Vector2f(2.3f, 1.f));
@@ -111,10 +110,10 @@ TEST(BallLocator, AKickedBallStartsAfreshAndAnOldOneTimesOut)
   EXPECT_NEAR(model.position.y(), 1.f, 1e-5f);
   EXPECT_TRUE(model.isValid);
   // validFor = 2 s: still valid after 1.9 s unseen, not after 2.1 s.
-  for (int i = 0; i < 57; ++i)
+  for(int i = 0; i < 57; ++i)
     model = locator.frame(std::nullopt);
   EXPECT_TRUE(model.isValid);
-  for (int i = 0; i < 6; ++i)
+  for(int i = 0; i < 6; ++i)
     model = locator.frame(std::nullopt);
   EXPECT_FALSE(model.isValid);
 

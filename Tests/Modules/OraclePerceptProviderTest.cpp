@@ -29,17 +29,15 @@ CameraInfo simpleCamera()
 CameraMatrix camera(float pitch = 0.f)
 {
   CameraMatrix m;
-  m.pose =
-      Eigen::Translation3f(0.f, 0.f, height) * Eigen::AngleAxisf(pitch, Eigen::Vector3f::UnitY());
+  m.pose = Eigen::Translation3f(0.f, 0.f, height) * Eigen::AngleAxisf(pitch, Eigen::Vector3f::UnitY());
   m.isValid = true;
   return m;
 }
 
-const nlohmann::json noiseless = {
-    {"postBearingDeviation", 0},  {"postDistanceDeviation", 0}, {"postMissRate", 0},
-    {"lineDeviation", 0},         {"lineDeviationPerMetre", 0}, {"lineMissRate", 0},
-    {"circleMissRate", 0},        {"circleDeviation", 0},       {"ballDeviation", 0},
-    {"ballDeviationPerMetre", 0}, {"ballMissRate", 0},          {"maxLinePoints", 1000}};
+const nlohmann::json noiseless = {{"postBearingDeviation", 0},  {"postDistanceDeviation", 0}, {"postMissRate", 0},
+                                  {"lineDeviation", 0},         {"lineDeviationPerMetre", 0}, {"lineMissRate", 0},
+                                  {"circleMissRate", 0},        {"circleDeviation", 0},       {"ballDeviation", 0},
+                                  {"ballDeviationPerMetre", 0}, {"ballMissRate", 0},          {"maxLinePoints", 1000}};
 
 struct Oracle
 {
@@ -51,8 +49,8 @@ struct Oracle
               config.setOverride("oraclePerceptProvider", parameters);
               return config;
             }(),
-            ModulesConfig{{"GroundTruthRobotPose", "GroundTruthBall", "FieldDimensions",
-                           "CameraMatrix", "CameraInfo", "FrameInfo"},
+            ModulesConfig{{"GroundTruthRobotPose", "GroundTruthBall", "FieldDimensions", "CameraMatrix", "CameraInfo",
+                           "FrameInfo"},
                           {{"GoalPercept", "OraclePerceptProvider"},
                            {"LinePercept", "OraclePerceptProvider"},
                            {"BallPercept", "OraclePerceptProvider"}}})
@@ -82,8 +80,8 @@ struct Oracle
 
 const GoalPost* postAt(const GoalPercept& percept, float bearing)
 {
-  for (const GoalPost& post : percept.posts)
-    if (std::abs(post.bearing - bearing) < 0.01f)
+  for(const GoalPost& post : percept.posts)
+    if(std::abs(post.bearing - bearing) < 0.01f)
       return &post;
   return nullptr;
 }
@@ -98,7 +96,7 @@ TEST(OraclePerceptProvider, PostsWithoutNoiseAreWhereTheyStand)
   oracle.see(Pose2f());
   const GoalPercept& percept = oracle.goals();
   ASSERT_EQ(percept.posts.size(), 2u);
-  for (const float sign : {1.f, -1.f})
+  for(const float sign : {1.f, -1.f})
   {
     const GoalPost* post = postAt(percept, sign * std::atan(0.25f));
     ASSERT_NE(post, nullptr);
@@ -150,8 +148,7 @@ TEST(OraclePerceptProvider, APostsSideIsKnownOnlyWhenTheCrossbarBesideItIsInTheI
   pitched.cycle.blackboard().provide<CameraMatrix>() = camera(0.5f);
   pitched.see(Pose2f(0.f, 2.f, 0.4f));
   ASSERT_EQ(pitched.goals().posts.size(), 1u);
-  const float depth = std::cos(0.5f) + 0.5f * std::sin(0.5f),
-              up = std::sin(0.5f) - 0.5f * std::cos(0.5f);
+  const float depth = std::cos(0.5f) + 0.5f * std::sin(0.5f), up = std::sin(0.5f) - 0.5f * std::cos(0.5f);
   EXPECT_NEAR(pitched.goals().posts[0].positionInImage.y(), 240.f - 320.f * up / depth, 1e-2f);
   EXPECT_EQ(pitched.goals().posts[0].side, PostSide::unknown);
 
@@ -174,10 +171,10 @@ TEST(OraclePerceptProvider, NoiseAndMissesAreWhatIsConfigured)
   int seen = 0;
   double sumRatio = 0.0, sumRatio2 = 0.0, sumBearing = 0.0, sumBearing2 = 0.0;
   const float trueDistance = std::sqrt(9.5625f), trueBearing = std::atan(0.25f);
-  for (int i = 0; i < frames; ++i)
+  for(int i = 0; i < frames; ++i)
   {
     oracle.see(Pose2f());
-    for (const GoalPost& post : oracle.goals().posts)
+    for(const GoalPost& post : oracle.goals().posts)
     {
       ++seen;
       const double ratio = post.distance / trueDistance;
@@ -206,7 +203,7 @@ TEST(OraclePerceptProvider, LinePointsLieOnTheMarkingsInTheImage)
   const LinePercept& lines = oracle.lines();
   const FieldModel field{FieldDimensions{}};
   ASSERT_GT(lines.points.size(), 20u);
-  for (const Eigen::Vector2f& point : lines.points)
+  for(const Eigen::Vector2f& point : lines.points)
   {
     // Level pinhole: a ground point x ahead, y left is at u = 320 - 320 y / x, v = 240 + 160 / x.
     const float u = 320.f - 320.f * point.y() / point.x(), v = 240.f + 160.f / point.x();
@@ -217,10 +214,9 @@ TEST(OraclePerceptProvider, LinePointsLieOnTheMarkingsInTheImage)
     EXPECT_LT(field.distanceToMarkings(point + Eigen::Vector2f(-1.5f, 0.f)), 1e-4f);
   }
   ASSERT_FALSE(lines.segments.empty());
-  for (const LineSegment& segment : lines.segments)
-    for (const float t : {0.f, 0.5f, 1.f})
-      EXPECT_LT(field.distanceToMarkings(segment.from + t * (segment.to - segment.from) +
-                                         Eigen::Vector2f(-1.5f, 0.f)),
+  for(const LineSegment& segment : lines.segments)
+    for(const float t : {0.f, 0.5f, 1.f})
+      EXPECT_LT(field.distanceToMarkings(segment.from + t * (segment.to - segment.from) + Eigen::Vector2f(-1.5f, 0.f)),
                 1e-4f);
   ASSERT_TRUE(lines.centreCircleSeen);
   EXPECT_NEAR(lines.centreCircle.x(), 1.5f, 1e-5f);
@@ -232,7 +228,7 @@ TEST(OraclePerceptProvider, LinePointsLieOnTheMarkingsInTheImage)
   Oracle limited(few);
   limited.see(Pose2f(0.f, -1.5f, 0.f));
   EXPECT_EQ(limited.lines().points.size(), 10u);
-  for (const Eigen::Vector2f& point : limited.lines().points)
+  for(const Eigen::Vector2f& point : limited.lines().points)
     EXPECT_LT(field.distanceToMarkings(point + Eigen::Vector2f(-1.5f, 0.f)), 1e-4f);
 }
 
@@ -248,8 +244,7 @@ TEST(OraclePerceptProvider, TheBallWhereItLiesWhenInView)
   EXPECT_NEAR(ball.position.y(), 0.5f, 1e-5f);
   EXPECT_NEAR(ball.positionInImage.x(), 240.f, 1e-3f);
   EXPECT_NEAR(ball.positionInImage.y(), 240.f + 160.f * 0.935f / 2.f, 1e-3f);
-  EXPECT_NEAR(ball.radiusInImage, 320.f * 0.0325f / std::sqrt(4.f + 0.25f + 0.4675f * 0.4675f),
-              1e-3f);
+  EXPECT_NEAR(ball.radiusInImage, 320.f * 0.0325f / std::sqrt(4.f + 0.25f + 0.4675f * 0.4675f), 1e-3f);
   oracle.see(Pose2f(), {-2.f, 0.5f}); // behind
   EXPECT_FALSE(oracle.ball().seen);
   oracle.see(Pose2f(), {2.7f, 0.f});
@@ -284,12 +279,12 @@ TEST(OraclePerceptProvider, SameSeedSamePerceptsOtherSeedOtherPercepts)
     parameters["falsePostRate"] = 0.3;
     Oracle oracle(parameters);
     std::vector<float> values;
-    for (int i = 0; i < 20; ++i)
+    for(int i = 0; i < 20; ++i)
     {
       oracle.see(Pose2f(0.1f * static_cast<float>(i), -1.f, 0.f), {0.5f, 0.f});
-      for (const GoalPost& post : oracle.goals().posts)
+      for(const GoalPost& post : oracle.goals().posts)
         values.push_back(post.distance);
-      for (const Eigen::Vector2f& point : oracle.lines().points)
+      for(const Eigen::Vector2f& point : oracle.lines().points)
         values.push_back(point.x());
       values.push_back(oracle.ball().position.x());
     }

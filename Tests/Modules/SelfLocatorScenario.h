@@ -51,7 +51,7 @@ public:
     b.provide<CameraInfo>() = CameraInfo{};
     b.provide<GameState>().phase = GamePhase::playing;
     b.provide<OrientationPDF>() = OrientationPDF{};
-    if (settings.compass == Compass::matcher)
+    if(settings.compass == Compass::matcher)
     {
       wall = circularWall(72);
       background = randomBackground(wall, settings.seed + 100u);
@@ -62,9 +62,8 @@ public:
 
   static ModulesConfig modules()
   {
-    return ModulesConfig{{"OdometryData", "FrameInfo", "GroundTruthRobotPose", "GroundTruthBall",
-                          "CameraMatrix", "CameraInfo", "GameState", "OrientationPDF",
-                          "FieldDimensions"},
+    return ModulesConfig{{"OdometryData", "FrameInfo", "GroundTruthRobotPose", "GroundTruthBall", "CameraMatrix",
+                          "CameraInfo", "GameState", "OrientationPDF", "FieldDimensions"},
                          {{"GoalPercept", "OraclePerceptProvider"},
                           {"LinePercept", "OraclePerceptProvider"},
                           {"BallPercept", "OraclePerceptProvider"},
@@ -76,10 +75,10 @@ public:
   {
     Config config = Config::fromRoot(TESSERA_SOURCE_DIR "/Config");
     nlohmann::json selfLocator = settings.selfLocator;
-    if (!selfLocator.contains("seed"))
+    if(!selfLocator.contains("seed"))
       selfLocator["seed"] = settings.seed;
     nlohmann::json oracle = settings.oracle;
-    if (!oracle.contains("seed"))
+    if(!oracle.contains("seed"))
       oracle["seed"] = settings.seed + 1000u;
     config.setOverride("selfLocator", selfLocator);
     config.setOverride("oraclePerceptProvider", oracle);
@@ -90,22 +89,20 @@ public:
   void step()
   {
     constexpr float dt = 1.f / 30.f;
-    if (settings.walk)
+    if(settings.walk)
     {
       // Towards the target: turn at up to 1 rad/s, walk at up to 0.25 m/s when facing it.
       const Eigen::Vector2f towards = target - truth.translation;
-      if (towards.norm() < 0.3f)
+      if(towards.norm() < 0.3f)
         pickTarget();
       const float error = normalizeAngle(std::atan2(towards.y(), towards.x()) - truth.rotation);
-      const float turn = std::clamp(2.f * error, -1.f, 1.f),
-                  forward = 0.25f * std::max(0.f, std::cos(error));
+      const float turn = std::clamp(2.f * error, -1.f, 1.f), forward = 0.25f * std::max(0.f, std::cos(error));
       const Pose2f moved(turn * dt, forward * dt, 0.f);
       truth = truth * moved;
       // The walk's odometry: the true step with a few per cent of noise.
       std::normal_distribution<float> n(0.f, 1.f);
       const Pose2f reported(moved.rotation * (1.f + 0.05f * n(random)) + 0.002f * n(random),
-                            moved.translation.x() * (1.f + 0.05f * n(random)) + 0.001f * n(random),
-                            0.001f * n(random));
+                            moved.translation.x() * (1.f + 0.05f * n(random)) + 0.001f * n(random), 0.001f * n(random));
       odometry = odometry * reported;
     }
     time += dt;
@@ -118,8 +115,7 @@ public:
     ball.relative = truth.inverse() * ball.position;
     const float yaw = 1.f * std::sin(2.f * pi * static_cast<float>(time) / 3.f);
     CameraMatrix& camera = b.provide<CameraMatrix>();
-    camera.pose = Eigen::Translation3f(0.f, 0.f, 0.52f) *
-                  Eigen::AngleAxisf(yaw, Eigen::Vector3f::UnitZ()) *
+    camera.pose = Eigen::Translation3f(0.f, 0.f, 0.52f) * Eigen::AngleAxisf(yaw, Eigen::Vector3f::UnitZ()) *
                   Eigen::AngleAxisf(0.3f, Eigen::Vector3f::UnitY());
     camera.isValid = true;
     b.provide<OrientationPDF>() = compassDensity();
@@ -128,7 +124,7 @@ public:
 
   void run(int frames)
   {
-    for (int i = 0; i < frames; ++i)
+    for(int i = 0; i < frames; ++i)
       step();
   }
 
@@ -146,8 +142,7 @@ public:
   /** The errors against the nearer of the truth and its mirror image. */
   float symmetricPositionError() const
   {
-    return std::min(positionError(),
-                    (pose().pose.translation - truth.mirrored().translation).norm());
+    return std::min(positionError(), (pose().pose.translation - truth.mirrored().translation).norm());
   }
   float symmetricRotationError() const { return std::min(rotationError(), pi - rotationError()); }
   /** Facing within 90 degrees of the true orientation: the playing direction is right. */
@@ -176,16 +171,14 @@ private:
     const RobotPose& estimate = cycle.blackboard().contains(representationName<RobotPose>())
                                     ? cycle.blackboard().get<RobotPose>()
                                     : RobotPose{};
-    if (settings.compass == Compass::synthetic)
+    if(settings.compass == Compass::synthetic)
     {
       const float sigma = degToRad(10.f);
-      const float peak =
-          truth.rotation + (settings.compassOffset ? settings.compassOffset(frame) : 0.f);
-      for (int k = 0; k < orientationBins; ++k)
+      const float peak = truth.rotation + (settings.compassOffset ? settings.compassOffset(frame) : 0.f);
+      for(int k = 0; k < orientationBins; ++k)
       {
         const float d = angleDistance(binOrientation(k), peak);
-        pdf.density[static_cast<std::size_t>(k)] =
-            0.02f + std::exp(-0.5f * d * d / (sigma * sigma));
+        pdf.density[static_cast<std::size_t>(k)] = 0.02f + std::exp(-0.5f * d * d / (sigma * sigma));
       }
       normalize(pdf.density);
       pdf.peak = peakOrientation(pdf.density);
@@ -194,7 +187,7 @@ private:
       pdf.tilesUsed = 12;
       pdf.isValid = true;
     }
-    else if (settings.compass == Compass::matcher)
+    else if(settings.compass == Compass::matcher)
     {
       const View view = see(wall, background, estimate.pose, truth);
       pdf = matchBackground(model, wall, view.tiles, view.histograms, matcherParameters);

@@ -45,19 +45,18 @@ ScenarioSettings uniformStart(unsigned seed)
 }
 
 /** Runs every seed's scenario for `frames` and counts how many end on the correct side. */
-int correctSides(unsigned seeds, int frames,
-                 const std::function<ScenarioSettings(unsigned)>& settingsFor,
+int correctSides(unsigned seeds, int frames, const std::function<ScenarioSettings(unsigned)>& settingsFor,
                  std::vector<float>* confidences = nullptr)
 {
   int correct = 0;
-  for (unsigned seed = 1; seed <= seeds; ++seed)
+  for(unsigned seed = 1; seed <= seeds; ++seed)
   {
     LocalizationScenario scenario(settingsFor(seed));
     scenario.run(frames);
     EXPECT_LT(scenario.symmetricPositionError(), 0.2f) << "seed " << seed;
     EXPECT_LT(scenario.symmetricRotationError(), 0.1f) << "seed " << seed;
     correct += scenario.correctSide() ? 1 : 0;
-    if (confidences)
+    if(confidences)
       confidences->push_back(scenario.sideConfidence());
   }
   return correct;
@@ -102,21 +101,19 @@ TEST(SelfLocator, APostSeenAtBearingAndDistanceFixesThePoseForEachDirection)
 TEST(SelfLocator, ConvergesFromAUniformStart)
 {
   // Up to the mirror image, which the field cannot tell apart without the compass.
-  for (unsigned seed = 1; seed <= 5; ++seed)
+  for(unsigned seed = 1; seed <= 5; ++seed)
   {
     SCOPED_TRACE("seed " + std::to_string(seed));
     LocalizationScenario scenario(uniformStart(seed));
     int converged = -1;
-    for (int frame = 0; frame < 150; ++frame)
+    for(int frame = 0; frame < 150; ++frame)
     {
       scenario.step();
-      const bool close =
-          scenario.symmetricPositionError() < 0.2f && scenario.symmetricRotationError() < 0.1f;
+      const bool close = scenario.symmetricPositionError() < 0.2f && scenario.symmetricRotationError() < 0.1f;
       converged = close ? (converged < 0 ? frame : converged) : -1;
     }
     std::cout << "[ converged ] seed " << seed << " from frame " << converged << ", error "
-              << scenario.symmetricPositionError() << " m, " << scenario.symmetricRotationError()
-              << " rad\n";
+              << scenario.symmetricPositionError() << " m, " << scenario.symmetricRotationError() << " rad\n";
     EXPECT_GE(converged, 0);
     EXPECT_LT(scenario.symmetricPositionError(), 0.1f);
     EXPECT_LT(scenario.symmetricRotationError(), 0.05f);
@@ -132,9 +129,8 @@ TEST(SelfLocator, ConvergesFromAUniformStartOnTheCurrentField)
 {
   // 9 x 6 m: the goals are further away and often out of view.
   FieldDimensions current =
-      readJsonFile(TESSERA_SOURCE_DIR "/Config/Locations/Hall2024/fieldDimensions.json")
-          .get<FieldDimensions>();
-  for (unsigned seed = 1; seed <= 3; ++seed)
+      readJsonFile(TESSERA_SOURCE_DIR "/Config/Locations/Hall2024/fieldDimensions.json").get<FieldDimensions>();
+  for(unsigned seed = 1; seed <= 3; ++seed)
   {
     SCOPED_TRACE("seed " + std::to_string(seed));
     ScenarioSettings settings = uniformStart(seed);
@@ -149,11 +145,10 @@ TEST(SelfLocator, ConvergesFromAUniformStartOnTheCurrentField)
 
 TEST(SelfLocator, RecoversAfterBeingKidnapped)
 {
-  for (const Compass compass : {Compass::none, Compass::synthetic})
-    for (unsigned seed = 1; seed <= 5; ++seed)
+  for(const Compass compass : {Compass::none, Compass::synthetic})
+    for(unsigned seed = 1; seed <= 5; ++seed)
     {
-      SCOPED_TRACE("seed " + std::to_string(seed) +
-                   (compass == Compass::none ? ", no compass" : ", compass"));
+      SCOPED_TRACE("seed " + std::to_string(seed) + (compass == Compass::none ? ", no compass" : ", compass"));
       ScenarioSettings settings = startingAt(seed, randomStart(seed));
       settings.compass = compass;
       LocalizationScenario scenario(settings);
@@ -163,19 +158,17 @@ TEST(SelfLocator, RecoversAfterBeingKidnapped)
       scenario.step();
       EXPECT_GT(scenario.positionError(), 0.5f); // it really was moved
       int recovered = -1;
-      for (int frame = 0; frame < 150; ++frame)
+      for(int frame = 0; frame < 150; ++frame)
       {
         scenario.step();
-        const bool close =
-            scenario.symmetricPositionError() < 0.2f && scenario.symmetricRotationError() < 0.1f;
+        const bool close = scenario.symmetricPositionError() < 0.2f && scenario.symmetricRotationError() < 0.1f;
         recovered = close ? (recovered < 0 ? frame : recovered) : -1;
       }
-      std::cout << "[ kidnapped ] seed " << seed
-                << (compass == Compass::none ? " without" : " with") << " compass: recovered after "
-                << recovered << " frames, correct side " << scenario.correctSide()
+      std::cout << "[ kidnapped ] seed " << seed << (compass == Compass::none ? " without" : " with")
+                << " compass: recovered after " << recovered << " frames, correct side " << scenario.correctSide()
                 << ", side confidence " << scenario.sideConfidence() << "\n";
       EXPECT_GE(recovered, 0);
-      if (compass == Compass::none)
+      if(compass == Compass::none)
       {
         // Relocalized by the symmetric percepts alone: which side is not known.
         EXPECT_LT(scenario.symmetricPositionError(), 0.1f);
@@ -197,11 +190,10 @@ TEST(SelfLocator, WithoutTheCompassAUniformStartEndsMirroredAboutAsOftenAsNot)
   // with probability 0.997. The side confidence knows it does not know.
   std::vector<float> confidences;
   const int correct = correctSides(20, 150, uniformStart, &confidences);
-  std::cout << "[ symmetry  ] uniform start, no compass: " << correct
-            << " of 20 on the correct side\n";
+  std::cout << "[ symmetry  ] uniform start, no compass: " << correct << " of 20 on the correct side\n";
   EXPECT_GE(correct, 4);
   EXPECT_LE(correct, 16);
-  for (const float confidence : confidences)
+  for(const float confidence : confidences)
     EXPECT_NEAR(confidence, 0.5f, 0.01f);
 }
 
@@ -210,23 +202,21 @@ TEST(SelfLocator, WithoutTheCompassAMirroredStartStaysMirrored)
   // Believing the mirror image of the truth from the start, it explains every percept as
   // well as the truth would, and keeps believing it; with a density present that says
   // otherwise but useOrientationPDF off (the NoCompass baseline), too.
-  for (const bool densityPresent : {false, true})
+  for(const bool densityPresent : {false, true})
   {
     const int correct = correctSides(20, 100,
                                      [&](unsigned seed)
                                      {
-                                       ScenarioSettings settings =
-                                           startingAt(seed, randomStart(seed).mirrored());
-                                       if (densityPresent)
+                                       ScenarioSettings settings = startingAt(seed, randomStart(seed).mirrored());
+                                       if(densityPresent)
                                        {
                                          settings.compass = Compass::synthetic;
                                          settings.selfLocator["useOrientationPDF"] = false;
                                        }
                                        return settings;
                                      });
-    std::cout << "[ symmetry  ] mirrored start, no compass"
-              << (densityPresent ? " (density ignored)" : "") << ": " << correct
-              << " of 20 on the correct side\n";
+    std::cout << "[ symmetry  ] mirrored start, no compass" << (densityPresent ? " (density ignored)" : "") << ": "
+              << correct << " of 20 on the correct side\n";
     EXPECT_EQ(correct, 0);
   }
 }
@@ -252,11 +242,11 @@ TEST(SelfLocator, WithASyntheticCompassItEndsOnTheCorrectSide)
         return settings;
       },
       &confidences);
-  std::cout << "[ compass   ] synthetic density: mirrored start " << fromMirror
-            << " of 20, uniform start " << fromUniform << " of 20 on the correct side\n";
+  std::cout << "[ compass   ] synthetic density: mirrored start " << fromMirror << " of 20, uniform start "
+            << fromUniform << " of 20 on the correct side\n";
   EXPECT_EQ(fromMirror, 20);
   EXPECT_EQ(fromUniform, 20);
-  for (const float confidence : confidences)
+  for(const float confidence : confidences)
     EXPECT_GT(confidence, 0.9f);
 }
 
@@ -267,13 +257,11 @@ TEST(SelfLocator, WithTheBackgroundMatcherOnALearnedRingItEndsOnTheCorrectSide)
   const int correct = correctSides(8, 60,
                                    [](unsigned seed)
                                    {
-                                     ScenarioSettings settings =
-                                         startingAt(seed, randomStart(seed).mirrored());
+                                     ScenarioSettings settings = startingAt(seed, randomStart(seed).mirrored());
                                      settings.compass = Compass::matcher;
                                      return settings;
                                    });
-  std::cout << "[ compass   ] background matcher: mirrored start " << correct
-            << " of 8 on the correct side\n";
+  std::cout << "[ compass   ] background matcher: mirrored start " << correct << " of 8 on the correct side\n";
   EXPECT_EQ(correct, 8);
 }
 
@@ -296,33 +284,29 @@ TEST(SelfLocator, TheCompassTurnsAKnownSideOnlyWhenItKeepsContradictingIt)
   EXPECT_TRUE(briefly);
   EXPECT_GT(brieflyConfidence, 0.9f);
   // For good: it believes the compass.
-  const auto [always, alwaysConfidence] =
-      run([](std::int64_t frame) { return frame >= 30 ? pi : 0.f; }, 90);
+  const auto [always, alwaysConfidence] = run([](std::int64_t frame) { return frame >= 30 ? pi : 0.f; }, 90);
   EXPECT_FALSE(always);
   EXPECT_GT(alwaysConfidence, 0.9f);
   // Peaked at neither hypothesis (90 degrees off): not evidence for either, ignored.
-  const auto [neither, neitherConfidence] =
-      run([](std::int64_t frame) { return frame >= 30 ? pi / 2.f : 0.f; }, 90);
+  const auto [neither, neitherConfidence] = run([](std::int64_t frame) { return frame >= 30 ? pi / 2.f : 0.f; }, 90);
   EXPECT_TRUE(neither);
   EXPECT_GT(neitherConfidence, 0.9f);
 }
 
 TEST(SelfLocator, AKnownStartOnTheSidelinesKeepsTheSideWithoutTheCompass)
 {
-  const int correct =
-      correctSides(10, 150,
-                   [](unsigned seed)
-                   {
-                     ScenarioSettings settings;
-                     settings.seed = seed;
-                     // INITIAL: on a side line of the own half, facing the field.
-                     std::mt19937 random(seed);
-                     const float x = std::uniform_real_distribution<float>(-2.8f, -0.2f)(random);
-                     settings.start =
-                         seed % 2 ? Pose2f(-pi / 2.f, x, 2.f) : Pose2f(pi / 2.f, x, -2.f);
-                     settings.selfLocator = {{"initialPlacement", "sidelines"}};
-                     return settings;
-                   });
+  const int correct = correctSides(10, 150,
+                                   [](unsigned seed)
+                                   {
+                                     ScenarioSettings settings;
+                                     settings.seed = seed;
+                                     // INITIAL: on a side line of the own half, facing the field.
+                                     std::mt19937 random(seed);
+                                     const float x = std::uniform_real_distribution<float>(-2.8f, -0.2f)(random);
+                                     settings.start = seed % 2 ? Pose2f(-pi / 2.f, x, 2.f) : Pose2f(pi / 2.f, x, -2.f);
+                                     settings.selfLocator = {{"initialPlacement", "sidelines"}};
+                                     return settings;
+                                   });
   EXPECT_EQ(correct, 10);
 }
 
@@ -337,8 +321,8 @@ struct BlindSelfLocator
                 config.setOverride("selfLocator", nlohmann::json{{"initialPlacement", "uniform"}});
                 return config;
               }(),
-              ModulesConfig{{"OdometryData", "FrameInfo", "GameState", "OrientationPDF",
-                             "FieldDimensions", "GoalPercept", "LinePercept"},
+              ModulesConfig{{"OdometryData", "FrameInfo", "GameState", "OrientationPDF", "FieldDimensions",
+                             "GoalPercept", "LinePercept"},
                             {{"RobotPose", "SelfLocator"}, {"SideConfidence", "SelfLocator"}}}};
   double time = 0.0;
 
@@ -396,7 +380,7 @@ TEST(SelfLocator, SameSeedSamePosesOtherSeedOtherPoses)
     settings.selfLocator["seed"] = locatorSeed;
     LocalizationScenario scenario(settings);
     std::vector<float> values;
-    for (int frame = 0; frame < 30; ++frame)
+    for(int frame = 0; frame < 30; ++frame)
     {
       scenario.step();
       values.push_back(scenario.pose().pose.translation.x());
@@ -417,7 +401,7 @@ TEST(SelfLocator, BadParametersAreNamed)
     LocalizationScenario scenario(settings);
     FAIL() << "no error for 0 particles";
   }
-  catch (const ConfigError& e)
+  catch(const ConfigError& e)
   {
     EXPECT_NE(std::string(e.what()).find("selfLocator"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("particles"), std::string::npos) << e.what();

@@ -17,8 +17,7 @@ namespace
 {
 FieldDimensions currentField()
 {
-  return readJsonFile(TESSERA_SOURCE_DIR "/Config/Locations/Hall2024/fieldDimensions.json")
-      .get<FieldDimensions>();
+  return readJsonFile(TESSERA_SOURCE_DIR "/Config/Locations/Hall2024/fieldDimensions.json").get<FieldDimensions>();
 }
 } // namespace
 
@@ -61,12 +60,10 @@ TEST(FieldModel, GoalPostsStandOnTheGoalLinesAsSeenFromTheField)
 {
   const FieldModel field{FieldDimensions{}};
   // Centres at x = 3 - 0.05 + 0.05, y = 1.4 / 2 + 0.05.
-  const std::array<Eigen::Vector2f, 4> expected = {
-      Eigen::Vector2f(3.f, 0.75f), Eigen::Vector2f(3.f, -0.75f), Eigen::Vector2f(-3.f, -0.75f),
-      Eigen::Vector2f(-3.f, 0.75f)};
-  const std::array<PostSide, 4> sides = {PostSide::left, PostSide::right, PostSide::left,
-                                         PostSide::right};
-  for (std::size_t i = 0; i < 4; ++i)
+  const std::array<Eigen::Vector2f, 4> expected = {Eigen::Vector2f(3.f, 0.75f), Eigen::Vector2f(3.f, -0.75f),
+                                                   Eigen::Vector2f(-3.f, -0.75f), Eigen::Vector2f(-3.f, 0.75f)};
+  const std::array<PostSide, 4> sides = {PostSide::left, PostSide::right, PostSide::left, PostSide::right};
+  for(std::size_t i = 0; i < 4; ++i)
   {
     EXPECT_NEAR((field.posts[i].position - expected[i]).norm(), 0.f, 1e-6f) << i;
     EXPECT_EQ(field.posts[i].side, sides[i]) << i;
@@ -83,10 +80,10 @@ TEST(FieldModel, SamplesLieOnTheMarkingsAndCoverThem)
   const std::vector<FieldModel::Sample> samples = field.sample(0.1f);
   std::vector<int> perLine(field.lines.size(), 0);
   int onCircle = 0;
-  for (const FieldModel::Sample& sample : samples)
+  for(const FieldModel::Sample& sample : samples)
   {
     EXPECT_LT(field.distanceToMarkings(sample.point), 1e-5f);
-    if (sample.line >= 0)
+    if(sample.line >= 0)
     {
       ++perLine[static_cast<std::size_t>(sample.line)];
       const FieldLine& line = field.lines[static_cast<std::size_t>(sample.line)];
@@ -98,7 +95,7 @@ TEST(FieldModel, SamplesLieOnTheMarkingsAndCoverThem)
       EXPECT_NEAR(sample.point.norm(), 0.75f, 1e-5f);
     }
   }
-  for (std::size_t i = 0; i < field.lines.size(); ++i)
+  for(std::size_t i = 0; i < field.lines.size(); ++i)
   {
     const float length = (field.lines[i].to - field.lines[i].from).norm();
     EXPECT_GE(perLine[i], 2) << i;
@@ -112,17 +109,15 @@ TEST(FieldModel, SamplesLieOnTheMarkingsAndCoverThem)
 
 TEST(LineDistanceMap, AgreesWithTheExactDistanceWithinTheBilinearBound)
 {
-  for (const FieldDimensions& dimensions : {FieldDimensions{}, currentField()})
+  for(const FieldDimensions& dimensions : {FieldDimensions{}, currentField()})
   {
     const FieldModel field{dimensions};
     const LineDistanceMap map(field, 0.02f, 0.5f);
     std::mt19937 random(3);
-    std::uniform_real_distribution<float> x(-field.carpetHalfLength - 0.5f,
-                                            field.carpetHalfLength + 0.5f);
-    std::uniform_real_distribution<float> y(-field.carpetHalfWidth - 0.5f,
-                                            field.carpetHalfWidth + 0.5f);
+    std::uniform_real_distribution<float> x(-field.carpetHalfLength - 0.5f, field.carpetHalfLength + 0.5f);
+    std::uniform_real_distribution<float> y(-field.carpetHalfWidth - 0.5f, field.carpetHalfWidth + 0.5f);
     float worst = 0.f;
-    for (int i = 0; i < 5000; ++i)
+    for(int i = 0; i < 5000; ++i)
     {
       const Eigen::Vector2f p(x(random), y(random));
       worst = std::max(worst, std::abs(map.distance(p) - field.distanceToMarkings(p)));
@@ -130,8 +125,7 @@ TEST(LineDistanceMap, AgreesWithTheExactDistanceWithinTheBilinearBound)
     EXPECT_LE(worst, 0.02f / std::sqrt(2.f) + 1e-4f);
     // Beyond the map: the value at the border plus the way there, so never less than the
     // truth (triangle inequality) and never more than twice the way out on top.
-    for (const Eigen::Vector2f& p :
-         {Eigen::Vector2f(10.f, 0.f), Eigen::Vector2f(-7.f, 6.f), Eigen::Vector2f(0.f, -9.f)})
+    for(const Eigen::Vector2f& p : {Eigen::Vector2f(10.f, 0.f), Eigen::Vector2f(-7.f, 6.f), Eigen::Vector2f(0.f, -9.f)})
     {
       const float exact = field.distanceToMarkings(p);
       const float way = std::hypot(std::max(0.f, std::abs(p.x()) - field.carpetHalfLength - 0.5f),

@@ -7,8 +7,7 @@
 
 namespace tessera
 {
-float distanceToSegment(const Eigen::Vector2f& p, const Eigen::Vector2f& a,
-                        const Eigen::Vector2f& b)
+float distanceToSegment(const Eigen::Vector2f& p, const Eigen::Vector2f& a, const Eigen::Vector2f& b)
 {
   const Eigen::Vector2f ab = b - a;
   const float lengthSquared = ab.squaredNorm();
@@ -17,28 +16,24 @@ float distanceToSegment(const Eigen::Vector2f& p, const Eigen::Vector2f& a,
 }
 
 FieldModel::FieldModel(const FieldDimensions& f)
-    : circleRadius(f.centreCircleRadius), carpetHalfLength(f.carpetHalfLength()),
-      carpetHalfWidth(f.carpetHalfWidth())
+    : circleRadius(f.centreCircleRadius), carpetHalfLength(f.carpetHalfLength()), carpetHalfWidth(f.carpetHalfWidth())
 {
   // Line centres: the painted strips lie inside the outer edges that the dimensions give.
   const float half = 0.5f * f.lineWidth;
   const float x = f.halfLength() - half, y = f.halfWidth() - half;
-  auto line = [&](float x0, float y0, float x1, float y1) {
-    lines.push_back({{x0, y0}, {x1, y1}});
-  };
+  auto line = [&](float x0, float y0, float x1, float y1) { lines.push_back({{x0, y0}, {x1, y1}}); };
   line(-x, y, x, y);   // left side line
   line(-x, -y, x, -y); // right side line
   line(-x, -y, -x, y); // own goal line
   line(x, -y, x, y);   // opponent goal line
   line(0.f, -y, 0.f, y);
-  for (const float side : {-1.f, 1.f})
+  for(const float side : {-1.f, 1.f})
   {
     auto area = [&](float length, float width)
     {
-      if (length <= 0.f || width <= 0.f)
+      if(length <= 0.f || width <= 0.f)
         return;
-      const float front = side * (f.halfLength() - length + half), goal = side * x,
-                  w = 0.5f * width - half;
+      const float front = side * (f.halfLength() - length + half), goal = side * x, w = 0.5f * width - half;
       line(front, -w, front, w);
       line(front, w, goal, w);
       line(front, -w, goal, -w);
@@ -53,14 +48,13 @@ FieldModel::FieldModel(const FieldDimensions& f)
 
   const float px = goalPostCentreX(f), py = f.goalPostY();
   posts = {FieldPost{{px, py}, PostSide::left, true}, FieldPost{{px, -py}, PostSide::right, true},
-           FieldPost{{-px, -py}, PostSide::left, false},
-           FieldPost{{-px, py}, PostSide::right, false}};
+           FieldPost{{-px, -py}, PostSide::left, false}, FieldPost{{-px, py}, PostSide::right, false}};
 }
 
 float FieldModel::distanceToMarkings(const Eigen::Vector2f& point) const
 {
   float best = std::abs(point.norm() - circleRadius);
-  for (const FieldLine& l : lines)
+  for(const FieldLine& l : lines)
     best = std::min(best, distanceToSegment(point, l.from, l.to));
   return best;
 }
@@ -68,17 +62,16 @@ float FieldModel::distanceToMarkings(const Eigen::Vector2f& point) const
 std::vector<FieldModel::Sample> FieldModel::sample(float spacing) const
 {
   std::vector<Sample> samples;
-  for (std::size_t i = 0; i < lines.size(); ++i)
+  for(std::size_t i = 0; i < lines.size(); ++i)
   {
     const FieldLine& l = lines[i];
     const int steps = std::max(1, static_cast<int>(std::lround((l.to - l.from).norm() / spacing)));
-    for (int k = 0; k <= steps; ++k)
+    for(int k = 0; k <= steps; ++k)
       samples.push_back(
-          {l.from + (l.to - l.from) * (static_cast<float>(k) / static_cast<float>(steps)),
-           static_cast<int>(i)});
+          {l.from + (l.to - l.from) * (static_cast<float>(k) / static_cast<float>(steps)), static_cast<int>(i)});
   }
   const int steps = std::max(8, static_cast<int>(std::lround(2.f * pi * circleRadius / spacing)));
-  for (int k = 0; k < steps; ++k)
+  for(int k = 0; k < steps; ++k)
   {
     const float a = 2.f * pi * static_cast<float>(k) / static_cast<float>(steps);
     samples.push_back({{circleRadius * std::cos(a), circleRadius * std::sin(a)}, -1});

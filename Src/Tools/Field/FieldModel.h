@@ -40,8 +40,7 @@ inline float goalPostCentreX(const FieldDimensions& f)
 }
 
 /** Distance from p to the segment a-b. */
-float distanceToSegment(const Eigen::Vector2f& p, const Eigen::Vector2f& a,
-                        const Eigen::Vector2f& b);
+float distanceToSegment(const Eigen::Vector2f& p, const Eigen::Vector2f& a, const Eigen::Vector2f& b);
 
 struct FieldModel
 {

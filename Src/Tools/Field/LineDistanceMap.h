@@ -29,18 +29,17 @@ public:
     float gx = (point.x() - origin.x()) * inverseCell - 0.5f;
     float gy = (point.y() - origin.y()) * inverseCell - 0.5f;
     float outside = 0.f;
-    if (gx < 0.f || gy < 0.f || gx > maxX || gy > maxY)
+    if(gx < 0.f || gy < 0.f || gx > maxX || gy > maxY)
     {
       const float cx = std::clamp(gx, 0.f, maxX), cy = std::clamp(gy, 0.f, maxY);
       outside = std::hypot(gx - cx, gy - cy) * cellSize_;
       gx = cx;
       gy = cy;
     }
-    const int x0 = std::min(static_cast<int>(gx), width - 2),
-              y0 = std::min(static_cast<int>(gy), height - 2);
+    const int x0 = std::min(static_cast<int>(gx), width - 2), y0 = std::min(static_cast<int>(gy), height - 2);
     const float fx = gx - static_cast<float>(x0), fy = gy - static_cast<float>(y0);
-    const float* row = &cells[static_cast<std::size_t>(y0) * static_cast<std::size_t>(width) +
-                              static_cast<std::size_t>(x0)];
+    const float* row =
+        &cells[static_cast<std::size_t>(y0) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x0)];
     const float top = row[0] + fx * (row[1] - row[0]);
     const float bottom = row[width] + fx * (row[width + 1] - row[width]);
     return top + fy * (bottom - top) + outside;

@@ -23,7 +23,7 @@ void BallLocator::update()
   const Pose2f offset = lastOdometry ? lastOdometry->inverse() * odometryData->odometry : Pose2f();
   lastOdometry = odometryData->odometry;
 
-  if (started)
+  if(started)
   {
     // The robot moved by `offset`: the ball, fixed on the field, moves the other way in its frame.
     const Pose2f back = offset.inverse();
@@ -39,7 +39,7 @@ void BallLocator::update()
     Eigen::Matrix4f F = Eigen::Matrix4f::Identity();
     F(0, 2) = F(1, 3) = dt;
     const float speed = x.tail<2>().norm();
-    if (speed > 0.f)
+    if(speed > 0.f)
     {
       // Decelerating uniformly, stopping if the step is long enough.
       const Eigen::Vector2f direction = x.tail<2>() / speed;
@@ -56,19 +56,18 @@ void BallLocator::update()
   }
 
   const BallPercept& percept = *ballPercept;
-  if (percept.seen)
+  if(percept.seen)
   {
-    const float sigma =
-        p.measurementDeviation + p.measurementDeviationPerMetre * percept.position.norm();
+    const float sigma = p.measurementDeviation + p.measurementDeviationPerMetre * percept.position.norm();
     const float variance = sigma * sigma;
-    if (!started)
+    if(!started)
       start(percept.position, variance);
     else
     {
       const Eigen::Vector2f innovation = percept.position - x.head<2>();
       const Eigen::Matrix2f S = P.topLeftCorner<2, 2>() + variance * Eigen::Matrix2f::Identity();
       const Eigen::Matrix2f inverse = S.inverse();
-      if (innovation.dot(inverse * innovation) > p.gate)
+      if(innovation.dot(inverse * innovation) > p.gate)
         start(percept.position, variance);
       else
       {
@@ -78,15 +77,14 @@ void BallLocator::update()
         P = 0.5f * (P + P.transpose()).eval();
       }
     }
-    if (x.tail<2>().norm() > p.maxSpeed)
+    if(x.tail<2>().norm() > p.maxSpeed)
       x.tail<2>() *= p.maxSpeed / x.tail<2>().norm();
     ballModel->lastSeen = time;
   }
 
   ballModel->position = x.head<2>();
   ballModel->velocity = x.tail<2>();
-  ballModel->isValid =
-      started && ballModel->lastSeen >= 0.0 && time - ballModel->lastSeen <= p.validFor;
+  ballModel->isValid = started && ballModel->lastSeen >= 0.0 && time - ballModel->lastSeen <= p.validFor;
 }
 
 MAKE_MODULE(BallLocator)

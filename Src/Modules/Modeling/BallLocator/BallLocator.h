@@ -18,9 +18,9 @@ namespace tessera
 {
 struct BallLocatorParameters
 {
-  float accelerationDeviation = 1.f;  // m/s^2: unmodelled kicks and pushes (process noise)
-  float deceleration = 0.7f;          // m/s^2 of a freely rolling ball (the simulator's carpet)
-  float measurementDeviation = 0.03f; // m at the robot
+  float accelerationDeviation = 1.f;          // m/s^2: unmodelled kicks and pushes (process noise)
+  float deceleration = 0.7f;                  // m/s^2 of a freely rolling ball (the simulator's carpet)
+  float measurementDeviation = 0.03f;         // m at the robot
   float measurementDeviationPerMetre = 0.05f; // m more per metre of distance
   float initialVelocityDeviation = 1.f;       // m/s, when the filter starts from one percept
   // squared Mahalanobis distance (2 dof, 0.1%) beyond which a percept restarts it

@@ -1,7 +1,7 @@
 // Provides RobotPose and SideConfidence by Monte Carlo localization (a particle filter,
 // Bader et al. 2012, Sec. 2) from OdometryData, this frame's GoalPercept and LinePercept,
 // and the background compass's OrientationPDF (Sec. 4.3 and 5: each particle's weight is
-// multiplied by the density at its orientation).
+// multiplied by the density around its orientation).
 //
 // Motion: every particle moves by the odometry offset since the last frame, with noise.
 // Sensors: goal posts by bearing and distance (both goals look alike, so a post is
@@ -97,13 +97,17 @@ struct SelfLocatorParameters
   bool useOrientationPDF = true;
   float minInformativeness = 0.05f; // a flatter density is ignored
   float orientationFloor = 0.1f;    // the density is mixed with this much of a flat one
+  // rad either side of a particle's orientation over which the density is summed for its
+  // weight: pi/2 weighs only the side (the lines give the orientation more precisely), 0 the
+  // density at the orientation itself
+  float orientationWindow = 1.5707964f;
   // rad: a density peaked further from the estimate and its mirror image is ignored
   float maxCompassDeviation = 0.5f;
-  float sideWindow = 1.5707964f; // rad either side of the estimate's orientation that counts as it
-  float compassSideGain = 0.1f;  // of the compass's log-odds of the side added each frame
-  float flipBelow = 0.1f;        // side confidence below which the particles are mirrored
+  float sideWindow = 1.5707964f;     // rad either side of the estimate's orientation that counts as it
+  float compassSideGain = 0.1f;      // of the compass's log-odds of the side added each frame
+  float flipBelow = 0.1f;            // side confidence below which the particles are mirrored
   float knownSideConfidence = 0.99f; // after a placement on the own half
-  float maxSideConfidence = 0.999f; // the belief in the side saturates here, so it can turn quickly
+  float maxSideConfidence = 0.999f;  // the belief in the side saturates here, so it can turn quickly
 
   // Augmented MCL with sensor resetting.
   float alphaSlow = 0.01f; // rate of the long-term average of the percepts' likelihood
@@ -124,24 +128,22 @@ struct SelfLocatorParameters
   float validityRate = 0.1f; // per frame with percepts, of the validity's running average
   float minValidity = 0.5f;  // after a uniform start, RobotPose is valid from this on
 };
-TESSERA_SERIALIZE(SelfLocatorParameters, particles, seed, initialPlacement, startPose,
-                  startDeviation, startRotationDeviation, resetOnGameState, translationNoise,
-                  rotationNoise, rotationPerMetre, translationDiffusion, rotationDiffusion,
-                  outlierProbability, postBearingDeviation, postDistanceDeviation,
-                  postMinDistanceDeviation, lineDeviation, lineDeviationPerMetre, maxLinePoints,
-                  effectiveLinePoints, circleDeviation, useOrientationPDF, minInformativeness,
-                  orientationFloor, maxCompassDeviation, sideWindow, compassSideGain, flipBelow,
-                  knownSideConfidence, maxSideConfidence, alphaSlow, alphaFast, resetRatio,
-                  expectedLikelihood, maxResetFraction, goalWidthTolerance, resampleThreshold,
-                  clusterRadius, clusterAngle, keepClusterRatio, validityRate, minValidity)
+TESSERA_SERIALIZE(SelfLocatorParameters, particles, seed, initialPlacement, startPose, startDeviation,
+                  startRotationDeviation, resetOnGameState, translationNoise, rotationNoise, rotationPerMetre,
+                  translationDiffusion, rotationDiffusion, outlierProbability, postBearingDeviation,
+                  postDistanceDeviation, postMinDistanceDeviation, lineDeviation, lineDeviationPerMetre, maxLinePoints,
+                  effectiveLinePoints, circleDeviation, useOrientationPDF, minInformativeness, orientationFloor,
+                  orientationWindow, maxCompassDeviation, sideWindow, compassSideGain, flipBelow, knownSideConfidence,
+                  maxSideConfidence, alphaSlow, alphaFast, resetRatio, expectedLikelihood, maxResetFraction,
+                  goalWidthTolerance, resampleThreshold, clusterRadius, clusterAngle, keepClusterRatio, validityRate,
+                  minValidity)
 
 /**
  * The pose that sees the posts of one goal at `left` and `right` (robot frame; left as
  * seen from the field, so at the larger bearing) if they are the opponent goal's; the
  * second pose is its mirror image, which sees the own goal the same way.
  */
-std::array<Pose2f, 2> posesFromGoal(const Eigen::Vector2f& left, const Eigen::Vector2f& right,
-                                    const FieldModel& field);
+std::array<Pose2f, 2> posesFromGoal(const Eigen::Vector2f& left, const Eigen::Vector2f& right, const FieldModel& field);
 
 /**
  * The pose that sees a post standing at `post` (field frame) at `bearing` and `distance`,
@@ -201,6 +203,9 @@ private:
   float massNear(const Pose2f& centre, const Eigen::Vector2f& heading) const;
   Pose2f meanNear(const Pose2f& centre, Eigen::Matrix3f* covariance) const;
   bool compassUsable() const;
+  /** This frame's compass weight for every orientation bin (compassTable). */
+  void compassFactors();
+  float compassFactor(float orientation) const;
   float gaussian(float sigma);
   float uniform(float from, float to);
 
@@ -210,6 +215,7 @@ private:
   FieldDimensions fieldFor;
   std::vector<Particle> samples;
   std::vector<Particle> scratch;
+  OrientationBins compassTable{};
 
   bool placed = false;
   std::optional<Pose2f> lastOdometry;

@@ -59,12 +59,10 @@ struct OraclePerceptProviderParameters
   float ballMissRate = 0.1f;
   float maxBallDistance = 5.f;
 };
-TESSERA_SERIALIZE(OraclePerceptProviderParameters, seed, postBearingDeviation,
-                  postDistanceDeviation, postMissRate, maxPostDistance, sideFromCrossbar,
-                  falsePostRate, linePointSpacing, lineDeviation, lineDeviationPerMetre,
-                  lineMissRate, maxLineDistance, maxLinePoints, minCirclePoints, circleMissRate,
-                  circleDeviation, ballDeviation, ballDeviationPerMetre, ballMissRate,
-                  maxBallDistance)
+TESSERA_SERIALIZE(OraclePerceptProviderParameters, seed, postBearingDeviation, postDistanceDeviation, postMissRate,
+                  maxPostDistance, sideFromCrossbar, falsePostRate, linePointSpacing, lineDeviation,
+                  lineDeviationPerMetre, lineMissRate, maxLineDistance, maxLinePoints, minCirclePoints, circleMissRate,
+                  circleDeviation, ballDeviation, ballDeviationPerMetre, ballMissRate, maxBallDistance)
 
 class OraclePerceptProvider : public Module
 {
