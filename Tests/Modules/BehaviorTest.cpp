@@ -20,7 +20,7 @@ class BehaviorTest : public ::testing::Test
 protected:
   BehaviorTest()
       : cycle(Config::fromRoot(TESSERA_SOURCE_DIR "/Config"),
-              ModulesConfig{{"RobotPose", "BallModel", "GameState", "FieldDimensions"},
+              ModulesConfig{{"RobotPose", "BallModel", "GameState", "FieldDimensions", "FrameInfo"},
                             {{"MotionRequest", "Behavior"}, {"BehaviorStatus", "Behavior"}}})
   {
     GameState& game = cycle.blackboard().provide<GameState>();
@@ -105,11 +105,47 @@ TEST_F(BehaviorTest, StrikerTurnsToSearchAnUnknownBall)
   EXPECT_FLOAT_EQ(request.walkSpeed.rotation, 0.6f);
   EXPECT_EQ(request.walkSpeed.translation, Eigen::Vector2f::Zero());
   EXPECT_EQ(status().activity, Activity::searchingBall);
-  // Last seen on the right: it turns right.
-  cycle.blackboard().provide<BallModel>().position = {1.f, -0.5f};
-  cycle.blackboard().provide<BallModel>().lastSeen = 3.0;
+  // Last known on the right: it turns right.
+  run(Pose2f(0.3f, -1.f, 0.5f), Pose2f(0.3f, -1.f, 0.5f) * Eigen::Vector2f(1.f, -0.5f));
+  EXPECT_FLOAT_EQ(run(Pose2f(0.3f, -1.f, 0.5f), std::nullopt).walkSpeed.rotation, -0.6f);
+}
+
+TEST_F(BehaviorTest, StepsBackFromABallLostAtItsFeetForAWhileThenTurns)
+{
+  // Known 0.3 m ahead, a little to the right, at 10 s; unknown from 11 s on: below the
+  // upper camera's view. Step back at the walk's backward limit until 4 s after it was lost,
+  // then turn right, the side it was on, even when the stale estimate swings to the left.
+  BallModel& ball = cycle.blackboard().provide<BallModel>();
+  FrameInfo& frame = cycle.blackboard().provide<FrameInfo>();
+  cycle.blackboard().provide<RobotPose>().isValid = true;
+  const MotionRequest& request = cycle.blackboard().get<MotionRequest>();
+  ball = BallModel{{0.3f, -0.05f}, {0.f, 0.f}, 10.0, true};
+  frame.time = 10.0;
   cycle.run();
-  EXPECT_FLOAT_EQ(cycle.blackboard().get<MotionRequest>().walkSpeed.rotation, -0.6f);
+  ball.isValid = false;
+  frame.time = 11.0;
+  cycle.run();
+  EXPECT_EQ(status().activity, Activity::searchingBall);
+  EXPECT_FLOAT_EQ(request.walkSpeed.translation.x(), -0.1f);
+  EXPECT_FLOAT_EQ(request.walkSpeed.rotation, 0.f);
+  frame.time = 14.9;
+  cycle.run();
+  EXPECT_FLOAT_EQ(request.walkSpeed.translation.x(), -0.1f);
+  frame.time = 15.0;
+  ball.position = {0.3f, 0.05f};
+  cycle.run();
+  EXPECT_FLOAT_EQ(request.walkSpeed.translation.x(), 0.f);
+  EXPECT_FLOAT_EQ(request.walkSpeed.rotation, -0.6f);
+
+  // Lost further away (beyond 0.6 m), on the left: turn left at once.
+  ball = BallModel{{0.8f, 0.1f}, {0.f, 0.f}, 20.0, true};
+  frame.time = 20.0;
+  cycle.run();
+  ball.isValid = false;
+  frame.time = 20.1;
+  cycle.run();
+  EXPECT_FLOAT_EQ(request.walkSpeed.translation.x(), 0.f);
+  EXPECT_FLOAT_EQ(request.walkSpeed.rotation, 0.6f);
 }
 
 TEST_F(BehaviorTest, StandsInInitialSetAndFinishedAndWhilePenalized)
@@ -204,6 +240,39 @@ TEST_F(BehaviorTest, StrikerInFrontOfTheBallGoesAroundItWithoutTouchingItAndKick
   EXPECT_GT(frames, 30 * 5);
 }
 
+TEST_F(BehaviorTest, FieldPlayersStayOnTheFieldAndOutOfTheirOwnPenaltyArea)
+{
+  // The ball deep in the own penalty area (which ends at x = -3 + 0.6, |y| = 1.1): the
+  // striker's targets are held 0.2 m outside it, and it never enters it, while the ideal walk
+  // takes it there for 20 s.
+  Pose2f pose(pi, -1.5f, 0.f);
+  const Eigen::Vector2f ball(-2.7f, 0.2f);
+  for(int f = 0; f < 30 * 20; ++f)
+  {
+    pose = walk(pose, run(pose, ball), frame);
+    const Eigen::Vector2f& t = status().target.translation;
+    ASSERT_FALSE(t.x() < -2.2f - 1e-5f && std::abs(t.y()) < 1.3f - 1e-5f) << "target " << t.transpose();
+    ASSERT_FALSE(pose.translation.x() < -2.4f && std::abs(pose.translation.y()) < 1.1f) << "at " << pose.translation.transpose();
+  }
+  // The keeper goes for it.
+  game().number = 1;
+  run(pose, ball);
+  EXPECT_LT(status().target.translation.x(), -2.4f);
+
+  // A ball on the side line: the way round it would lead off the field; the robot stays
+  // within 0.05 m of the line (the referee penalizes 0.15 m).
+  game().number = 2;
+  pose = Pose2f(0.f, 0.5f, 1.5f);
+  const Eigen::Vector2f onLine(0.f, 1.98f);
+  float widest = 0.f;
+  for(int f = 0; f < 30 * 20; ++f)
+  {
+    pose = walk(pose, run(pose, onLine), frame);
+    widest = std::max(widest, std::abs(pose.translation.y()));
+  }
+  EXPECT_LT(widest, 2.05f + 0.01f);
+}
+
 TEST_F(BehaviorTest, KeeperStaysInFrontOfItsGoalOnTheLineToTheBall)
 {
   game().number = 1;
@@ -253,9 +322,9 @@ TEST_F(BehaviorTest, ReadyWalksToTheKickOffPositionOnTheOwnHalfAndStands)
   EXPECT_NEAR(pose.rotation, 0.f, 0.1f);
   expectStanding(cycle.blackboard().get<MotionRequest>());
 
-  game().ownKickOff = true; // the kicking-off striker stands closer, right behind the ball
+  game().ownKickOff = true; // the kicking-off striker stands closer, inside the circle, still seeing the ball
   run(pose, Eigen::Vector2f(0.f, 0.f));
-  EXPECT_NEAR(status().target.translation.x(), -0.34f, 1e-5f);
+  EXPECT_NEAR(status().target.translation.x(), -0.55f, 1e-5f);
 }
 
 TEST_F(BehaviorTest, RolesByPlayerNumber)

@@ -1,9 +1,11 @@
 // HeadControl through a Cycle at 30 Hz: without a ball the head sweeps a triangle wave
-// (numbers by hand: 0 rad going left at 1.5 rad/s, +-1.5 rad at the ends, pitch 0.2 rad);
+// (numbers by hand: 0 rad going left at 1.5 rad/s, +-1.5 rad at the ends, pitch 0.2 rad,
+// every other pass 0.5 rad);
 // with a ball the sweep pauses on it for 1 s each time it passes it after 2 s of sweeping,
 // and the look puts the upper camera's optical axis through the ball, checked with the
 // camera chain the CameraMatrixProvider uses (an independent computation of the same
-// geometry); a near ball clips the pitch to the NAO's limit; a lost ball ends the pause.
+// geometry); a near ball clips the pitch to the NAO's limit; a lost ball ends the pause, the
+// head looks at its estimate for a while, then sweeps.
 #include "Framework/Cycle.h"
 #include "Modules/BehaviorControl/HeadControl/HeadControl.h"
 #include "Tools/Geometry/CameraChain.h"
@@ -18,7 +20,7 @@ class HeadControlTest : public ::testing::Test
 {
 protected:
   HeadControlTest()
-      : cycle(Config::fromRoot(TESSERA_SOURCE_DIR "/Config"),
+      : cycle(config(),
               ModulesConfig{{"BallModel", "FrameInfo", "TorsoMatrix", "RobotDimensions", "FieldDimensions"},
                             {{"HeadMotionRequest", "HeadControl"}}})
   {
@@ -31,7 +33,10 @@ protected:
     BallModel& model = cycle.blackboard().provide<BallModel>();
     model.isValid = ball.has_value();
     if(ball)
+    {
       model.position = *ball;
+      model.lastSeen = frame / 30.0;
+    }
     cycle.run();
     return cycle.blackboard().get<HeadMotionRequest>();
   }
@@ -45,6 +50,16 @@ protected:
     const Eigen::Vector3f axis = camera.linear().col(0);
     const Eigen::Vector3f ray = (target - camera.translation()).normalized();
     return std::atan2(axis.cross(ray).norm(), axis.dot(ray)); // precise also for tiny angles, unlike acos
+  }
+
+  /** The shipped parameters, but 1.51 s of looking at a lost ball's estimate: off the frame times. */
+  static Config config()
+  {
+    Config config = Config::fromRoot(TESSERA_SOURCE_DIR "/Config");
+    nlohmann::json parameters = readJsonFile(TESSERA_SOURCE_DIR "/Config/Scenarios/Default/headControl.json");
+    parameters["lostBallLookTime"] = 1.51;
+    config.setOverride("headControl", parameters);
+    return config;
   }
 
   static constexpr float hipHeight = 0.235f; // the simulated NAO's, standing
@@ -63,7 +78,13 @@ TEST_F(HeadControlTest, WithoutABallTheHeadSweepsATriangleWave)
     const float phase = std::fmod(t, 4.f);
     const float expected = phase < 1.f ? 1.5f * phase : phase < 3.f ? 1.5f - 1.5f * (phase - 1.f) : -1.5f + 1.5f * (phase - 3.f);
     ASSERT_NEAR(head.yaw, expected, 1e-4f) << "t = " << t;
-    EXPECT_FLOAT_EQ(head.pitch, 0.2f);
+    // Passes from one end to the other: [0, 1) s, [1, 3) s, [3, 5) s, ...; every other one,
+    // from the first turn on, low, to find a ball near the feet.
+    const bool low = static_cast<int>(std::floor((t + 1.f) / 2.f)) % 2 == 1;
+    if(std::abs(std::fmod(t + 1.f, 2.f)) > 1e-3f && std::abs(std::fmod(t + 1.f, 2.f) - 2.f) > 1e-3f) // not at a turn
+    {
+      EXPECT_FLOAT_EQ(head.pitch, low ? 0.5f : 0.2f) << "t = " << t;
+    }
     minYaw = std::min(minYaw, head.yaw);
     maxYaw = std::max(maxYaw, head.yaw);
   }
@@ -120,7 +141,7 @@ TEST_F(HeadControlTest, LookAtMatchesTheCameraChainForNearAndFarTargets)
   }
 }
 
-TEST_F(HeadControlTest, ANearBallClipsThePitchAndALostBallEndsThePause)
+TEST_F(HeadControlTest, ANearBallClipsThePitchAndALostBallIsLookedForAtItsEstimateFirst)
 {
   // At 0.3 m the camera would have to look ~1 rad down; the head stops at 0.5149. The ball's
   // yaw is atan2(-0.03, 0.3) = -0.0997 rad; with 2 s swept, the sweep going right crosses it
@@ -131,9 +152,16 @@ TEST_F(HeadControlTest, ANearBallClipsThePitchAndALostBallEndsThePause)
   const HeadMotionRequest& head = run(62, ball);
   EXPECT_FLOAT_EQ(head.pitch, 0.5149f);
   EXPECT_NEAR(head.yaw, std::atan2(-0.03f, 0.3f), 1e-5f);
-  // Lost during the pause: the sweep goes on from where it paused (2.067 s swept, -0.1 rad),
-  // 1/30 s further: 1.5 - 1.5 (2.1 - 1) = -0.15 rad.
-  const HeadMotionRequest& lost = run(63, std::nullopt);
-  EXPECT_FLOAT_EQ(lost.pitch, 0.2f);
+  // Lost during the pause: the head stays on the estimate for 1.51 s (frames 63 .. 108), then
+  // the sweep goes on from where it paused (2.067 s swept, -0.1 rad), 1/30 s further:
+  // 1.5 - 1.5 (2.1 - 1) = -0.15 rad, in the second pass, a low one now.
+  for(int f = 63; f <= 108; ++f)
+  {
+    const HeadMotionRequest& lookingThere = run(f, std::nullopt);
+    EXPECT_FLOAT_EQ(lookingThere.pitch, 0.5149f) << f;
+    EXPECT_NEAR(lookingThere.yaw, std::atan2(-0.03f, 0.3f), 1e-5f) << f;
+  }
+  const HeadMotionRequest& lost = run(109, std::nullopt);
+  EXPECT_FLOAT_EQ(lost.pitch, 0.5f);
   EXPECT_NEAR(lost.yaw, -0.15f, 1e-4f);
 }

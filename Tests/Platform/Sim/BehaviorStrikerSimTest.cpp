@@ -133,11 +133,12 @@ struct Start
   Eigen::Vector2f ball;
 };
 
-// Harder starts: far away and facing away, the ball near a side line; the ball near the own
-// goal with the robot between it and the opponent goal; the ball near the opponent goal's
+// Harder starts: far away and facing away, the ball near a side line; the ball on the own
+// half, as near the own penalty area as a field player may get behind it, with the robot
+// between it and the opponent goal; the ball near the opponent goal's
 // corner, where there is no shot (dribble first); and straight from behind the ball.
 const Start starts[] = {{Pose2f(pi, -2.5f, 1.5f), {1.5f, -1.2f}},
-                        {Pose2f(0.f, -1.5f, 0.f), {-2.4f, 0.4f}},
+                        {Pose2f(0.f, -1.f, 0.f), {-1.6f, 0.6f}},
                         {Pose2f(-2.f, 0.5f, -0.5f), {2.5f, 1.6f}},
                         {Pose2f(-0.2f, -1.f, -0.4f), {0.5f, -0.6f}}};
 

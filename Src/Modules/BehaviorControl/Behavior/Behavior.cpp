@@ -25,7 +25,14 @@ Role Behavior::roleOf(int number, const BehaviorParameters& p)
 
 void Behavior::update()
 {
-  const Role role = roleOf(gameState->number, *parameters);
+  role = roleOf(gameState->number, *parameters);
+  if(ballModel->isValid)
+  {
+    // A lost ball is searched for towards the side it was last seen on, the shorter way round;
+    // decided while it is known, as the stale estimate would swing from side to side with the turn.
+    searchDirection = ballModel->position.y() < 0.f ? -1.f : 1.f;
+    lostAt = -1.0;
+  }
   *behaviorStatus = BehaviorStatus{};
   behaviorStatus->role = role;
   motionRequest->kick = false;
@@ -52,7 +59,7 @@ void Behavior::ready(Role role)
   {
   case Role::keeper: position = {-f.halfLength() + parameters->keeperDistance, 0.f}; break;
   case Role::striker:
-    position = gameState->ownKickOff ? Eigen::Vector2f(-parameters->kickOffset - 0.15f, 0.f)
+    position = gameState->ownKickOff ? Eigen::Vector2f(-parameters->kickOffDistance, 0.f)
                                      : Eigen::Vector2f(-f.centreCircleRadius - 0.25f, 0.f);
     break;
   case Role::defender: position = {-0.5f * f.halfLength(), 0.25f * f.halfWidth()}; break;
@@ -81,8 +88,7 @@ void Behavior::striker()
   if(!ball.isValid)
   {
     behindBall = false;
-    // Towards the side it was last seen on: the shorter way round.
-    return turnOnSpot(Activity::searchingBall, ball.lastSeen >= 0.0 && ball.position.y() < 0.f ? -1.f : 1.f);
+    return searchBall();
   }
 
   const Pose2f& pose = robotPose->pose;
@@ -180,7 +186,7 @@ void Behavior::defender()
 {
   const BehaviorParameters& p = *parameters;
   if(!ballModel->isValid)
-    return turnOnSpot(Activity::searchingBall, 1.f);
+    return searchBall();
   const Eigen::Vector2f ballField = ballOnField();
   if(ballField.x() < 0.f && ballModel->position.norm() < p.playBallDistance)
     return striker();
@@ -195,7 +201,7 @@ void Behavior::supporter()
 {
   const BehaviorParameters& p = *parameters;
   if(!ballModel->isValid)
-    return turnOnSpot(Activity::searchingBall, 1.f);
+    return searchBall();
   const Eigen::Vector2f ballField = ballOnField();
   if(ballField.x() < 0.f && ballModel->position.norm() < p.playBallDistance)
     return striker();
@@ -207,14 +213,35 @@ void Behavior::supporter()
   walkTo(facing(position, ballField), Activity::walkingToPosition);
 }
 
+Eigen::Vector2f Behavior::legal(const Eigen::Vector2f& target) const
+{
+  const FieldDimensions& f = *fieldDimensions;
+  const BehaviorParameters& p = *parameters;
+  Eigen::Vector2f t(std::clamp(target.x(), -f.halfLength() - p.beyondLines, f.halfLength() + p.beyondLines),
+                    std::clamp(target.y(), -f.halfWidth() - p.beyondLines, f.halfWidth() + p.beyondLines));
+  if(role == Role::keeper)
+    return t;
+  const float front = -f.halfLength() + f.penaltyAreaLength + p.penaltyAreaMargin;
+  const float side = 0.5f * f.penaltyAreaWidth + p.penaltyAreaMargin;
+  if(t.x() < front && std::abs(t.y()) < side)
+  {
+    // To the nearest edge of the area (with the margin): its front or one of its sides.
+    if(front - t.x() < side - std::abs(t.y()))
+      t.x() = front;
+    else
+      t.y() = std::copysign(side, t.y());
+  }
+  return t;
+}
+
 void Behavior::walkTo(const Pose2f& target, Activity activity, bool standWhenReached)
 {
   const BehaviorParameters& p = *parameters;
   behaviorStatus->hasTarget = true;
-  behaviorStatus->target = target;
+  behaviorStatus->target = Pose2f(target.rotation, legal(target.translation));
   behaviorStatus->activity = activity;
 
-  const Pose2f relative = robotPose->pose.inverse() * target; // the target in the robot frame
+  const Pose2f relative = robotPose->pose.inverse() * behaviorStatus->target; // the target in the robot frame
   const float distance = relative.translation.norm();
   const float turn = relative.rotation;
   if(!standWhenReached)
@@ -251,6 +278,23 @@ void Behavior::turnOnSpot(Activity activity, float direction)
   behaviorStatus->activity = activity;
   atTarget = false;
   motionRequest->walkSpeed = Pose2f(direction * parameters->searchTurnSpeed, 0.f, 0.f);
+}
+
+void Behavior::searchBall()
+{
+  const BallModel& ball = *ballModel;
+  if(lostAt < 0.0)
+    lostAt = frameInfo->time;
+  if(ball.lastSeen >= 0.0 && frameInfo->time - lostAt < parameters->backOffTime &&
+     ball.position.norm() < parameters->backOffDistance)
+  {
+    // Turning would keep the ball circling below the camera's view; stepping back brings it in.
+    behaviorStatus->activity = Activity::searchingBall;
+    atTarget = false;
+    motionRequest->walkSpeed = Pose2f(0.f, -parameters->maxBackward, 0.f);
+    return;
+  }
+  turnOnSpot(Activity::searchingBall, searchDirection);
 }
 
 void Behavior::stand()

@@ -9,8 +9,11 @@
 //              and clears the ball out of its penalty area;
 //   defender:  on the line between the ball and the own goal, further out than the keeper;
 //   supporter: behind the ball, to the side away from it.
+// Every target stays on the field and, but for the keeper's, off the own penalty area, where
+// the rules would penalize the robot.
 // READY: walk to a kick-off position on the own half. INITIAL, SET, FINISHED, penalized:
-// stand. A field player that does not know where the ball is turns on the spot.
+// stand. A field player that does not know where the ball is turns on the spot, unless it
+// lost it near its feet, where the upper camera cannot see it: then it steps back first.
 // Everything is in the robot's belief (RobotPose): with a mirrored pose it plays towards its
 // own goal, which is the failure the background compass exists to prevent.
 #pragma once
@@ -18,6 +21,7 @@
 #include "Framework/Module.h"
 #include "Representations/BehaviorControl/BehaviorStatus.h"
 #include "Representations/Configuration/FieldDimensions.h"
+#include "Representations/Infrastructure/FrameInfo.h"
 #include "Representations/Infrastructure/GameState.h"
 #include "Representations/Modeling/BallModel.h"
 #include "Representations/Modeling/RobotPose.h"
@@ -43,6 +47,8 @@ struct BehaviorParameters
   float positionTolerance = 0.08f; // m: a position counts as reached (then the robot stands)
   float angleTolerance = 0.1f;     // rad: a heading counts as reached
   float searchTurnSpeed = 0.6f;    // rad/s, turning on the spot without ball or pose
+  float backOffDistance = 0.6f;    // m: a ball lost nearer than this lies below the upper camera's view ...
+  float backOffTime = 4.f;         // s: ... so for this long after it was lost the robot steps back
 
   // Getting behind the ball and kicking it.
   float kickOffset = 0.19f;    // m, hip centre behind the ball centre when kicking (toes stay off the ball)
@@ -65,20 +71,24 @@ struct BehaviorParameters
   float behindHysteresis = 0.4f; // rad more before it gives up that and goes around again
 
   // Positions.
+  float kickOffDistance = 0.55f;  // m the kicking-off striker stands behind the ball in READY (where it still sees it)
   float keeperDistance = 0.35f;   // m, keeper in front of the own goal line's centre, towards the ball
   float defenderDistance = 1.2f;  // m from the own goal's centre, towards the ball
   float defenderBallDistance = 0.6f; // m at least between defender and ball on that line
   float supporterBack = 1.2f;     // m behind the ball (towards the own goal)
   float supporterSide = 1.2f;     // m to the side away from the ball
   float playBallDistance = 0.5f;  // m: a defender or supporter this close to the ball on the own half plays it
+  float beyondLines = 0.05f;      // m a target may lie beyond the field lines (the rules penalize 0.15 m)
+  float penaltyAreaMargin = 0.2f; // m a field player's target keeps off its own penalty area (illegal defender)
   float clearMargin = 0.2f;       // m beyond the own penalty area within which the keeper still clears the ball
 };
 TESSERA_SERIALIZE(BehaviorParameters, roles, maxForward, maxBackward, maxSideways, maxTurn, translationGain,
-                  rotationGain, farDistance, positionTolerance, angleTolerance, searchTurnSpeed, kickOffset, kickMinX,
+                  rotationGain, farDistance, positionTolerance, angleTolerance, searchTurnSpeed,
+                  backOffDistance, backOffTime, kickOffset, kickMinX,
                   kickMaxX, kickMaxY, kickPostMargin, kickScatter, kickMinOpening, kickMaxAngle, dribbleDistance, passDistance, dribbleMaxX, dribbleMaxY,
                   dribbleMaxAngle, kickMaxBallSpeed, orbitRadius, orbitStep, behindAngle,
-                  behindHysteresis, keeperDistance, defenderDistance, defenderBallDistance, supporterBack,
-                  supporterSide, playBallDistance, clearMargin)
+                  behindHysteresis, kickOffDistance, keeperDistance, defenderDistance, defenderBallDistance, supporterBack,
+                  supporterSide, playBallDistance, beyondLines, penaltyAreaMargin, clearMargin)
 
 class Behavior : public Module
 {
@@ -86,6 +96,7 @@ class Behavior : public Module
   Requires<BallModel> ballModel{this};
   Requires<GameState> gameState{this};
   Requires<FieldDimensions> fieldDimensions{this};
+  Requires<FrameInfo> frameInfo{this};
   Provides<MotionRequest> motionRequest{this};
   Provides<BehaviorStatus> behaviorStatus{this};
   Parameters<BehaviorParameters> parameters{this};
@@ -110,11 +121,18 @@ private:
    */
   void walkTo(const Pose2f& target, Activity activity, bool standWhenReached = true);
   void turnOnSpot(Activity activity, float direction);
+  /** Without a ball: step back from one just lost at the feet, else turn towards the side it was last seen on. */
+  void searchBall();
   void stand();
 
   Eigen::Vector2f ballOnField() const { return robotPose->pose * ballModel->position; }
+  /** `target` moved onto the field and, for field players, out of the own penalty area. */
+  Eigen::Vector2f legal(const Eigen::Vector2f& target) const;
 
+  Role role = Role::none;  // this frame's
   bool behindBall = false; // the striker's side of the behindAngle hysteresis
+  float searchDirection = 1.f; // +1 left, -1 right: the side the ball was last known on
+  double lostAt = -1.0;        // FrameInfo time the ball became unknown; negative: it is known
   bool atTarget = false;   // walkTo's: reached, standing until the target moves off by twice the tolerance
 };
 } // namespace tessera

@@ -36,6 +36,12 @@ float HeadControl::sweepYawAt(float sweepTime, const HeadControlParameters& p)
   return phase < pass ? -p.sweepYaw + p.sweepSpeed * phase : p.sweepYaw - p.sweepSpeed * (phase - pass);
 }
 
+int HeadControl::sweepPassAt(float sweepTime, const HeadControlParameters& p)
+{
+  const float pass = 2.f * p.sweepYaw / p.sweepSpeed;
+  return static_cast<int>(std::floor((sweepTime + 0.5f * pass) / pass));
+}
+
 Eigen::Vector2f HeadControl::lookAt(const Eigen::Vector3f& target, const Eigen::Isometry3f& torsoInRobot,
                                     const RobotDimensions& dimensions)
 {
@@ -75,7 +81,14 @@ void HeadControl::update()
     lookEnd = -1.0;
     sinceLook = 0.f;
   }
-  if(lookEnd < 0.0)
+  // A ball just lost is most likely still near its estimate (which the ball model keeps
+  // moving with the robot's odometry): look there for a while before sweeping for it.
+  if(ball.isValid || ball.lastSeen < 0.0)
+    lostAt = -1.0;
+  else if(lostAt < 0.0)
+    lostAt = now;
+  const bool justLost = lostAt >= 0.0 && now - lostAt < p.lostBallLookTime;
+  if(lookEnd < 0.0 && !justLost)
   {
     const float before = sweepTime;
     sweepTime += dt;
@@ -89,7 +102,7 @@ void HeadControl::update()
     else
     {
       request.yaw = yaw;
-      request.pitch = p.sweepPitch;
+      request.pitch = !ball.isValid && sweepPassAt(sweepTime, p) % 2 == 1 ? p.searchPitch : p.sweepPitch;
       return;
     }
   }
