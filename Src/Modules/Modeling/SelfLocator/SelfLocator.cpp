@@ -495,20 +495,23 @@ float SelfLocator::drawOrientation(bool compass)
 
 Pose2f SelfLocator::preferSide(const Pose2f& pose, bool compass)
 {
-  // A pose drawn from the percepts explains them as well as its mirror image. The compass
-  // decides between them where it is used; otherwise a known estimate keeps its side,
-  // as the playing direction does not change by itself.
+  // A pose drawn from the percepts explains them as well as its mirror image. While the
+  // side is believed either way, the new pose keeps the estimate's side: the playing
+  // direction does not change by itself, and a single frame's compass must not turn it
+  // (that is the belief's job). Undecided, the compass chooses if it can.
   const Pose2f mirror = pose.mirrored();
   float keep = 1.f, flip = 1.f;
-  if(compass)
-  {
-    keep *= compassFactor(pose.rotation);
-    flip *= compassFactor(mirror.rotation);
-  }
-  else if(estimateKnown && lastEstimate)
+  const float side = logistic(sideOdds);
+  const bool decided = side >= parameters->knownSideConfidence || side <= 1.f - parameters->knownSideConfidence;
+  if(estimateKnown && lastEstimate && (decided || !compass))
   {
     keep *= 0.05f + 0.5f * (1.f + std::cos(pose.rotation - lastEstimate->rotation));
     flip *= 0.05f + 0.5f * (1.f + std::cos(mirror.rotation - lastEstimate->rotation));
+  }
+  else if(compass)
+  {
+    keep *= compassFactor(pose.rotation);
+    flip *= compassFactor(mirror.rotation);
   }
   return uniform(0.f, keep + flip) < keep ? pose : mirror;
 }
