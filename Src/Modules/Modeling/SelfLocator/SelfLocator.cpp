@@ -461,7 +461,10 @@ void SelfLocator::estimate(bool compass)
   {
     // The compass has outweighed what was known: the truth is the mirror image.
     for(Particle& particle : samples)
+    {
       particle.pose = particle.pose.mirrored();
+      particle.heading = -particle.heading;
+    }
     mean = mean.mirrored();
     lastEstimate = mean;
     sideOdds = -sideOdds;

@@ -102,7 +102,7 @@ struct SelfLocatorParameters
   // density at the orientation itself
   float orientationWindow = 1.5707964f;
   // rad: a density peaked further from the estimate and its mirror image is ignored
-  float maxCompassDeviation = 0.5f;
+  float maxCompassDeviation = 0.25f;
   float sideWindow = 1.5707964f;     // rad either side of the estimate's orientation that counts as it
   float compassSideGain = 0.1f;      // of the compass's log-odds of the side added each frame
   float flipBelow = 0.1f;            // side confidence below which the particles are mirrored
