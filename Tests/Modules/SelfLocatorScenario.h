@@ -34,9 +34,9 @@ struct ScenarioSettings
   Compass compass = Compass::none;
   Pose2f start{0.f, -1.f, 0.f};
   bool walk = true;
-  FieldDimensions field;
-  std::function<float(std::int64_t frame)>
-      compassOffset; // rad the synthetic density's peak is off the truth // the 2012 field
+  FieldDimensions field;                                  // the 2012 field
+  std::function<float(std::int64_t frame)> compassOffset; // rad the synthetic density's peak is off the truth
+  float compassFloor = 0.02f; // of the synthetic density outside its peak (the peak's maximum is 1)
 };
 
 class LocalizationScenario
@@ -178,7 +178,7 @@ private:
       for(int k = 0; k < orientationBins; ++k)
       {
         const float d = angleDistance(binOrientation(k), peak);
-        pdf.density[static_cast<std::size_t>(k)] = 0.02f + std::exp(-0.5f * d * d / (sigma * sigma));
+        pdf.density[static_cast<std::size_t>(k)] = settings.compassFloor + std::exp(-0.5f * d * d / (sigma * sigma));
       }
       normalize(pdf.density);
       pdf.peak = peakOrientation(pdf.density);

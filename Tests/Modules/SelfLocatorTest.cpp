@@ -268,27 +268,36 @@ TEST(SelfLocator, WithTheBackgroundMatcherOnALearnedRingItEndsOnTheCorrectSide)
 TEST(SelfLocator, TheCompassTurnsAKnownSideOnlyWhenItKeepsContradictingIt)
 {
   // A known, correct start; the density peaked at the mirror image of the truth.
-  auto run = [](std::function<float(std::int64_t)> offset, int frames)
+  auto run = [](std::function<float(std::int64_t)> offset, int frames, float reliability = 0.85f)
   {
     ScenarioSettings settings = startingAt(2, randomStart(2));
     settings.compass = Compass::synthetic;
     settings.compassOffset = std::move(offset);
+    settings.compassFloor = 1e-6f; // as sharp as the matcher's densities: mirrored probability about 1e-4
+    settings.selfLocator["compassReliability"] = reliability;
     LocalizationScenario scenario(settings);
     scenario.run(frames);
     return std::pair{scenario.correctSide(), scenario.sideConfidence()};
   };
-  // For a third of a second: not enough to outweigh the start (against a density this
-  // sharp, compassSideGain 0.1 takes about 20 frames from the saturated 0.999 to flipBelow 0.1).
+  // For 40 frames (1.3 s, longer than most runs of wrong frames in matches): not enough to
+  // outweigh the start. Against a density this sharp, each frame's log-odds are clamped to
+  // logit(compassReliability 0.85) = 1.73, times compassSideGain 0.1: 53 frames from the
+  // saturated 0.999 (6.9) to flipBelow 0.1 (-2.2); unclamped (logit 9.2) it took 10.
   const auto [briefly, brieflyConfidence] =
-      run([](std::int64_t frame) { return frame >= 30 && frame < 40 ? pi : 0.f; }, 90);
+      run([](std::int64_t frame) { return frame >= 30 && frame < 70 ? pi : 0.f; }, 120);
   EXPECT_TRUE(briefly);
   EXPECT_GT(brieflyConfidence, 0.9f);
+  // At the episode's end: still the right side; a compass believed as sharp as its
+  // density has been turned by then.
+  const auto wrongFor40 = [](std::int64_t frame) { return frame >= 30 && frame < 70 ? pi : 0.f; };
+  EXPECT_TRUE(run(wrongFor40, 70).first);
+  EXPECT_FALSE(run(wrongFor40, 70, 0.9999f).first);
   // For good: it believes the compass.
-  const auto [always, alwaysConfidence] = run([](std::int64_t frame) { return frame >= 30 ? pi : 0.f; }, 90);
+  const auto [always, alwaysConfidence] = run([](std::int64_t frame) { return frame >= 30 ? pi : 0.f; }, 120);
   EXPECT_FALSE(always);
   EXPECT_GT(alwaysConfidence, 0.9f);
   // Peaked at neither hypothesis (90 degrees off): not evidence for either, ignored.
-  const auto [neither, neitherConfidence] = run([](std::int64_t frame) { return frame >= 30 ? pi / 2.f : 0.f; }, 90);
+  const auto [neither, neitherConfidence] = run([](std::int64_t frame) { return frame >= 30 ? pi / 2.f : 0.f; }, 120);
   EXPECT_TRUE(neither);
   EXPECT_GT(neitherConfidence, 0.9f);
 }
@@ -423,18 +432,24 @@ TEST(SelfLocator, SameSeedSamePosesOtherSeedOtherPoses)
 
 TEST(SelfLocator, BadParametersAreNamed)
 {
-  ScenarioSettings settings;
-  settings.selfLocator = {{"particles", 0}};
-  try
+  // The error names the module and the key.
+  for(const nlohmann::json& bad : {nlohmann::json{{"particles", 0}}, nlohmann::json{{"compassReliability", 1.0}}})
   {
-    LocalizationScenario scenario(settings);
-    FAIL() << "no error for 0 particles";
+    ScenarioSettings settings;
+    settings.selfLocator = bad;
+    const std::string key = bad.begin().key();
+    try
+    {
+      LocalizationScenario scenario(settings);
+      ADD_FAILURE() << "no error for " << bad.dump();
+    }
+    catch(const ConfigError& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("selfLocator"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
   }
-  catch(const ConfigError& e)
-  {
-    EXPECT_NE(std::string(e.what()).find("selfLocator"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("particles"), std::string::npos) << e.what();
-  }
-  settings.selfLocator = {{"particle", 100}};
-  EXPECT_THROW(LocalizationScenario{settings}, ConfigError);
+  ScenarioSettings unknownKey;
+  unknownKey.selfLocator = {{"particle", 100}};
+  EXPECT_THROW(LocalizationScenario{unknownKey}, ConfigError);
 }

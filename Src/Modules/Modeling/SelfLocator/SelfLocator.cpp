@@ -87,6 +87,9 @@ void SelfLocator::initialize()
   random.seed(static_cast<std::mt19937::result_type>(parameters->seed));
   if(parameters->particles < 1)
     throw ConfigError("selfLocator: 'particles' must be at least 1, not " + std::to_string(parameters->particles));
+  if(!(parameters->compassReliability > 0.5f && parameters->compassReliability < 1.f))
+    throw ConfigError("selfLocator: 'compassReliability' must lie between 0.5 and 1 (exclusive), not " +
+                      std::to_string(parameters->compassReliability));
 }
 
 float SelfLocator::gaussian(float sigma)
@@ -455,9 +458,17 @@ void SelfLocator::estimate(bool compass)
   // Before PLAYING the rules keep every robot on its own half (placed on its side lines in
   // INITIAL, walking itself in READY, placed there in SET), so the compass may not argue:
   // a not yet learned ring turned robots at the start, and then learned the wrong side.
+  // A frame's density is far sharper than the compass is reliable: its errors come in runs
+  // of up to two seconds at places where the background repeats, so one frame says at most
+  // what compassReliability allows.
   if(compass && gameState->phase == GamePhase::playing)
-    sideOdds += p.compassSideGain *
-                logit(1.f - tessera::mirroredProbability(orientationPDF->density, mean.rotation, p.sideWindow));
+  {
+    const float bound = logit(p.compassReliability);
+    sideOdds +=
+        p.compassSideGain *
+        std::clamp(logit(1.f - tessera::mirroredProbability(orientationPDF->density, mean.rotation, p.sideWindow)),
+                   -bound, bound);
+  }
   const float bound = logit(p.maxSideConfidence);
   sideOdds = std::clamp(sideOdds, -bound, bound);
   if(logistic(sideOdds) < p.flipBelow)

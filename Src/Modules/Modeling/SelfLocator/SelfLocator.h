@@ -24,9 +24,10 @@
 //   INITIAL and on return from a penalty (GameState, written by the platform).
 // Estimate: the mean of the heaviest cluster of particles. SideConfidence: a belief in
 //   the playing direction fed by the start (the rules place robots on their own half) and
-//   the compass's odds of the mirrored orientation, turned over when the estimate jumps
-//   to its mirror image, lost when it jumps elsewhere, fading with sensor resets; capped
-//   by the particle mass near the estimate against the mass near its mirror image.
+//   the compass's odds of the mirrored orientation (each frame's clamped: the compass errs
+//   in runs), turned over when the estimate jumps to its mirror image, lost when it jumps
+//   elsewhere, fading with sensor resets while undecided; capped by the particle mass near
+//   the estimate against the mass near its mirror image.
 #pragma once
 
 #include "Framework/Module.h"
@@ -105,6 +106,8 @@ struct SelfLocatorParameters
   float maxCompassDeviation = 0.25f;
   float sideWindow = 1.5707964f;     // rad either side of the estimate's orientation that counts as it
   float compassSideGain = 0.1f;      // of the compass's log-odds of the side added each frame
+  // the most a single frame's compass is believed about the side (its log-odds are clamped)
+  float compassReliability = 0.85f;
   float flipBelow = 0.1f;            // side confidence below which the particles are mirrored
   float knownSideConfidence = 0.99f; // after a placement on the own half
   float maxSideConfidence = 0.999f;  // the belief in the side saturates here, so it can turn quickly
@@ -133,10 +136,10 @@ TESSERA_SERIALIZE(SelfLocatorParameters, particles, seed, initialPlacement, star
                   translationDiffusion, rotationDiffusion, outlierProbability, postBearingDeviation,
                   postDistanceDeviation, postMinDistanceDeviation, lineDeviation, lineDeviationPerMetre, maxLinePoints,
                   effectiveLinePoints, circleDeviation, useOrientationPDF, minInformativeness, orientationFloor,
-                  orientationWindow, maxCompassDeviation, sideWindow, compassSideGain, flipBelow, knownSideConfidence,
-                  maxSideConfidence, alphaSlow, alphaFast, resetRatio, expectedLikelihood, maxResetFraction,
-                  goalWidthTolerance, resampleThreshold, clusterRadius, clusterAngle, keepClusterRatio, validityRate,
-                  minValidity)
+                  orientationWindow, maxCompassDeviation, sideWindow, compassSideGain, compassReliability, flipBelow,
+                  knownSideConfidence, maxSideConfidence, alphaSlow, alphaFast, resetRatio, expectedLikelihood,
+                  maxResetFraction, goalWidthTolerance, resampleThreshold, clusterRadius, clusterAngle,
+                  keepClusterRatio, validityRate, minValidity)
 
 /**
  * The pose that sees the posts of one goal at `left` and `right` (robot frame; left as
