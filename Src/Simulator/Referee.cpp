@@ -73,7 +73,6 @@ void Referee::update()
   if(phase_ == GamePhase::finished)
     return;
   trackFalls();
-  trackKicks();
   returnPenalized();
   if(now() >= rules_.duration - 1e-9)
   {
@@ -163,43 +162,14 @@ void Referee::trackFalls()
   }
 }
 
-void Referee::trackKicks()
-{
-  // World hits the ball at the middle of a kick, giving it the kick's speed: a kick that
-  // crossed its middle in this step while the ball's velocity jumped is what moved it.
-  const double hit = 0.5 * world.scene().kick.duration;
-  const Eigen::Vector2f velocity = world.ball().velocity.head<2>();
-  const bool struck = (velocity - ballVelocity).norm() > 0.5f;
-  kicker = -1;
-  for(std::size_t i = 0; i < robots.size(); ++i)
-  {
-    const double kickTime = world.robots()[i].kickTime;
-    if(struck && robots[i].kickTime < hit && kickTime >= hit)
-      kicker = static_cast<int>(i);
-    robots[i].kickTime = kickTime;
-  }
-  ballVelocity = velocity;
-}
-
 void Referee::trackTouch()
 {
-  if(kicker >= 0)
-  {
-    lastTouch_ = kicker;
+  const int toucher = world.ballToucher();
+  if(toucher < 0 || robots[static_cast<std::size_t>(toucher)].penalizedUntil >= 0.0)
     return;
-  }
-  const Eigen::Vector2f ball = world.ball().position.head<2>();
-  float nearest = touchDistance;
-  for(std::size_t i = 0; i < robots.size(); ++i)
-  {
-    const SimulatedNao& robot = world.robots()[i];
-    const float distance = (robot.pose.translation - ball).norm();
-    if(robot.posture == NaoPosture::upright && robots[i].penalizedUntil < 0.0 && distance < nearest)
-    {
-      nearest = distance;
-      lastTouch_ = static_cast<int>(i);
-    }
-  }
+  lastTouch_ = toucher;
+  lastTouchTime = now();
+  lastTouchKicked = world.ballKicker() == toucher;
 }
 
 bool Referee::checkGoal()
@@ -217,7 +187,8 @@ bool Referee::checkGoal()
     ownGoals_[defending - 1]++;
   const SimulatedNao* toucher = lastTouch_ >= 0 ? &world.robots()[static_cast<std::size_t>(lastTouch_)] : nullptr;
   events_.push_back({RefereeEventType::goal, now(), now(), lastTouch_, toucher ? toucher->team : 0,
-                     toucher ? toucher->number : 0, own ? "own goal" : "goal", credited});
+                     toucher ? toucher->number : 0, own ? "own goal" : "goal", credited, toucher ? lastTouchTime : -1.0,
+                     toucher && lastTouchKicked});
   lastTouch_ = -1;
   kickOffTeam_ = defending;
   setPhase(GamePhase::ready);
@@ -244,7 +215,8 @@ void Referee::checkBallOut()
   const float y = (ball.y() >= 0.f ? 1.f : -1.f) * (f.halfWidth() - rules_.ballOutInset);
   world.setBall({x, y});
   events_.push_back({RefereeEventType::ballOut, now(), now(), lastTouch_, toucherTeam, 0,
-                     overSide ? "side line" : "goal line"});
+                     overSide ? "side line" : "goal line", 0, lastTouch_ >= 0 ? lastTouchTime : -1.0,
+                     lastTouch_ >= 0 && lastTouchKicked});
   lastTouch_ = -1;
 }
 

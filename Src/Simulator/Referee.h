@@ -12,9 +12,11 @@
 //   PLAYING. It counts for the team attacking that goal, whoever touched the ball last.
 // - Own goal: a goal whose last toucher plays for the team defending that goal. It
 //   scores for the other team and is counted against the toucher's team as an own goal.
-// - Last touch: at each step, a robot whose kick hit the ball in it (the foot reaches up to the
-//   kick's reach ahead, beyond touchDistance); else, of the upright robots whose ground point
-//   is within touchDistance of the ball centre (horizontally), the nearest one.
+// - Last touch: at each step, the robot that touched the ball in it as World says
+//   (World::ballToucher: a kick that hit it, else the deepest ODE contact between the ball and
+//   a robot's shapes, upright or fallen), unless that robot is penalized. A ball rolling past
+//   a robot without contact is no touch. No distance is needed: robots move the ball only
+//   through ODE's contacts and kicks, so a dribble is a contact too.
 // - Out: the ball wholly beyond a side line, or beyond a goal line outside the goal. It is
 //   put back ballOutInset inside the side line on the side it left, ballOutBack metres
 //   towards the goal of the team that touched it last (SPL 2012 throw-in), lying still.
@@ -44,12 +46,13 @@ namespace tessera
 {
 enum class RefereeEventType
 {
-  phase,     // the game phase changed (what: its name)
-  goal,      // what: "goal" or "own goal"; credited: the team it counts for; robot: the last toucher, if any
-  ballOut,   // the ball was put back
-  penalty,   // robot penalized at time, returned at end; what: the reason
-  fall,      // robot fell at time, upright again at end; what: "collision" or "stumble"
-  placement  // robot put at its placement position at SET
+  phase,    // the game phase changed (what: its name)
+  goal,     // what: "goal" or "own goal"; credited: the team it counts for; robot: the last toucher, if any (touched,
+            // kicked: how)
+  ballOut,  // the ball was put back
+  penalty,  // robot penalized at time, returned at end; what: the reason
+  fall,     // robot fell at time, upright again at end; what: "collision" or "stumble"
+  placement // robot put at its placement position at SET
 };
 NLOHMANN_JSON_SERIALIZE_ENUM(RefereeEventType, {{RefereeEventType::phase, "phase"},
                                                 {RefereeEventType::goal, "goal"},
@@ -68,14 +71,14 @@ struct RefereeEvent
   int number = 0;    // the robot's player number, or 0
   std::string what;
   int credited = 0;  // goals: the team the goal counts for (of an own goal, not the robot's team); else 0
+  double touched = -1.0; // goals and balls out: s when the last toucher touched the ball last, negative: nobody
+  bool kicked = false;   // ... and whether by its kick (else by a contact of its body)
 };
-TESSERA_SERIALIZE(RefereeEvent, type, time, end, robot, team, number, what, credited)
+TESSERA_SERIALIZE(RefereeEvent, type, time, end, robot, team, number, what, credited, touched, kicked)
 
 class Referee
 {
 public:
-  static constexpr float touchDistance = World::footprintRadius + 0.06f; // m, ground point to ball centre
-
   /** Referees `world` by its scene's rules; `seed` drives the random penalties and stumbles. */
   Referee(World& world, std::uint32_t seed);
   Referee(World& world, const MatchRules& rules, std::uint32_t seed);
@@ -111,13 +114,11 @@ private:
     double penalizedUntil = -1.0; // s; negative: not penalized
     double settledSince = -1.0;   // s; standing still at a legal position since then (READY)
     int falls = 0;                // World's fall count last seen
-    double kickTime = -1.0;       // World's kick time last seen
     int openFall = -1, openPenalty = -1; // events still running
   };
 
   void setPhase(GamePhase phase);
   void trackFalls();
-  void trackKicks();
   void trackTouch();
   bool checkGoal();
   void checkBallOut();
@@ -141,8 +142,8 @@ private:
   int score_[2] = {0, 0};
   int ownGoals_[2] = {0, 0};
   int lastTouch_ = -1;
-  int kicker = -1;                                        // the robot whose kick hit the ball in this step, or -1
-  Eigen::Vector2f ballVelocity = Eigen::Vector2f::Zero(); // m/s, after the last step
+  double lastTouchTime = -1.0; // s
+  bool lastTouchKicked = false;
   std::vector<RobotState> robots;
   std::vector<RefereeEvent> events_;
 };

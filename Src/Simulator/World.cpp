@@ -67,6 +67,8 @@ struct World::Ode
   std::vector<Obstacle> obstacles;
   std::vector<std::set<int>> touching; // per robot: obstacles (index) and robots (-1 - index) touched last step
   std::vector<Material> materials;     // indexed by the geom's data
+  std::vector<int> owners;             // indexed by the geom's data: the robot a shape belongs to, or -1
+  std::vector<float> ballDepth;        // per robot: deepest contact with the ball this step, negative: none
 
   static void nearCallback(void* data, dGeomID a, dGeomID b)
   {
@@ -78,7 +80,14 @@ struct World::Ode
     dContactGeom geoms[4];
     const int n = dCollide(a, b, 4, geoms, sizeof(dContactGeom));
     const dGeomID other = a == ballGeom ? b : a;
-    const Material material = materials[reinterpret_cast<std::size_t>(dGeomGetData(other))];
+    const std::size_t id = reinterpret_cast<std::size_t>(dGeomGetData(other));
+    const Material material = materials[id];
+    if(owners[id] >= 0)
+      for(int i = 0; i < n; ++i)
+      {
+        float& depth = ballDepth[static_cast<std::size_t>(owners[id])];
+        depth = std::max(depth, static_cast<float>(geoms[i].depth));
+      }
     for(int i = 0; i < n; ++i)
     {
       dContact c{};
@@ -120,10 +129,11 @@ struct World::Ode
     }
   }
 
-  dGeomID tag(dGeomID geom, Material material)
+  dGeomID tag(dGeomID geom, Material material, int owner = -1)
   {
     dGeomSetData(geom, reinterpret_cast<void*>(materials.size()));
     materials.push_back(material);
+    owners.push_back(owner);
     return geom;
   }
 
@@ -282,8 +292,9 @@ World::World(const Scene& scene, const RobotDimensions& dimensions)
     dBodySetKinematic(body);
     std::vector<dGeomID> geoms;
     const float hip = scene.walk.standHipHeight, neck = dimensions.hipToNeckLength;
-    auto attach = [&](dGeomID g, float x, float y, float z) {
-      ode->tag(g, Material::robot);
+    auto attach = [&](dGeomID g, float x, float y, float z)
+    {
+      ode->tag(g, Material::robot, static_cast<int>(robots_.size()) - 1);
       dGeomSetBody(g, body);
       dGeomSetOffsetPosition(g, x, y, z);
       geoms.push_back(g);
@@ -295,6 +306,7 @@ World::World(const Scene& scene, const RobotDimensions& dimensions)
     ode->robotBodies.push_back(body);
     ode->robotGeoms.push_back(geoms);
     ode->touching.emplace_back();
+    ode->ballDepth.push_back(-1.f);
   }
   for(std::size_t i = 0; i < robots_.size(); ++i)
   {
@@ -487,6 +499,7 @@ void World::stepRobot(SimulatedNao& robot, std::size_t index)
         const float direction = robot.pose.rotation + gaussian(k.directionNoise);
         const float speed = k.speed * std::max(0.f, 1.f + gaussian(k.speedNoise));
         setBall(b.position.head<2>(), speed * Eigen::Vector2f(std::cos(direction), std::sin(direction)));
+        kicker_ = static_cast<int>(index); // a later kick in the same step sets the ball again: it wins
       }
     }
     if(robot.kickTime >= k.duration)
@@ -634,6 +647,21 @@ void World::resolveCollisions(std::vector<Pose2f>& previous)
   }
 }
 
+void World::noteBallTouches()
+{
+  ballTouches_.clear();
+  ballToucher_ = kicker_;
+  float deepest = -1.f;
+  for(std::size_t i = 0; i < robots_.size(); ++i)
+  {
+    const float depth = ode->ballDepth[i];
+    if(depth >= 0.f || kicker_ == static_cast<int>(i))
+      ballTouches_.push_back(static_cast<int>(i));
+    if(kicker_ < 0 && depth > deepest)
+      deepest = depth, ballToucher_ = static_cast<int>(i);
+  }
+}
+
 void World::settleBall()
 {
   // A ball left alone on the carpet never quite stops in ODE: the soft contact rows take a
@@ -655,6 +683,7 @@ void World::step()
   const std::size_t count = robots_.size();
   std::vector<Pose2f> previous(count);
   std::vector<Eigen::Isometry3f> before(count);
+  kicker_ = -1;
   for(std::size_t i = 0; i < count; ++i)
   {
     previous[i] = robots_[i].pose;
@@ -680,10 +709,12 @@ void World::step()
     dBodySetLinearVel(ode->robotBodies[i], v.x(), v.y(), v.z());
     dBodySetAngularVel(ode->robotBodies[i], w.x(), w.y(), w.z());
   }
+  std::fill(ode->ballDepth.begin(), ode->ballDepth.end(), -1.f);
   dSpaceCollide2(ode->ballGeom, reinterpret_cast<dGeomID>(ode->space), ode.get(), &Ode::nearCallback);
   for(const auto& geoms : ode->robotGeoms)
     for(dGeomID g : geoms)
       Ode::nearCallback(ode.get(), ode->ballGeom, g);
+  noteBallTouches();
   dWorldStep(ode->world, dt);
   dJointGroupEmpty(ode->contacts);
   settleBall();

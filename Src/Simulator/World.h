@@ -3,7 +3,8 @@
 // them, the ball (rolling friction) and simulated NAOs. A NAO is a kinematic ODE body (torso,
 // legs and head as collision shapes that push the ball) moved by a walk model with noise;
 // against posts, nets, walls and other robots it is blocked by its circular footprint, and
-// a hard enough collision can make it fall. Its torso rocks with the steps, its cameras sit
+// a hard enough collision can make it fall. Each step it records which robots touched the
+// ball (ODE's contacts, kicks) for the referee's last touch. Its torso rocks with the steps, its cameras sit
 // off the nominal mount and its sensors (inertial unit, head joints, odometry) err as the
 // scene's noise model says. Deterministic: everything random comes from the world's own
 // generator and each robot's noise generators (NoiseModel.h), all seeded by the scene.
@@ -116,6 +117,15 @@ public:
 
   BallState ball() const;
   void setBall(const Eigen::Vector2f& position, const Eigen::Vector2f& velocity = Eigen::Vector2f::Zero());
+  /** Robots (indices, ascending) that touched the ball in the last step: ODE found a contact
+      between the ball and one of their shapes, or their kick hit it (the foot reaches beyond
+      the shapes, and the kick sets the ball's velocity without a contact). */
+  const std::vector<int>& ballTouches() const { return ballTouches_; }
+  /** Of those, the one that moved the ball: the kicker if a kick hit it (a kick sets the
+      ball's velocity, whatever the contacts do), else the deepest contact; -1: nobody. */
+  int ballToucher() const { return ballToucher_; }
+  /** The robot whose kick hit the ball in the last step, -1: none. */
+  int ballKicker() const { return kicker_; }
 
   /** Torso frame -> global of robot `index`. */
   Eigen::Isometry3f torsoPose(int index) const;
@@ -135,6 +145,8 @@ private:
   void resolveCollisions(std::vector<Pose2f>& previous);
   void fall(SimulatedNao& robot, const Eigen::Vector2f& pushDirection);
   void settleBall();
+  /** From this step's ODE contacts and kick: ballTouches_ and ballToucher_. */
+  void noteBallTouches();
   /** The collision shapes' pose: the torso's without the sway, which the legs take up so the feet stay put. */
   Eigen::Isometry3f bodyPose(std::size_t index) const;
   void sway(SimulatedNao& robot, std::size_t index);
@@ -160,6 +172,9 @@ private:
   std::mt19937 random_;
   double time_ = 0.0;
   std::int64_t steps_ = 0;
+  std::vector<int> ballTouches_;
+  int ballToucher_ = -1;
+  int kicker_ = -1; // the robot whose kick hit the ball in this step, or -1
   std::unique_ptr<Ode> ode;
 };
 } // namespace tessera

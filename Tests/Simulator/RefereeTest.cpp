@@ -1,5 +1,6 @@
-// Referee: phases and their timing, goals and own goals, an out ball, penalties and the
-// return at the side line, placement at SET, falls counted, random calls at their rate.
+// Referee: phases and their timing, goals and own goals (a deflection; a ball rolling past a
+// robot is no touch), an out ball, penalties and the return at the side line, placement at SET,
+// falls counted, random calls at their rate.
 #include "Simulator/Referee.h"
 
 #include "Framework/ConfigError.h"
@@ -55,6 +56,17 @@ void startPlaying(World& world, Referee& referee)
     referee.update();
     ASSERT_LT(world.time(), 120.0);
   }
+}
+
+/** Robot `index` touches the ball in one step: the ball is put 0.125 m ahead of its ground
+    point, 7.5 mm into its legs' front faces (0.10 m ahead; ball radius 0.0325 m). */
+void touchBall(World& world, Referee& referee, int index)
+{
+  const Pose2f& pose = world.robots()[static_cast<std::size_t>(index)].pose;
+  world.setBall(pose * Eigen::Vector2f(0.125f, 0.f));
+  referee.prepareStep();
+  world.step();
+  referee.update();
 }
 
 const SceneRobot keeper1{1, 1, Pose2f(0.f, -2.5f, 0.f)}, keeper2{2, 1, Pose2f(pi, 2.5f, 0.f)};
@@ -161,10 +173,7 @@ TEST(Referee, OwnGoalWhenTheLastToucherDefendsThatGoal)
   startPlaying(world, referee);
   const int defender = world.findRobot(2, 2);
   // Team 2's defender touches the ball, steps away; the ball rolls into team 2's own goal.
-  world.setBall({2.0f, 1.0f + 0.15f});
-  referee.prepareStep();
-  world.step();
-  referee.update();
+  touchBall(world, referee, defender);
   ASSERT_EQ(referee.lastTouch(), defender);
   world.placeRobot(defender, Pose2f(0.f, 1.0f, -1.0f));
   world.setBall({2.8f, -0.2f}, {1.5f, 0.f});
@@ -182,7 +191,95 @@ TEST(Referee, OwnGoalWhenTheLastToucherDefendsThatGoal)
   EXPECT_EQ(goals[0].number, 2);
 }
 
-TEST(Referee, AKickIsATouchThoughTheKickingFootReachesBeyondTouchDistance)
+TEST(Referee, OwnGoalByAKeeperDeflectingAShotThatWouldHaveMissed)
+{
+  // A ball from (2.0, -0.1) at 2.5 m/s along (1, -0.8) passes x = 3.0 m, the posts' line, near
+  // y = -0.9 m, 0.15 m beside the post (centre y = -0.75 m, radius 0.05 m; ball radius 0.0325 m):
+  // out over the goal line. Team 2's keeper at (2.6, -0.7) facing +y has its legs' front faces
+  // at y = -0.6 m, from x = 2.5075 to 2.6925 m (hip offset 0.05 + half a leg's 0.085 m): the
+  // ball meets them with its centre at y = -0.5675 m, near x = 2.0 + 0.4675 / 0.8 = 2.58 m, at
+  // about (1.85, -1.45) m/s. The bounce keeps 0.3 of the speed into the face (0.44 m/s); the
+  // friction (mu 0.3 over the impulse, 1.3 * 1.45 m/s) takes up to 0.57 m/s of the 1.85 along it.
+  // It leaves along about (1.3, 0.44) and crosses the goal line (x = 3.0325 m, where it counts)
+  // near y = -0.5675 + 0.45 * 0.44 / 1.3 = -0.41 m, in the goal, some 0.35 s later.
+  struct Run
+  {
+    Eigen::Vector2f contact = Eigen::Vector2f::Constant(NAN), crossing = Eigen::Vector2f::Constant(NAN);
+    std::vector<RefereeEvent> goals, outs;
+    int keeper = -1, ownGoals = 0;
+  };
+  auto shoot = [](const Pose2f& keeperPose)
+  {
+    Scene s = scene({keeper1, {2, 1, keeperPose}});
+    World world(s);
+    Referee referee(world, 1);
+    startPlaying(world, referee);
+    Run run;
+    run.keeper = world.findRobot(2, 1);
+    world.setBall({2.0f, -0.1f}, 2.5f * Eigen::Vector2f(1.f, -0.8f).normalized());
+    const double start = world.time();
+    while(world.time() < start + 2.0 && referee.phase() == GamePhase::playing)
+    {
+      referee.prepareStep();
+      world.step();
+      if(world.ballToucher() == run.keeper && std::isnan(run.contact.x()))
+        run.contact = world.ball().position.head<2>();
+      if(world.ball().position.x() > 3.0325f && std::isnan(run.crossing.x()))
+        run.crossing = world.ball().position.head<2>();
+      referee.update();
+      if(!eventsOf(referee, RefereeEventType::ballOut).empty())
+        break;
+    }
+    run.goals = eventsOf(referee, RefereeEventType::goal);
+    run.outs = eventsOf(referee, RefereeEventType::ballOut);
+    run.ownGoals = referee.ownGoals(2);
+    return run;
+  };
+
+  const Run deflected = shoot(Pose2f(0.5f * pi, 2.6f, -0.7f));
+  // Where it was after the contact's step: within a step's travel (2.5 cm) of the face.
+  EXPECT_GT(deflected.contact.x(), 2.5075f);
+  EXPECT_LT(deflected.contact.x(), 2.6925f);
+  EXPECT_NEAR(deflected.contact.y(), -0.5675f, 0.025f);
+  EXPECT_NEAR(deflected.crossing.y(), -0.41f, 0.15f);
+  ASSERT_EQ(deflected.goals.size(), 1u);
+  EXPECT_EQ(deflected.goals[0].what, "own goal");
+  EXPECT_EQ(deflected.goals[0].robot, deflected.keeper);
+  EXPECT_EQ(deflected.goals[0].team, 2);
+  EXPECT_EQ(deflected.goals[0].credited, 1);
+  EXPECT_FALSE(deflected.goals[0].kicked); // by contact
+  EXPECT_NEAR(deflected.goals[0].time - deflected.goals[0].touched, 0.35, 0.1);
+  EXPECT_EQ(deflected.ownGoals, 1);
+
+  // The keeper 0.8 m further along the goal line, out of the ball's way: no touch, out beside the post.
+  const Run missed = shoot(Pose2f(0.5f * pi, 2.6f, -1.5f));
+  EXPECT_TRUE(std::isnan(missed.contact.x()));
+  EXPECT_TRUE(missed.goals.empty());
+  ASSERT_EQ(missed.outs.size(), 1u);
+  EXPECT_EQ(missed.outs[0].what, "goal line");
+  EXPECT_LT(missed.crossing.y(), -0.8f);
+}
+
+TEST(Referee, ABallRollingPastADefenderIntoItsGoalIsNoOwnGoal)
+{
+  // Team 2's keeper at (2.5, 0.15), the ball rolling along y = 0 into its goal: the ball's edge
+  // passes 25 mm from its legs (0.15 - 0.0925 - 0.0325 m). No contact, no touch: a plain goal
+  // for team 1 (the keeper's ground point, 0.15 m from the ball, is no touch).
+  Scene s = scene({keeper1, {2, 1, Pose2f(pi, 2.5f, 0.15f)}});
+  World world(s);
+  Referee referee(world, 1);
+  startPlaying(world, referee);
+  world.setBall({1.8f, 0.f}, {1.5f, 0.f});
+  runUntil(world, referee, world.time() + 2.0);
+  const std::vector<RefereeEvent> goals = eventsOf(referee, RefereeEventType::goal);
+  ASSERT_EQ(goals.size(), 1u);
+  EXPECT_EQ(goals[0].what, "goal");
+  EXPECT_EQ(goals[0].robot, -1);
+  EXPECT_EQ(goals[0].credited, 1);
+  EXPECT_EQ(referee.ownGoals(2), 0);
+}
+
+TEST(Referee, AKickIsATouchThoughTheKickingFootReachesBeyondTheLegs)
 {
   const SceneRobot striker1{1, 2, Pose2f(0.f, -1.f, 0.f)}, defender2{2, 2, Pose2f(0.f, 2.0f, 1.0f)};
   Scene s = scene({keeper1, striker1, defender2});
@@ -191,17 +288,13 @@ TEST(Referee, AKickIsATouchThoughTheKickingFootReachesBeyondTouchDistance)
   startPlaying(world, referee);
   const int striker = world.findRobot(1, 2), defender = world.findRobot(2, 2);
   // Team 2's defender touches the ball and steps away ...
-  world.setBall({2.0f, 1.0f + 0.15f});
-  referee.prepareStep();
-  world.step();
-  referee.update();
+  touchBall(world, referee, defender);
   ASSERT_EQ(referee.lastTouch(), defender);
   world.placeRobot(defender, Pose2f(0.f, 1.0f, -1.5f));
-  // ... then team 1's striker kicks it at team 2's goal from 0.22 m behind it: its ground point
-  // is farther than touchDistance from the ball, the foot within the kick's reach (0.28 m).
+  // ... then team 1's striker kicks it at team 2's goal from 0.22 m behind it: its legs reach
+  // 0.10 m, the ball's back is 0.22 - 0.0325 m away (no contact), the foot reaches 0.28 m.
   world.placeRobot(striker, Pose2f(0.f, 1.0f, 0.f));
   world.setBall({1.22f, 0.f});
-  ASSERT_GT(0.22f, Referee::touchDistance);
   world.robots()[static_cast<std::size_t>(striker)].command.kick = true;
   referee.prepareStep();
   world.step();
@@ -217,6 +310,7 @@ TEST(Referee, AKickIsATouchThoughTheKickingFootReachesBeyondTouchDistance)
   EXPECT_EQ(goals[0].what, "goal");
   EXPECT_EQ(goals[0].credited, 1);
   EXPECT_EQ(goals[0].robot, striker);
+  EXPECT_TRUE(goals[0].kicked);
   EXPECT_EQ(referee.ownGoals(2), 0);
 }
 
@@ -247,10 +341,7 @@ TEST(Referee, OutOverTheSideLineGoesBackTowardsTheTouchersGoal)
   Referee referee(world, 1);
   startPlaying(world, referee);
   const int striker = world.findRobot(1, 2);
-  world.setBall({-0.5f + 0.15f, 1.5f});
-  referee.prepareStep();
-  world.step();
-  referee.update();
+  touchBall(world, referee, striker);
   ASSERT_EQ(referee.lastTouch(), striker);
   world.placeRobot(striker, Pose2f(0.f, -1.f, 0.f));
   world.setBall({1.0f, 1.9f}, {0.f, 1.0f});

@@ -1,7 +1,8 @@
 // The ODE world: the ball rolls, slows and stops as far as its deceleration predicts;
 // walking follows the requested speed and odometry agrees within its noise; posts block;
 // a hard collision makes a robot fall and get up; a room's walls stop ball and robots; kicks
-// push the ball; head limits; same scene and seed -> bit-identical state.
+// push the ball; the ball's touches (contacts, kicks) name the robots; head limits; same
+// scene and seed -> bit-identical state.
 #include "Simulator/Scene.h"
 #include "Simulator/World.h"
 
@@ -211,17 +212,77 @@ TEST(World, CannotWalkThroughARoomWall)
   EXPECT_NEAR(robot.pose.translation.y(), limit, 1e-3f);
 }
 
-TEST(World, KickPushesTheBallForward)
+TEST(World, KickPushesTheBallForwardAndTouchesItOnce)
 {
   Scene scene = oneRobot(Pose2f(0.f, 0.f, 0.f));
   scene.ball = {0.18f, 0.f};
   World world(scene);
   world.setBall({0.18f, 0.f});
   world.robots()[0].command.kick = true;
-  run(world, 0.6);
+  // The legs' front faces are 0.10 m ahead of the hip, the ball's back 0.18 - 0.0325 m: no
+  // contact, but the foot reaches 0.28 m; it hits the ball half-way through the 0.8 s kick.
+  std::vector<double> touched;
+  for(int i = 0; i < 60; ++i)
+  {
+    world.step();
+    if(!world.ballTouches().empty())
+    {
+      touched.push_back(world.time());
+      EXPECT_EQ(world.ballTouches(), std::vector<int>{0});
+      EXPECT_EQ(world.ballToucher(), 0);
+    }
+    else
+      EXPECT_EQ(world.ballToucher(), -1);
+  }
+  ASSERT_EQ(touched.size(), 1u);
+  EXPECT_NEAR(touched[0], 0.4, World::stepSize + 1e-6);
   const BallState b = world.ball();
   EXPECT_GT(b.velocity.x(), 1.5f);
   EXPECT_LT(std::abs(b.velocity.y()), 0.3f * b.velocity.x());
+}
+
+TEST(World, BallRolledIntoAStandingRobotTouchesItNotTheOneItPasses)
+{
+  // Robot 0 at the origin facing +x; robot 1 at (0.3, 0.15): the ball rolls along y = 0
+  // past it. Robot 1's legs reach from y = 0.15 - 0.0925 (hip offset 0.05 + half a leg's
+  // 0.085 m) = 0.0575 m, the ball (radius 0.0325 m) to 0.0325 m: 25 mm apart.
+  Scene scene = oneRobot(Pose2f(0.f, 0.f, 0.f));
+  scene.robots.push_back({2, 2, Pose2f(0.f, 0.3f, 0.15f), 0.f, 0.f});
+  World world(scene);
+  world.setBall({0.6f, 0.f}, {-1.f, 0.f});
+  // Robot 0's legs' front faces at x = 0.10 m: contact once the centre is at 0.1325 m, after
+  // 0.4675 m at 1 m/s slowing by 0.7 m/s^2: t = (1 - sqrt(1 - 2 * 0.7 * 0.4675)) / 0.7 = 0.589 s.
+  double first = -1.0;
+  for(int i = 0; i < 150; ++i)
+  {
+    world.step();
+    for(const int r : world.ballTouches())
+    {
+      EXPECT_EQ(r, 0) << "at " << world.time() << " s";
+      EXPECT_EQ(world.ballToucher(), 0);
+      if(first < 0.0)
+        first = world.time();
+    }
+  }
+  EXPECT_NEAR(first, 0.589, 0.03);
+  EXPECT_GT(world.ball().position.x(), 0.1325f); // it bounced off the legs
+}
+
+TEST(World, BallRollingPastARobotAt15CentimetresTouchesNothing)
+{
+  Scene scene = oneRobot(Pose2f(0.f, 0.f, 0.f));
+  World world(scene);
+  // Along y = -0.15 m: the ball's edge passes 0.1175 m from the robot's centre line, its legs
+  // reach 0.0925 m. 1.5 m/s at 0.7 m/s^2 rolls 1.6 m: from x = 0.6 m to about -1.0 m.
+  world.setBall({0.6f, -0.15f}, {-1.5f, 0.f});
+  for(int i = 0; i < 200; ++i)
+  {
+    world.step();
+    EXPECT_TRUE(world.ballTouches().empty()) << "at " << world.time() << " s";
+    EXPECT_EQ(world.ballToucher(), -1);
+  }
+  EXPECT_LT(world.ball().position.x(), -0.5f);
+  EXPECT_NEAR(world.ball().position.y(), -0.15f, 1e-3f);
 }
 
 TEST(World, WalkingRobotPushesTheBall)

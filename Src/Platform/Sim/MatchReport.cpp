@@ -758,7 +758,15 @@ std::string reportMarkdown(const nlohmann::json& report, const nlohmann::json& t
         const int toucherTeam = older && own ? 3 - team : team;
         md << " for team " << (older ? team : e["credited"].get<int>()) << " (" << (own ? "own goal, " : "");
         if(number > 0)
+        {
           md << "last touched by team " << toucherTeam << " #" << number << ")";
+          if(e.contains("touched") && e["touched"].get<double>() >= 0.0)
+          {
+            std::ostringstream before;
+            before << std::fixed << std::setprecision(1) << e["time"].get<double>() - e["touched"].get<double>();
+            md << (e["kicked"].get<bool>() ? " kicked " : " by contact ") << before.str() << " s before";
+          }
+        }
         else
           md << "untouched since the restart)";
         continue;

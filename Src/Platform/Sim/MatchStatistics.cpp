@@ -268,8 +268,8 @@ nlohmann::json statisticsDefinitions(const StatisticsParameters& p)
                        "came first) events are left out of recoveryRate = recovered / (recovered + not recovered)"},
       {"goal", "the ball wholly behind a goal line, between the posts and below the crossbar, while PLAYING; it counts "
                "for the team attacking that goal"},
-      {"ownGoal", "a goal whose last toucher (the nearest upright robot within touch distance of the ball) plays for "
-                  "the team defending that goal; counted against that team"},
+      {"ownGoal", "a goal whose last toucher (the last robot whose body was in contact with the ball in the "
+                  "physics or whose kick hit it) plays for the team defending that goal; counted against that team"},
       {"ownGoalWhileFlipped", "an own goal whose last toucher's estimate was flipped when the ball crossed the line: "
                               "the own goal the compass is there to prevent (the others are deflections)"},
       {"realTimeFactor",
