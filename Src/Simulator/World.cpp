@@ -97,12 +97,26 @@ struct World::Ode
       switch(material)
       {
         case Material::carpet:
+        {
           c.surface.mode |= dContactRolling;
           c.surface.mu = 1.0;
           c.surface.rho = ballRho;
+          // ODE limits friction and rolling torque per contact axis; with the first axis
+          // along the ball's motion, the deceleration points back along the path (with the
+          // world's axes, each component stopped on its own and the path bent).
+          const dReal* v = dBodyGetLinearVel(ball);
+          const dReal speed = std::hypot(v[0], v[1]);
+          if(speed > 1e-6)
+          {
+            c.surface.mode |= dContactFDir1;
+            c.fdir1[0] = v[0] / speed;
+            c.fdir1[1] = v[1] / speed;
+            c.fdir1[2] = 0;
+          }
           c.surface.bounce = 0.1;
           c.surface.bounce_vel = 0.2;
           break;
+        }
         case Material::goal:
           c.surface.mu = 0.2;
           c.surface.bounce = 0.6;

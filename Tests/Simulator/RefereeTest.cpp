@@ -195,9 +195,10 @@ TEST(Referee, OwnGoalByAKeeperDeflectingAShotThatWouldHaveMissed)
 {
   // A ball from (2.0, -0.1) at 2.5 m/s along (1, -0.8) passes x = 3.0 m, the posts' line, near
   // y = -0.9 m, 0.15 m beside the post (centre y = -0.75 m, radius 0.05 m; ball radius 0.0325 m):
-  // out over the goal line. Team 2's keeper at (2.6, -0.7) facing +y has its legs' front faces
-  // at y = -0.6 m, from x = 2.5075 to 2.6925 m (hip offset 0.05 + half a leg's 0.085 m): the
-  // ball meets them with its centre at y = -0.5675 m, near x = 2.0 + 0.4675 / 0.8 = 2.58 m, at
+  // out over the goal line. Team 2's keeper at (2.62, -0.7) facing +y has its legs' front faces
+  // at y = -0.6 m, from x = 2.5275 to 2.6125 and 2.6275 to 2.7125 m (hip offset 0.05 m, legs
+  // 0.085 m wide): the ball meets the first squarely (not at a leg's edge, where the outcome
+  // hangs on millimetres) with its centre at y = -0.5675 m, near x = 2.0 + 0.4675 / 0.8 = 2.58 m, at
   // about (1.85, -1.45) m/s. The bounce keeps 0.3 of the speed into the face (0.44 m/s); the
   // friction (mu 0.3 over the impulse, 1.3 * 1.45 m/s) takes up to 0.57 m/s of the 1.85 along it.
   // It leaves along about (1.3, 0.44) and crosses the goal line (x = 3.0325 m, where it counts)
@@ -236,10 +237,10 @@ TEST(Referee, OwnGoalByAKeeperDeflectingAShotThatWouldHaveMissed)
     return run;
   };
 
-  const Run deflected = shoot(Pose2f(0.5f * pi, 2.6f, -0.7f));
+  const Run deflected = shoot(Pose2f(0.5f * pi, 2.62f, -0.7f));
   // Where it was after the contact's step: within a step's travel (2.5 cm) of the face.
-  EXPECT_GT(deflected.contact.x(), 2.5075f);
-  EXPECT_LT(deflected.contact.x(), 2.6925f);
+  EXPECT_GT(deflected.contact.x(), 2.5275f);
+  EXPECT_LT(deflected.contact.x(), 2.6125f);
   EXPECT_NEAR(deflected.contact.y(), -0.5675f, 0.025f);
   EXPECT_NEAR(deflected.crossing.y(), -0.41f, 0.15f);
   ASSERT_EQ(deflected.goals.size(), 1u);

@@ -59,6 +59,25 @@ TEST(World, BallRollsSlowsAndStops)
   EXPECT_NEAR(b.position.y(), 0.f, 0.02f);
 }
 
+TEST(World, ABallRolledAtAnAngleKeepsItsDirection)
+{
+  // Rolling friction slows the ball along its path: rolled at 30 degrees it stops on that
+  // line, as far as it does along an axis (ODE's friction acts per contact axis unless the
+  // first is laid along the motion; then each component would stop on its own and the path
+  // bend towards x).
+  const Scene scene = emptyLab();
+  const float v0 = 1.5f, angle = 30.f * pi / 180.f;
+  const Eigen::Vector2f direction(std::cos(angle), std::sin(angle)), start(-1.5f, -0.8f);
+  World world(scene);
+  world.setBall(start, v0 * direction);
+  run(world, 10.0);
+  const Eigen::Vector2f travelled = world.ball().position.head<2>() - start;
+  const float along = travelled.dot(direction), across = travelled.x() * direction.y() - travelled.y() * direction.x();
+  const float expected = v0 * v0 / (2.f * scene.ballDeceleration); // 1.61 m, as along x
+  EXPECT_NEAR(along, expected, 0.25f * expected);
+  EXPECT_NEAR(across, 0.f, 0.01f * along) << "the path bent by " << across << " m";
+}
+
 namespace
 {
 int odeMessages = 0;
