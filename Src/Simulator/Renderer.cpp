@@ -536,7 +536,11 @@ void Renderer::drawCamera(const Eigen::Isometry3f& cameraPose, const CameraInfo&
   cameraToEye << 0, -1, 0, 0, 0, 0, 1, 0, -1, 0, 0, 0, 0, 0, 0, 1;
   const Eigen::Matrix4f view = cameraToEye * cameraPose.inverse(Eigen::Isometry).matrix();
   glLoadMatrixf(view.data());
-  glClear(GL_DEPTH_BUFFER_BIT); // the backdrop encloses everything, so colour need not be cleared
+  // Black where nothing is drawn (the open top of a cylinder backdrop seen from a robot lying
+  // on its back): without the clear the previous view would show through, and a robot's image
+  // would depend on which robot this renderer drew before.
+  glClearColor(0.f, 0.f, 0.f, 1.f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   drawWorld(state, ownRobot, false);
   glFinish();
 }

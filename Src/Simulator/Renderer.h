@@ -1,7 +1,10 @@
 // Off-screen rendering of a scene with OSMesa: a robot's camera view (NAO pinhole
 // intrinsics from CameraInfo, pose of the camera in the global frame) delivered as a
 // YUV422 Image, and a bird's-eye overview of the field. One Renderer owns one GL context
-// and serves every robot of a world; its static geometry is compiled once.
+// and can serve every robot of a world; its static geometry is compiled once. A context is
+// current in one thread at a time: use a Renderer in the thread that made it (RendererPool.h
+// gives each thread its own). What a view shows depends only on the state and the camera,
+// never on what the renderer drew before.
 #pragma once
 
 #include "Representations/Configuration/RobotDimensions.h"

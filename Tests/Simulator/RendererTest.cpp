@@ -2,8 +2,8 @@
 // worked out with plain trigonometry from the robot's pose, hip height, neck and camera
 // mount (not through the simulator's chain), and the focal lengths of CameraInfo. A
 // goal post's base and the ball must appear where that model says, within 2 px; so must a
-// marker of a box room's wall photo. Also: the same state gives a bit-identical image, and
-// a scheduled backdrop change shows up.
+// marker of a box room's wall photo. Also: the same state gives a bit-identical image, whatever
+// the renderer drew before (even where nothing is drawn), and a scheduled backdrop change shows up.
 #include "Representations/Infrastructure/Image.h"
 #include "Simulator/Backdrop.h"
 #include "Simulator/Renderer.h"
@@ -221,6 +221,29 @@ TEST(Renderer, SameStateGivesBitIdenticalImages)
     ASSERT_EQ(images[0].yuyv.size(), 640u * 480u * 2u);
     EXPECT_EQ(images[0].yuyv, images[1].yuyv) << name;
   }
+}
+
+TEST(Renderer, AViewDoesNotDependOnWhatTheRendererDrewBefore)
+{
+  // Straight up from the centre of Workshop2012: its cylinder backdrop is open at the top
+  // (elevations beyond 1.25 rad), 8 m wide at 25 m height, about 18 deg around the zenith.
+  const Scene scene = loadScene(TESSERA_SOURCE_DIR "/Scenes/Workshop2012.json");
+  World world(scene);
+  Eigen::Isometry3f up = Eigen::Isometry3f::Identity();
+  up.linear() << 0, 0, -1, 0, 1, 0, 1, 0, 0; // optical axis (camera x) along global z, camera y along global y
+  up.translation() = Eigen::Vector3f(0.f, 0.f, 0.5f);
+  Image fresh, after;
+  Renderer(scene).renderCamera(up, CameraInfo{}, world.renderState(), -1, fresh);
+  Renderer renderer(scene);
+  Image other;
+  renderer.renderCamera(world.cameraPose(0, true), CameraInfo{}, world.renderState(), 0, other);
+  renderer.renderCamera(up, CameraInfo{}, world.renderState(), -1, after);
+  EXPECT_EQ(fresh.yuyv, after.yuyv);
+  // Nothing is drawn in the middle: black there, and the backdrop's wall around it.
+  EXPECT_EQ(fresh.y(320, 240), 0);
+  EXPECT_EQ(fresh.u(320, 240), 128);
+  EXPECT_EQ(fresh.v(320, 240), 128);
+  EXPECT_GT(fresh.y(2, 2), 0);
 }
 
 TEST(Renderer, LowerCameraHasItsResolution)

@@ -1,7 +1,8 @@
 // simmatch: headless simulated matches with a referee, and the statistics of how well the
 // robots keep their playing direction. Each match runs in a process of its own (a World,
-// a Renderer with its OSMesa context, every robot's Cycle), up to --jobs at a time; the
-// parent draws a progress bar on a terminal and writes the report over all matches.
+// every robot's Cycle, a Renderer with its OSMesa context for each of its --threads), up to
+// --jobs at a time; the parent draws a progress bar on a terminal and writes the report over
+// all matches.
 #include "Framework/CommandLine.h"
 #include "Framework/Config.h"
 #include "Platform/Sim/MatchReport.h"
@@ -28,7 +29,8 @@ namespace
 {
 const char* usage =
     "usage: simmatch [--scene SCENE.json] [--scenario NAME | --compare A,B,...] [--duration S] [--seed N]\n"
-    "                [--matches K] [--jobs J] [--players N] [--out DIR] [--log] [--snapshot S] [--min-tiles N]\n"
+    "                [--matches K] [--jobs J] [--threads T] [--players N] [--out DIR] [--log] [--snapshot S]\n"
+    "                [--min-tiles N]\n"
     "                [--config DIR] [--robot R] [--location L]\n"
     "Plays K matches of the scene (seeds N .. N+K-1) with each robot running the scenario's module\n"
     "graph, and writes report.json, report.md, timing.json and per match plots into DIR.\n"
@@ -37,6 +39,8 @@ const char* usage =
     "  --compare    runs each scenario on the same seeds; DIR/<scenario>/ and DIR/compare.{md,json}\n"
     "  --duration   simulated seconds from INITIAL to FINISHED (default: the scene's match.duration)\n"
     "  --seed       first seed (default 1); --matches K (default 1); --jobs J parallel processes (default: cores)\n"
+    "  --threads    threads a match renders and runs its robots on (default: cores / matches running at once,\n"
+    "               at least 1); the results do not depend on it\n"
     "  --players    robots a team (the scene's first N of each team; default all)\n"
     "  --location   Config/Locations/<L> for the robots (default: the one the scene names)\n"
     "  --out        default Build/Reports/simmatch\n"
@@ -54,6 +58,7 @@ struct Options
   std::uint32_t seed = 1;
   int matches = 1;
   int jobs = 0;
+  int threads = 0;
   int players = 0;
   std::filesystem::path out = "Build/Reports/simmatch";
   bool log = false;
@@ -101,6 +106,7 @@ Options parse(std::vector<std::string> args)
   o.seed = static_cast<std::uint32_t>(line.count("--seed", static_cast<int>(o.seed), 0));
   o.matches = line.count("--matches", o.matches, 1);
   o.jobs = line.count("--jobs", 0, 1);
+  o.threads = line.count("--threads", 0, 1);
   o.players = line.count("--players", 0, 1);
   o.out = line.value("--out", o.out.string());
   o.log = line.flag("--log");
@@ -116,8 +122,13 @@ Options parse(std::vector<std::string> args)
   for(const std::string& s : o.scenarios)
     if(!std::filesystem::is_directory(o.configRoot / "Scenarios" / s))
       throw std::invalid_argument("scenario '" + s + "': no folder " + (o.configRoot / "Scenarios" / s).string());
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if(o.jobs == 0)
-    o.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    o.jobs = cores;
+  // Matches at once times threads each stays within the cores.
+  const int atOnce = std::min(o.jobs, o.matches * static_cast<int>(o.scenarios.size()));
+  if(o.threads == 0)
+    o.threads = std::max(1, cores / atOnce);
   return o;
 }
 
@@ -153,6 +164,7 @@ struct Job
     setup.duration = o.duration;
     setup.seed = job.seed;
     setup.playersPerTeam = o.players;
+    setup.threads = o.threads;
     setup.statistics = o.statistics;
     setup.snapshotTime = o.snapshot;
     if(o.log)
@@ -327,7 +339,9 @@ int main(int argc, char** argv)
       std::vector<nlohmann::json> matches;
       nlohmann::json timing = {{"matches", nlohmann::json::array()},
                                {"jobs", std::min<std::size_t>(static_cast<std::size_t>(o.jobs), jobs.size())},
-                               {"cores", std::thread::hardware_concurrency()}, {"totalWallTime", totalWall}};
+                               {"threadsPerMatch", o.threads},
+                               {"cores", std::thread::hardware_concurrency()},
+                               {"totalWallTime", totalWall}};
       std::vector<std::uint32_t> seeds;
       for(const Job& job : jobs)
         if(job.scenario == scenario)

@@ -7,10 +7,13 @@
 #include "Representations/Infrastructure/GroundTruthRobotPose.h"
 #include "Representations/Modeling/RobotPose.h"
 #include "Representations/Modeling/SideConfidence.h"
+#include "Simulator/RendererPool.h"
 
+#include <algorithm>
 #include <chrono>
-#include <sys/resource.h>
 #include <memory>
+#include <sys/resource.h>
+#include <thread>
 
 namespace tessera
 {
@@ -49,6 +52,7 @@ struct Player
   std::unique_ptr<Cycle> cycle;
   std::unique_ptr<SimulatedRobot> body;
   std::unique_ptr<Logger> logger;
+  double renderTime = 0.0, cycleTime = 0.0; // s, as the thread that ran them measured them
 };
 
 template <typename T> const T* find(const Blackboard& b)
@@ -104,8 +108,10 @@ MatchResult runMatch(const MatchSetup& setup)
   result.seed = setup.seed;
 
   World world(scene, dimensions);
-  Renderer renderer(scene, dimensions);
   Referee referee(world, setup.seed);
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  result.threads = std::clamp(setup.threads > 0 ? setup.threads : cores, 1, static_cast<int>(world.robots().size()));
+  RendererPool renderers(result.threads, scene, dimensions);
   const ModulesConfig modules = ModulesConfig::load(config);
 
   std::vector<Player> players;
@@ -123,8 +129,8 @@ MatchResult runMatch(const MatchSetup& setup)
                           setup.scene.string() + " has " + std::to_string(scene.field.fieldLength) + " x " +
                           std::to_string(scene.field.fieldWidth) + " m with " + scene.field.goalColour +
                           "; select a matching location (--location)");
-    p.body = std::make_unique<SimulatedRobot>(world, renderer, static_cast<int>(i), b.get<CameraIntrinsics>(),
-                                              modules.platform);
+    p.body = std::make_unique<SimulatedRobot>(world, renderers.renderer(), static_cast<int>(i),
+                                              b.get<CameraIntrinsics>(), modules.platform);
     const SimulatedNao& nao = world.robots()[i];
     if(!setup.logDirectory.empty())
     {
@@ -145,6 +151,21 @@ MatchResult runMatch(const MatchSetup& setup)
   const auto start = Clock::now();
   const double cpuStart = cpuSeconds();
   double lastProgress = -1.0;
+  // The robots' part of a frame, side by side: it only reads the world and the referee, and
+  // each robot writes only its own blackboard, body and noise generator. What a robot asks
+  // for is applied after all have run (and acts from the next step on in any case), so every
+  // robot sees the world as physics left it, whatever the number of threads.
+  const RendererPool::Job robotFrame = [&](std::size_t i, Renderer& renderer)
+  {
+    Player& p = players[i];
+    Blackboard& b = p.cycle->blackboard();
+    const auto render = Clock::now();
+    p.body->writeFrame(b, CameraId::upper, renderer);
+    p.renderTime += seconds(render);
+    const auto cycle = Clock::now();
+    p.cycle->run();
+    p.cycleTime += seconds(cycle);
+  };
   for(std::int64_t frame = 0; !referee.finished(); ++frame)
   {
     const double t = static_cast<double>(frame) / setup.frameRate;
@@ -159,16 +180,14 @@ MatchResult runMatch(const MatchSetup& setup)
     if(referee.finished())
       break;
     for(std::size_t i = 0; i < players.size(); ++i)
+      players[i].cycle->blackboard().provide<GameState>() = referee.gameState(static_cast<int>(i));
+    const auto robots = Clock::now();
+    renderers.run(players.size(), robotFrame);
+    result.robotsTime += seconds(robots);
+    for(std::size_t i = 0; i < players.size(); ++i)
     {
       Player& p = players[i];
       Blackboard& b = p.cycle->blackboard();
-      const auto render = Clock::now();
-      p.body->writeFrame(b, CameraId::upper);
-      result.renderTime += seconds(render);
-      b.provide<GameState>() = referee.gameState(static_cast<int>(i));
-      const auto cycle = Clock::now();
-      p.cycle->run();
-      result.cycleTime += seconds(cycle);
       p.body->applyRequests(b);
       if(p.logger)
         p.logger->record(b, frame);
@@ -220,6 +239,9 @@ MatchResult runMatch(const MatchSetup& setup)
   result.wallTime = seconds(start);
   // Every robot runs the same graph, so the modules line up.
   for(const Player& p : players)
+  {
+    result.renderTime += p.renderTime;
+    result.cycleTime += p.cycleTime;
     for(std::size_t m = 0; m < p.cycle->moduleTimes().size(); ++m)
     {
       const Cycle::ModuleTime& t = p.cycle->moduleTimes()[m];
@@ -228,6 +250,7 @@ MatchResult runMatch(const MatchSetup& setup)
       result.moduleTimes[m].seconds += t.seconds;
       result.moduleTimes[m].runs += t.runs;
     }
+  }
   result.cpuTime = cpuSeconds() - cpuStart;
   result.simulatedTime = world.time();
   if(setup.progress)

@@ -1,6 +1,10 @@
-// One headless simulated match: a World stepped at 10 ms with its Referee, one Renderer,
-// and for each robot its own Cycle (module graph of the selected scenario) fed by a
-// SimulatedRobot at 30 Hz from the upper camera, plus its GameState from the referee.
+// One headless simulated match: a World stepped at 10 ms with its Referee, and for each
+// robot its own Cycle (module graph of the selected scenario) fed by a SimulatedRobot at
+// 30 Hz from the upper camera, plus its GameState from the referee. Each frame, after the
+// physics, the robots render and run their cycles side by side on a few threads, each thread
+// with a Renderer of its own (RendererPool); then, in robot order, their requests go to the
+// bodies and the frame is recorded. Every robot sees the world as the physics left it, so
+// the results are the same for any number of threads.
 // Records what the statistics need each frame (MatchStatistics.h) and, on request, a log
 // per robot and the moment for the camera figure. A match owns everything it uses, so
 // matches can run side by side in separate processes.
@@ -37,6 +41,7 @@ struct MatchSetup
   std::uint32_t seed = 1;                     // replaces the scene's seed (world and referee)
   int playersPerTeam = 0;                     // > 0: only the first that many robots of each team in the scene
   double frameRate = 30.0;                    // Hz of the upper camera, one cycle a frame
+  int threads = 0;                            // robots run side by side on this many threads; 0: one a core
   std::filesystem::path logDirectory;         // not empty: a log per robot (Logger, logger.json's selection)
   StatisticsParameters statistics;
   double snapshotTime = -1.0;                 // s, camera figure from the first good frame after it; < 0: mid-match
@@ -75,10 +80,14 @@ struct MatchResult
   int ownGoals[2] = {0, 0};
   double simulatedTime = 0.0; // s
   double wallTime = 0.0;      // s
-  double cpuTime = 0.0;       // s of CPU, all threads of the process (rendering may use several)
-  double renderTime = 0.0, cycleTime = 0.0, physicsTime = 0.0; // s of wall time in each part
+  double cpuTime = 0.0;       // s of CPU, all threads of the process (llvmpipe's too)
+  int threads = 1;            // the robots' part of each frame ran on this many threads
+  // s of wall time: renderTime and cycleTime are summed over the robots, each measured by the
+  // thread that ran it (with several threads they add up to more than robotsTime, the wall time
+  // of the robots' parts of the frames); physicsTime is physics and referee, on one thread.
+  double renderTime = 0.0, cycleTime = 0.0, robotsTime = 0.0, physicsTime = 0.0;
   std::int64_t frames = 0;    // robot cycles run
-  std::vector<Cycle::ModuleTime> moduleTimes; // each module's wall time, summed over all robots' cycles
+  std::vector<Cycle::ModuleTime> moduleTimes; // each module's wall time in its thread, summed over all robots' cycles
   CameraSnapshot snapshot;
 };
 

@@ -587,6 +587,8 @@ nlohmann::json matchTiming(const MatchResult& match)
           {"cyclesPerSecond", match.wallTime > 0.0 ? static_cast<double>(match.frames) / match.wallTime : 0.0},
           {"cpuTime", match.cpuTime},
           {"realTimeFactorPerCpuSecond", match.cpuTime > 0.0 ? match.simulatedTime / match.cpuTime : 0.0},
+          {"threads", match.threads},
+          {"robotsWallTime", match.robotsTime},
           {"wallTimeIn",
            {{"rendering", match.renderTime}, {"cycles", match.cycleTime}, {"physicsAndReferee", match.physicsTime}}}};
 }
@@ -795,13 +797,17 @@ std::string reportMarkdown(const nlohmann::json& report, const nlohmann::json& t
     const nlohmann::json in = m.value("wallTimeIn", nlohmann::json::object());
     parts << std::fixed << std::setprecision(1) << in.value("rendering", 0.0) << " / " << in.value("cycles", 0.0) << " / "
           << in.value("physicsAndReferee", 0.0) << " s";
-    t.push_back({std::to_string(m["seed"].get<std::uint32_t>()), std::to_string(m["robots"].get<int>()), wall.str() + " s",
-                 rtf.str() + "x", cpu.str() + "x", parts.str()});
+    t.push_back({std::to_string(m["seed"].get<std::uint32_t>()), std::to_string(m["robots"].get<int>()),
+                 std::to_string(m.value("threads", 1)), wall.str() + " s", rtf.str() + "x", cpu.str() + "x",
+                 parts.str()});
   }
-  md << markdownTable({"seed", "robots", "wall time", "real-time factor", "simulated s per CPU s",
+  md << markdownTable({"seed", "robots", "threads", "wall time", "real-time factor", "simulated s per CPU s",
                        "rendering / cycles / physics"},
                       t)
-     << "\n";
+     << "\nEach frame the physics and the referee run on one thread, then the robots render and run their cycles "
+        "side by side on the match's threads. Rendering and cycles are each robot's wall time in the thread that ran "
+        "it, summed over the robots: with several threads they add up to more than the wall time of the robots' "
+        "part (robotsWallTime in timing.json). Physics is wall time.\n\n";
   // Module times of the first match: they hardly vary between matches of one scenario.
   const nlohmann::json modules = timing["matches"].empty()
                                      ? nlohmann::json::array()
@@ -820,12 +826,14 @@ std::string reportMarkdown(const nlohmann::json& report, const nlohmann::json& t
     std::ostringstream ms;
     ms << std::fixed << std::setprecision(3) << total;
     rows.push_back({"all modules", ms.str()});
-    md << "A robot's cycle, seed " << timing["matches"][0]["seed"] << " (wall time, in execution order):\n\n"
+    md << "A robot's cycle, seed " << timing["matches"][0]["seed"]
+       << " (wall time in the robot's thread, in execution order):\n\n"
        << markdownTable({"module", "ms a frame"}, rows) << "\n";
   }
   if(timing.contains("jobs"))
-    md << "Matches ran in " << timing["jobs"] << (timing["jobs"] == 1 ? " process" : " parallel processes") << " on "
-       << timing.value("cores", 0) << " cores; "
+    md << "Matches ran in " << timing["jobs"] << (timing["jobs"] == 1 ? " process" : " parallel processes") << " of "
+       << timing.value("threadsPerMatch", 1) << (timing.value("threadsPerMatch", 1) == 1 ? " thread" : " threads")
+       << " on " << timing.value("cores", 0) << " cores; "
        << "all of them took " << std::fixed << std::setprecision(1) << timing.value("totalWallTime", 0.0) << " s.\n\n";
 
   md << "## Definitions\n\n";

@@ -34,8 +34,9 @@ SimulatedRobot::SimulatedRobot(World& world, Renderer& renderer, int robotIndex,
     throw std::out_of_range("SimulatedRobot: the world has no robot " + std::to_string(robotIndex));
 }
 
-void SimulatedRobot::writeFrame(Blackboard& blackboard, CameraId camera)
+void SimulatedRobot::writeFrame(Blackboard& blackboard, CameraId camera, Renderer& renderer)
 {
+  const World& world = this->world;
   const SimulatedNao& robot = world.robots()[static_cast<std::size_t>(index)];
   const double time = world.time();
 

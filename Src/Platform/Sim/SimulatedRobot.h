@@ -32,7 +32,12 @@ public:
                  const std::vector<std::string>& platformRepresentations = {});
 
   /** Renders `camera` as the world is now and writes the frame's representations. */
-  void writeFrame(Blackboard& blackboard, CameraId camera);
+  void writeFrame(Blackboard& blackboard, CameraId camera) { writeFrame(blackboard, camera, renderer); }
+  /**
+   * The same with another renderer (one current in the calling thread). Only reads the world,
+   * so robots can write their frames side by side on threads of their own.
+   */
+  void writeFrame(Blackboard& blackboard, CameraId camera, Renderer& renderer);
   /** Hands the blackboard's MotionRequest and HeadMotionRequest (if it has them) to the body. */
   void applyRequests(const Blackboard& blackboard);
 
