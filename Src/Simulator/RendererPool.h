@@ -3,6 +3,9 @@
 // when all are done. An OSMesa context is current in one thread at a time, so each thread
 // creates its renderer itself and only that thread ever draws with it. The calling thread is
 // one of the threads (renderer 0): with one thread there is no other thread at all.
+// Mesa's llvmpipe rasterizes the scenes of all contexts of a process one after another on
+// its own threads (one rasterizer a process, LP_NUM_THREADS); side by side run the rest of
+// a view (vertices, binning, the conversion to YUV422) and whatever else the jobs do.
 #pragma once
 
 #include "Simulator/Renderer.h"
