@@ -4,6 +4,7 @@
 #include "Platform/Log/Logger.h"
 #include "Platform/Sim/SimulatedRobot.h"
 #include "Representations/Configuration/FieldDimensions.h"
+#include "Representations/Infrastructure/GroundTruthBall.h"
 #include "Representations/Infrastructure/GroundTruthRobotPose.h"
 #include "Representations/Modeling/RobotPose.h"
 #include "Representations/Modeling/SideConfidence.h"
@@ -200,6 +201,7 @@ MatchResult runMatch(const MatchSetup& setup)
       const GroundTruthRobotPose& truth = b.get<GroundTruthRobotPose>();
       f.truth = truth.pose;
       f.upright = truth.upright;
+      f.ball = b.get<GroundTruthBall>().position;
       if(const RobotPose* pose = find<RobotPose>(b))
       {
         f.estimate = pose->pose;

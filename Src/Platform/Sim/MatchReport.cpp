@@ -489,16 +489,17 @@ void writeTracks(const MatchResult& match, const StatisticsParameters& parameter
   std::ofstream out(file);
   out << "team,number,time,phase,penalized,upright,true_x,true_y,true_rotation,estimate_x,estimate_y,"
          "estimate_rotation,estimate_valid,flipped,side_confidence,compass_valid,compass_tiles,compass_peak,"
-         "compass_true_mass\n";
+         "compass_true_mass,ball_x,ball_y\n";
   out << std::setprecision(6);
   for(const MatchRobot& robot : match.robots)
     for(const RobotFrame& f : robot.track.frames)
-      out << robot.team << ',' << robot.number << ',' << f.time << ',' << phaseName(f.phase) << ',' << f.penalized << ','
-          << f.upright << ',' << f.truth.translation.x() << ',' << f.truth.translation.y() << ',' << f.truth.rotation << ','
-          << f.estimate.translation.x() << ',' << f.estimate.translation.y() << ',' << f.estimate.rotation << ','
-          << f.estimateValid << ',' << isFlipped(f.estimate, f.truth, parameters.metresPerRadian) << ','
-          << f.sideConfidence << ',' << f.compassValid << ',' << f.compassTiles << ',' << f.compassPeak << ','
-          << f.compassTrueMass << '\n';
+      out << robot.team << ',' << robot.number << ',' << f.time << ',' << phaseName(f.phase) << ',' << f.penalized
+          << ',' << f.upright << ',' << f.truth.translation.x() << ',' << f.truth.translation.y() << ','
+          << f.truth.rotation << ',' << f.estimate.translation.x() << ',' << f.estimate.translation.y() << ','
+          << f.estimate.rotation << ',' << f.estimateValid << ','
+          << isFlipped(f.estimate, f.truth, parameters.metresPerRadian) << ',' << f.sideConfidence << ','
+          << f.compassValid << ',' << f.compassTiles << ',' << f.compassPeak << ',' << f.compassTrueMass << ','
+          << f.ball.x() << ',' << f.ball.y() << '\n';
   if(!out)
     throw std::runtime_error(file.string() + ": cannot be written");
 }

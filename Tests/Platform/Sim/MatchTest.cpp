@@ -105,6 +105,9 @@ TEST(Match, FramesAtThirtyHertzAgreeWithTheRefereeAndAreReported)
   writeMatchPlots(m, {}, dir / "match-3");
   for(const char* file : {"field.png", "timeline.png", "camera.png", "tracks.csv"})
     EXPECT_GT(std::filesystem::file_size(dir / "match-3" / file), 1000u) << file;
+  std::string header;
+  std::getline(std::ifstream(dir / "match-3" / "tracks.csv"), header);
+  EXPECT_NE(header.find(",compass_true_mass,ball_x,ball_y"), std::string::npos) << header;
   ASSERT_TRUE(m.snapshot.valid);
   EXPECT_GE(m.snapshot.pdf.tilesUsed, 4);
   const nlohmann::json r = reportJson({{"scene", "Lab2012"}, {"scenario", "Default"}, {"seeds", {3}}}, {matchJson(m, {})}, {});

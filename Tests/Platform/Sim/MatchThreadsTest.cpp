@@ -52,6 +52,7 @@ void expectSameFrame(const RobotFrame& a, const RobotFrame& b, const std::string
   EXPECT_EQ(a.compassTiles, b.compassTiles) << where;
   EXPECT_EQ(a.compassPeak, b.compassPeak) << where;
   EXPECT_EQ(a.compassTrueMass, b.compassTrueMass) << where;
+  EXPECT_EQ(a.ball, b.ball) << where;
 }
 } // namespace
 
