@@ -401,6 +401,9 @@ TEST(SelfLocator, GameStatePlacesTheRobotWhereTheRulesPutIt)
   locator.step(GamePhase::playing, true, Pose2f(1.f, 2.f, 0.f));
   locator.step(GamePhase::playing, true, Pose2f(2.f, 4.f, 0.f));
   EXPECT_NEAR(locator.pose().pose.translation.x(), initial.translation.x(), 0.3f);
+  // Where it stands meanwhile is not known: nothing may use (or learn at) the pose.
+  EXPECT_FALSE(locator.pose().isValid);
+  EXPECT_EQ(locator.pose().validity, 0.f);
   // Back from the penalty: on a side line level with the own penalty mark, x = -(3 - 1.8).
   locator.step(GamePhase::playing, false, Pose2f(2.f, 4.f, 0.f));
   const Pose2f back = locator.pose().pose;

@@ -686,9 +686,13 @@ void SelfLocator::update()
 
   if(gameState->penalized)
   {
-    // Carried off the field: odometry means nothing until the robot is put back.
+    // Carried off the field: odometry means nothing until the robot is put back, and where
+    // it stands is not known, so the pose is not valid (the BackgroundMatcher learned a
+    // sideline's view into the ring at the stale pose, and turned a keeper's compass).
     lastOdometry = odometryData->odometry;
     robotPose->timestamp = frameInfo->time;
+    robotPose->isValid = false;
+    robotPose->validity = 0.f;
     return;
   }
   moveByOdometry();
