@@ -56,8 +56,26 @@ GameState Referee::gameState(int index) const
   return state;
 }
 
+bool headingIntoGoal(const BallState& ball, int team, const FieldDimensions& field, float deceleration)
+{
+  // The goal line's outer edge plus a radius: where checkGoal() counts the ball in.
+  const float side = team == 2 ? 1.f : -1.f, goalLine = side * (field.halfLength() + field.ballRadius);
+  const Eigen::Vector2f position = ball.position.head<2>(), velocity = ball.velocity.head<2>();
+  const float towards = side * velocity.x(), speed = velocity.norm();
+  if(towards <= 0.f || deceleration <= 0.f)
+    return false;
+  const float dx = goalLine - position.x();
+  if(side * dx < 0.f)
+    return false;
+  // Straight on (rolling friction acts along the path) until it stops after v^2 / (2 a).
+  const float pathToLine = std::abs(dx) * speed / towards;
+  const float y = position.y() + velocity.y() * dx / velocity.x();
+  return pathToLine <= speed * speed / (2.f * deceleration) && std::abs(y) < 0.5f * field.goalInnerWidth;
+}
+
 void Referee::prepareStep()
 {
+  ballBeforeStep = world.ball();
   const bool mayWalk = phase_ == GamePhase::ready || phase_ == GamePhase::playing;
   for(std::size_t i = 0; i < robots.size(); ++i)
     if(!mayWalk || robots[i].penalizedUntil >= 0.0)
@@ -167,9 +185,16 @@ void Referee::trackTouch()
   const int toucher = world.ballToucher();
   if(toucher < 0 || robots[static_cast<std::size_t>(toucher)].penalizedUntil >= 0.0)
     return;
+  // A contact lasts some steps; where the ball was going is what its first step met.
+  const bool continued = toucher == lastTouch_ && now() - lastTouchTime < 1.5 * World::stepSize;
   lastTouch_ = toucher;
   lastTouchTime = now();
   lastTouchKicked = world.ballKicker() == toucher;
+  if(lastTouchKicked)
+    lastTouchDeflected = false;
+  else if(!continued)
+    lastTouchDeflected = headingIntoGoal(ballBeforeStep, world.robots()[static_cast<std::size_t>(toucher)].team,
+                                         world.scene().field, world.scene().ballDeceleration);
 }
 
 bool Referee::checkGoal()
@@ -181,14 +206,15 @@ bool Referee::checkGoal()
     return false;
   // The goal at +x is team 2's; team 1 attacks it.
   const int defending = ball.position.x() > 0.f ? 2 : 1, credited = 3 - defending;
-  const bool own = lastTouch_ >= 0 && world.robots()[static_cast<std::size_t>(lastTouch_)].team == defending;
+  const bool byDefender = lastTouch_ >= 0 && world.robots()[static_cast<std::size_t>(lastTouch_)].team == defending;
+  const bool deflected = byDefender && lastTouchDeflected, own = byDefender && !deflected;
   score_[credited - 1]++;
   if(own)
     ownGoals_[defending - 1]++;
   const SimulatedNao* toucher = lastTouch_ >= 0 ? &world.robots()[static_cast<std::size_t>(lastTouch_)] : nullptr;
   events_.push_back({RefereeEventType::goal, now(), now(), lastTouch_, toucher ? toucher->team : 0,
                      toucher ? toucher->number : 0, own ? "own goal" : "goal", credited, toucher ? lastTouchTime : -1.0,
-                     toucher && lastTouchKicked});
+                     toucher && lastTouchKicked, deflected});
   lastTouch_ = -1;
   kickOffTeam_ = defending;
   setPhase(GamePhase::ready);

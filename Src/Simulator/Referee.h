@@ -10,8 +10,12 @@
 // - Goal: the ball wholly behind a goal line (its centre more than a radius beyond the
 //   line's outer edge), between the posts' inner faces and below the crossbar, while
 //   PLAYING. It counts for the team attacking that goal, whoever touched the ball last.
-// - Own goal: a goal whose last toucher plays for the team defending that goal. It
-//   scores for the other team and is counted against the toucher's team as an own goal.
+// - Own goal: a goal whose last toucher plays for the team defending that goal, unless that
+//   touch was a contact (not a kick) with a ball already on its way into that goal: as in
+//   football's statistics, a shot on target that a defender deflects in is the attackers'
+//   goal ("deflected"). On its way in: rolling on, slowed by the scene's ball deceleration,
+//   it would have crossed the goal line between the posts. An own goal scores for the other
+//   team and is counted against the toucher's team.
 // - Last touch: at each step, the robot that touched the ball in it as World says
 //   (World::ballToucher: a kick that hit it, else the deepest ODE contact between the ball and
 //   a robot's shapes, upright or fallen), unless that robot is penalized. A ball rolling past
@@ -73,8 +77,15 @@ struct RefereeEvent
   int credited = 0;  // goals: the team the goal counts for (of an own goal, not the robot's team); else 0
   double touched = -1.0; // goals and balls out: s when the last toucher touched the ball last, negative: nobody
   bool kicked = false;   // ... and whether by its kick (else by a contact of its body)
+  bool deflected = false; // goals: the last touch, a defender's contact, met a ball already on its way in
 };
-TESSERA_SERIALIZE(RefereeEvent, type, time, end, robot, team, number, what, credited, touched, kicked)
+TESSERA_SERIALIZE(RefereeEvent, type, time, end, robot, team, number, what, credited, touched, kicked, deflected)
+
+/**
+ * Whether a ball rolling on from `ball` (slowed by `deceleration` m/s^2 along its path)
+ * crosses the goal line of `team`'s goal (team 1: at -x) between the posts' inner faces.
+ */
+bool headingIntoGoal(const BallState& ball, int team, const FieldDimensions& field, float deceleration);
 
 class Referee
 {
@@ -144,6 +155,8 @@ private:
   int lastTouch_ = -1;
   double lastTouchTime = -1.0; // s
   bool lastTouchKicked = false;
+  bool lastTouchDeflected = false; // a contact with a ball that was on its way into the toucher's own goal
+  BallState ballBeforeStep;        // as prepareStep() found it: what a touch in the step met
   std::vector<RobotState> robots;
   std::vector<RefereeEvent> events_;
 };

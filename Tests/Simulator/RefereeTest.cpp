@@ -249,6 +249,7 @@ TEST(Referee, OwnGoalByAKeeperDeflectingAShotThatWouldHaveMissed)
   EXPECT_EQ(deflected.goals[0].team, 2);
   EXPECT_EQ(deflected.goals[0].credited, 1);
   EXPECT_FALSE(deflected.goals[0].kicked); // by contact
+  EXPECT_FALSE(deflected.goals[0].deflected); // the shot was going out: the keeper put it in
   EXPECT_NEAR(deflected.goals[0].time - deflected.goals[0].touched, 0.35, 0.1);
   EXPECT_EQ(deflected.ownGoals, 1);
 
@@ -259,6 +260,32 @@ TEST(Referee, OwnGoalByAKeeperDeflectingAShotThatWouldHaveMissed)
   ASSERT_EQ(missed.outs.size(), 1u);
   EXPECT_EQ(missed.outs[0].what, "goal line");
   EXPECT_LT(missed.crossing.y(), -0.8f);
+}
+
+TEST(Referee, ABallIsOnItsWayIntoAGoalIfRollingOnItCrossesTheLineBetweenThePosts)
+{
+  // 2012 field: the ball counts in beyond x = +-(3.0 + 0.0325) m, between y = +-0.7 m. Rolling
+  // on, it stops after v^2 / (2 a); a = 0.7 m/s^2 here.
+  const FieldDimensions f;
+  const float a = 0.7f;
+  auto ball = [](float x, float y, float vx, float vy)
+  {
+    BallState b;
+    b.position = {x, y, 0.0325f};
+    b.velocity = {vx, vy, 0.f};
+    return b;
+  };
+  // 1.0325 m to go; 1.5 m/s stops after 1.61 m, 1.0 m/s after 0.71 m.
+  EXPECT_TRUE(headingIntoGoal(ball(2.f, 0.f, 1.5f, 0.f), 2, f, a));
+  EXPECT_FALSE(headingIntoGoal(ball(2.f, 0.f, 1.f, 0.f), 2, f, a));
+  // Along (1, 0.8) at 1.92 m/s: it crosses the line at y = 0.8 * 1.0325 = 0.83 m, beside the post
+  // (after 1.32 m of the 2.63 m it rolls); along (1, 0.5) at 1.68 m/s at 0.52 m, in (1.15 of 2.01 m).
+  EXPECT_FALSE(headingIntoGoal(ball(2.f, 0.f, 1.5f, 1.2f), 2, f, a));
+  EXPECT_TRUE(headingIntoGoal(ball(2.f, 0.f, 1.5f, 0.75f), 2, f, a));
+  // Team 1's goal is at -x: away from it, or towards the other goal, is not on its way in.
+  EXPECT_TRUE(headingIntoGoal(ball(-2.f, 0.f, -1.5f, 0.f), 1, f, a));
+  EXPECT_FALSE(headingIntoGoal(ball(-2.f, 0.f, 1.5f, 0.f), 1, f, a));
+  EXPECT_FALSE(headingIntoGoal(ball(2.f, 0.f, 1.5f, 0.f), 1, f, a));
 }
 
 TEST(Referee, ABallRollingPastADefenderIntoItsGoalIsNoOwnGoal)

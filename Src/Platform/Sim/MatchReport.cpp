@@ -759,7 +759,11 @@ std::string reportMarkdown(const nlohmann::json& report, const nlohmann::json& t
         // (Match files written before the event had "credited" gave the credited team as "team".)
         const bool own = e["what"].get<std::string>() == "own goal", older = !e.contains("credited");
         const int toucherTeam = older && own ? 3 - team : team;
-        md << " for team " << (older ? team : e["credited"].get<int>()) << " (" << (own ? "own goal, " : "");
+        const bool deflected = e.value("deflected", false);
+        md << " for team " << (older ? team : e["credited"].get<int>()) << " ("
+           << (own         ? "own goal, "
+               : deflected ? "deflected in, "
+                           : "");
         if(number > 0)
         {
           md << "last touched by team " << toucherTeam << " #" << number << ")";

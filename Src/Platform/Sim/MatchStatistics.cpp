@@ -269,7 +269,9 @@ nlohmann::json statisticsDefinitions(const StatisticsParameters& p)
       {"goal", "the ball wholly behind a goal line, between the posts and below the crossbar, while PLAYING; it counts "
                "for the team attacking that goal"},
       {"ownGoal", "a goal whose last toucher (the last robot whose body was in contact with the ball in the "
-                  "physics or whose kick hit it) plays for the team defending that goal; counted against that team"},
+                  "physics or whose kick hit it) plays for the team defending that goal, unless that touch was a "
+                  "contact with a ball already on its way in (rolling on, it would have crossed the goal line "
+                  "between the posts): that is the attackers' goal, deflected; counted against that team"},
       {"ownGoalWhileFlipped", "an own goal whose last toucher's estimate was flipped when the ball crossed the line: "
                               "the own goal the compass is there to prevent (the others are deflections)"},
       {"realTimeFactor",
