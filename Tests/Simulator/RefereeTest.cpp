@@ -509,7 +509,9 @@ TEST(Referee, FallsFromCollisionsAreCountedUntilTheRobotIsUp)
     EXPECT_EQ(e.number, 2);
     // Down for the fall model's lying and standing-up times.
     if(e.end >= 0.0)
+    {
       EXPECT_NEAR(e.end - e.time, s.fall.lyingTime + s.fall.standUpTime, 2 * World::stepSize + 1e-6);
+    }
   }
   int worldFalls = 0;
   for(const SimulatedNao& r : world.robots())
