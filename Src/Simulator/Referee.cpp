@@ -62,15 +62,17 @@ bool headingIntoGoal(const BallState& ball, int team, const FieldDimensions& fie
   const float side = team == 2 ? 1.f : -1.f, goalLine = side * (field.halfLength() + field.ballRadius);
   const Eigen::Vector2f position = ball.position.head<2>(), velocity = ball.velocity.head<2>();
   const float towards = side * velocity.x(), speed = velocity.norm();
-  if(towards <= 0.f || deceleration <= 0.f)
+  if(towards <= 0.f)
     return false;
   const float dx = goalLine - position.x();
   if(side * dx < 0.f)
     return false;
-  // Straight on (rolling friction acts along the path) until it stops after v^2 / (2 a).
+  // Straight on (rolling friction acts along the path) until it stops after v^2 / (2 a);
+  // without friction (a scene may say 0) it never stops.
   const float pathToLine = std::abs(dx) * speed / towards;
   const float y = position.y() + velocity.y() * dx / velocity.x();
-  return pathToLine <= speed * speed / (2.f * deceleration) && std::abs(y) < 0.5f * field.goalInnerWidth;
+  const bool reaches = deceleration <= 0.f || 2.f * deceleration * pathToLine <= speed * speed;
+  return reaches && std::abs(y) < 0.5f * field.goalInnerWidth;
 }
 
 void Referee::prepareStep()

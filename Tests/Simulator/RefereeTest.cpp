@@ -278,6 +278,7 @@ TEST(Referee, ABallIsOnItsWayIntoAGoalIfRollingOnItCrossesTheLineBetweenThePosts
   // 1.0325 m to go; 1.5 m/s stops after 1.61 m, 1.0 m/s after 0.71 m.
   EXPECT_TRUE(headingIntoGoal(ball(2.f, 0.f, 1.5f, 0.f), 2, f, a));
   EXPECT_FALSE(headingIntoGoal(ball(2.f, 0.f, 1.f, 0.f), 2, f, a));
+  EXPECT_TRUE(headingIntoGoal(ball(2.f, 0.f, 1.f, 0.f), 2, f, 0.f)); // a scene without rolling friction
   // Along (1, 0.8) at 1.92 m/s: it crosses the line at y = 0.8 * 1.0325 = 0.83 m, beside the post
   // (after 1.32 m of the 2.63 m it rolls); along (1, 0.5) at 1.68 m/s at 0.52 m, in (1.15 of 2.01 m).
   EXPECT_FALSE(headingIntoGoal(ball(2.f, 0.f, 1.5f, 1.2f), 2, f, a));

@@ -519,11 +519,12 @@ nlohmann::json matchJson(const MatchResult& match, const StatisticsParameters& p
   j["ownGoals"] = {match.ownGoals[0], match.ownGoals[1]};
   // Own goals by a robot that believed in the wrong playing direction, per team against.
   int ownGoalsWhileFlipped[2] = {0, 0};
+  // (A defender's deflection of a shot on target counts for the attackers but is no own goal.)
   for(const RefereeEvent& e : match.events)
-    if(e.type == RefereeEventType::goal && e.robot >= 0)
+    if(e.type == RefereeEventType::goal && e.what == "own goal" && e.robot >= 0)
     {
       const MatchRobot& toucher = match.robots[static_cast<std::size_t>(e.robot)];
-      if(toucher.team != e.credited && flippedAt(toucher.track, e.time, parameters.metresPerRadian))
+      if(flippedAt(toucher.track, e.time, parameters.metresPerRadian))
         ++ownGoalsWhileFlipped[toucher.team - 1];
     }
   j["robots"] = nlohmann::json::array();

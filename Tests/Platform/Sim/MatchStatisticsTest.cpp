@@ -258,16 +258,21 @@ TEST(MatchStatistics, OwnGoalsWhileFlippedAreThoseOfARobotWithAFlippedEstimate)
   flip(match.robots[0].track, 25.0, 50.0);
   flip(match.robots[1].track, 70.0, 80.0);
   // As the referee writes them: the toucher by its own team and number, the team credited apart.
-  auto goal = [&](double time, int toucher, int credited)
+  auto goal = [&](double time, int toucher, int credited, bool deflected = false)
   {
     const int team = toucher >= 0 ? match.robots[static_cast<std::size_t>(toucher)].team : 0;
-    return RefereeEvent{RefereeEventType::goal, time, time, toucher, team, toucher >= 0 ? 1 : 0, "", credited};
+    const bool own = toucher >= 0 && team != credited && !deflected;
+    RefereeEvent e{RefereeEventType::goal,    time,    time, toucher, team, toucher >= 0 ? 1 : 0,
+                   own ? "own goal" : "goal", credited};
+    e.deflected = deflected;
+    return e;
   };
-  match.events = {goal(30.0, 0, 2),   // team 1's robot, flipped: own goal while flipped
-                  goal(60.0, 0, 2),   // the same robot, not flipped: a deflection
-                  goal(75.0, 1, 1),   // team 2's robot, flipped: own goal while flipped
-                  goal(78.0, 1, 2),   // flipped, yet a goal on the opponent's goal: no own goal
-                  goal(90.0, -1, 1)}; // nobody touched it
+  match.events = {goal(30.0, 0, 2),       // team 1's robot, flipped: own goal while flipped
+                  goal(32.0, 0, 2, true), // flipped, but it deflected a shot on target: the attackers' goal
+                  goal(60.0, 0, 2),       // the same robot, not flipped: an own goal, not while flipped
+                  goal(75.0, 1, 1),       // team 2's robot, flipped: own goal while flipped
+                  goal(78.0, 1, 2),       // flipped, yet a goal on the opponent's goal: no own goal
+                  goal(90.0, -1, 1)};     // nobody touched it
   match.ownGoals[0] = 2;
   match.ownGoals[1] = 1;
   const nlohmann::json j = matchJson(match, StatisticsParameters{});

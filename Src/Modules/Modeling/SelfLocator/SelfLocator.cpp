@@ -463,11 +463,11 @@ void SelfLocator::estimate(bool compass)
   // what compassReliability allows.
   if(compass && gameState->phase == GamePhase::playing)
   {
-    const float bound = logit(p.compassReliability);
+    const float mostEvidence = logit(p.compassReliability);
     sideOdds +=
         p.compassSideGain *
         std::clamp(logit(1.f - tessera::mirroredProbability(orientationPDF->density, mean.rotation, p.sideWindow)),
-                   -bound, bound);
+                   -mostEvidence, mostEvidence);
   }
   const float bound = logit(p.maxSideConfidence);
   sideOdds = std::clamp(sideOdds, -bound, bound);
