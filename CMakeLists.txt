@@ -64,9 +64,14 @@ function(tessera_library name folder)
 endfunction()
 
 tessera_library(TesseraFramework Src/Framework Eigen3::Eigen nlohmann_json::nlohmann_json)
-tessera_library(TesseraTools Src/Tools TesseraFramework)
-tessera_library(TesseraRepresentations Src/Representations TesseraTools)
-tessera_library(TesseraModulesLib Src/Modules TesseraRepresentations)
+# The layers, each on the ones below it (Tests/Architecture checks the includes agree):
+# Framework < Libs (maths that knows no representation) < Representations < Tools
+# (helpers on representations) < Modules; Simulator and Platform use the robot code,
+# Evaluation uses all of it, Apps sit on top.
+tessera_library(TesseraLibs Src/Libs TesseraFramework)
+tessera_library(TesseraRepresentations Src/Representations TesseraLibs)
+tessera_library(TesseraTools Src/Tools TesseraRepresentations)
+tessera_library(TesseraModulesLib Src/Modules TesseraTools)
 tessera_library(TesseraPlatformLog Src/Platform/Log TesseraRepresentations)
 # The NAO platform reads LoLA's MessagePack with the log reader's value scanner.
 tessera_library(TesseraPlatformNao Src/Platform/Nao TesseraRepresentations TesseraPlatformLog)
@@ -82,9 +87,11 @@ else()
 endif()
 
 if(NOT TESSERA_ROBOT_ONLY)
-  tessera_library(TesseraSimulator Src/Simulator TesseraRepresentations
+  tessera_library(TesseraSimulator Src/Simulator TesseraTools
                   PkgConfig::ODE PkgConfig::OSMESA opencv_core opencv_imgproc opencv_imgcodecs)
-  tessera_library(TesseraPlatformSim Src/Platform/Sim TesseraSimulator TesseraModules)
+  tessera_library(TesseraPlatformSim Src/Platform/Sim TesseraSimulator)
+  # Matches run every robot's module graph, so evaluation is where the modules are linked.
+  tessera_library(TesseraEvaluation Src/Evaluation TesseraPlatformSim TesseraPlatformLog TesseraModules)
 endif()
 
 add_subdirectory(Src/Apps)

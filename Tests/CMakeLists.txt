@@ -15,14 +15,17 @@ function(tessera_test folder)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+tessera_test(Architecture)
 tessera_test(Framework TesseraFramework)
+tessera_test(Libs TesseraLibs)
 tessera_test(Tools TesseraTools)
 tessera_test(Modules TesseraModules)
 tessera_test(Platform/Log TesseraPlatformLog TesseraModules)
 tessera_test(Platform/Nao TesseraPlatformNao TesseraModules)
 if(NOT TESSERA_ROBOT_ONLY)
   tessera_test(Simulator TesseraSimulator)
-  tessera_test(Platform/Sim TesseraPlatformSim TesseraPlatformLog)
+  tessera_test(Platform/Sim TesseraPlatformSim TesseraModules)
+  tessera_test(Evaluation TesseraEvaluation)
 endif()
 
 # Tests/Benchmarks/*.cpp -> bench (not part of ctest). Benchmarks compare with OpenCV and
@@ -32,7 +35,7 @@ if(TESSERA_BUILD_BENCHMARKS AND NOT TESSERA_ROBOT_ONLY)
   file(GLOB_RECURSE bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/*.cpp)
   add_executable(bench ${bench_sources})
   target_link_libraries(bench PRIVATE benchmark::benchmark benchmark::benchmark_main
-                        TesseraModules TesseraPlatformSim opencv_imgproc)
+                        TesseraModules TesseraEvaluation opencv_imgproc)
   target_compile_definitions(bench PRIVATE TESSERA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 

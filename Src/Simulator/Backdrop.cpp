@@ -1,7 +1,7 @@
 #include "Simulator/Backdrop.h"
 
 #include "Framework/ConfigError.h"
-#include "Tools/Math/Angle.h"
+#include "Libs/Math/Angle.h"
 
 #include <algorithm>
 #include <cmath>

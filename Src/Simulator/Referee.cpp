@@ -1,6 +1,6 @@
 #include "Simulator/Referee.h"
 
-#include "Tools/Math/Angle.h"
+#include "Libs/Math/Angle.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 
 #include "Representations/Infrastructure/Image.h"
 #include "Simulator/YuvConversion.h"
-#include "Tools/Math/Angle.h"
+#include "Libs/Math/Angle.h"
 
 #include <GL/osmesa.h>
 #include <GL/gl.h>

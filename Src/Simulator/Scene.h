@@ -9,7 +9,7 @@
 #include "Representations/Configuration/FieldDimensions.h"
 #include "Simulator/MatchRules.h"
 #include "Simulator/NoiseModel.h"
-#include "Tools/Math/Pose2f.h"
+#include "Libs/Math/Pose2f.h"
 
 #include <Eigen/Core>
 #include <cstdint>

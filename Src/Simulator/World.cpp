@@ -1,7 +1,7 @@
 #include "Simulator/World.h"
 
 #include "Tools/Geometry/CameraChain.h"
-#include "Tools/Math/Angle.h"
+#include "Libs/Math/Angle.h"
 
 #include <ode/ode.h>
 

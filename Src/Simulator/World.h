@@ -14,7 +14,7 @@
 #include "Representations/Configuration/RobotDimensions.h"
 #include "Simulator/Renderer.h"
 #include "Simulator/Scene.h"
-#include "Tools/Math/Pose2f.h"
+#include "Libs/Math/Pose2f.h"
 
 #include <Eigen/Geometry>
 #include <deque>

@@ -15,8 +15,8 @@
 #include "Representations/Perception/BackgroundTiles.h"
 #include "Representations/Perception/TileHistograms.h"
 #include "Representations/Perception/TorsoMatrix.h"
-#include "Tools/Colour/ColourClassifier.h"
-#include "Tools/Colour/HistogramDistance.h"
+#include "Libs/Colour/ColourClassifier.h"
+#include "Libs/Colour/HistogramDistance.h"
 
 #include "Simulator/Renderer.h"
 #include "Simulator/Scene.h"

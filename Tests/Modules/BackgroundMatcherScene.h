@@ -9,8 +9,8 @@
 #include "Representations/Modeling/BackgroundModel.h"
 #include "Representations/Perception/BackgroundTiles.h"
 #include "Representations/Perception/TileHistograms.h"
-#include "Tools/Math/Angle.h"
-#include "Tools/Math/Pose2f.h"
+#include "Libs/Math/Angle.h"
+#include "Libs/Math/Pose2f.h"
 
 #include <algorithm>
 #include <cmath>

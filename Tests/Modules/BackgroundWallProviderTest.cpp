@@ -4,7 +4,7 @@
 #include "Modules/Configuration/BackgroundWallProvider/BackgroundWallProvider.h"
 #include "Framework/ConfigError.h"
 #include "Framework/Cycle.h"
-#include "Tools/Math/Angle.h"
+#include "Libs/Math/Angle.h"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 // constant deceleration; a kicked ball restarts the filter; validity times out.
 #include "Modules/Modeling/BallLocator/BallLocator.h"
 #include "Framework/Cycle.h"
-#include "Tools/Math/Angle.h"
+#include "Libs/Math/Angle.h"
 
 #include <gtest/gtest.h>
 

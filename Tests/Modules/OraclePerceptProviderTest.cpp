@@ -5,7 +5,7 @@
 // segments and the centre circle; the ball; nothing while fallen; determinism.
 #include "Modules/Perception/OraclePerceptProvider/OraclePerceptProvider.h"
 #include "Framework/Cycle.h"
-#include "Tools/Math/Angle.h"
+#include "Libs/Math/Angle.h"
 
 #include <gtest/gtest.h>
 

@@ -12,7 +12,7 @@
 #include "Representations/Infrastructure/GroundTruthBall.h"
 #include "Representations/Infrastructure/GroundTruthRobotPose.h"
 #include "Representations/Perception/CameraMatrix.h"
-#include "Tools/Math/Angle.h"
+#include "Libs/Math/Angle.h"
 
 #include <functional>
 #include <random>

@@ -9,7 +9,7 @@
 #include "Simulator/Scene.h"
 #include "Simulator/World.h"
 #include "Tools/Geometry/CameraChain.h"
-#include "Tools/Math/Angle.h"
+#include "Libs/Math/Angle.h"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 #include "Simulator/Referee.h"
 
 #include "Framework/ConfigError.h"
-#include "Tools/Math/Angle.h"
+#include "Libs/Math/Angle.h"
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 // all matches.
 #include "Framework/CommandLine.h"
 #include "Framework/Config.h"
-#include "Platform/Sim/MatchReport.h"
+#include "Evaluation/MatchReport.h"
 #include "Simulator/Scene.h"
 
 #include <sys/mman.h>

@@ -19,7 +19,7 @@
 #include "Simulator/Scene.h"
 #include "Simulator/World.h"
 #include "Simulator/YuvConversion.h"
-#include "Tools/Geometry/PolygonScan.h"
+#include "Libs/Geometry/PolygonScan.h"
 #include "Tools/Geometry/Projection.h"
 
 #include <opencv2/imgcodecs.hpp>

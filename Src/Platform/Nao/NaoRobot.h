@@ -12,7 +12,7 @@
 #include "Platform/Nao/NaoCamera.h"
 #include "Representations/Configuration/RobotDimensions.h"
 #include "Representations/Infrastructure/CameraInfo.h"
-#include "Tools/Math/Pose2f.h"
+#include "Libs/Math/Pose2f.h"
 
 #include <memory>
 #include <optional>

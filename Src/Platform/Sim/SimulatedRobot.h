@@ -13,7 +13,7 @@
 #include "Simulator/ImageNoise.h"
 #include "Simulator/Renderer.h"
 #include "Simulator/World.h"
-#include "Tools/Math/Pose2f.h"
+#include "Libs/Math/Pose2f.h"
 
 #include <cstdint>
 #include <string>

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "Framework/Representation.h"
-#include "Tools/Math/Pose2f.h"
+#include "Libs/Math/Pose2f.h"
 
 namespace tessera
 {

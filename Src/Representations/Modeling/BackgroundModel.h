@@ -5,7 +5,7 @@
 #pragma once
 
 #include "Framework/Representation.h"
-#include "Tools/Colour/ColourHistogram.h"
+#include "Libs/Colour/ColourHistogram.h"
 
 #include <Eigen/Core>
 #include <vector>

@@ -5,7 +5,7 @@
 #pragma once
 
 #include "Framework/Representation.h"
-#include "Tools/Matching/OrientationDensity.h"
+#include "Libs/Matching/OrientationDensity.h"
 
 namespace tessera
 {

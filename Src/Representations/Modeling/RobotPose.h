@@ -2,7 +2,7 @@
 #pragma once
 
 #include "Framework/Representation.h"
-#include "Tools/Math/Pose2f.h"
+#include "Libs/Math/Pose2f.h"
 
 #include <Eigen/Core>
 

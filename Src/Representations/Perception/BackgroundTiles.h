@@ -5,7 +5,7 @@
 
 #include "Framework/Representation.h"
 #include "Representations/Infrastructure/CameraInfo.h"
-#include "Tools/Math/Pose2f.h"
+#include "Libs/Math/Pose2f.h"
 
 #include <Eigen/Core>
 #include <array>

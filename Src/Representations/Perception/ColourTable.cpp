@@ -1,6 +1,6 @@
 #include "Representations/Perception/ColourTable.h"
 
-#include "Tools/Math/Angle.h"
+#include "Libs/Math/Angle.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "Framework/Representation.h"
-#include "Tools/Colour/ColourHistogram.h"
+#include "Libs/Colour/ColourHistogram.h"
 
 #include <vector>
 

@@ -1,6 +1,6 @@
 #include "Tools/Colour/PolygonHistogram.h"
 
-#include "Tools/Geometry/PolygonScan.h"
+#include "Libs/Geometry/PolygonScan.h"
 
 #include <stdexcept>
 #include <string>

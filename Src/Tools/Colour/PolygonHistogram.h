@@ -1,11 +1,11 @@
 // The colour histogram of the pixels inside a quad (or any small polygon) of a YUV422
 // image, computed directly on the YUYV bytes: the polygon is scan-converted into row
-// spans (Tools/Geometry/PolygonScan.h) and each pixel is classified by table look-up.
+// spans (Libs/Geometry/PolygonScan.h) and each pixel is classified by table look-up.
 #pragma once
 
 #include "Representations/Infrastructure/Image.h"
-#include "Tools/Colour/ColourClassifier.h"
-#include "Tools/Colour/ColourHistogram.h"
+#include "Libs/Colour/ColourClassifier.h"
+#include "Libs/Colour/ColourHistogram.h"
 
 #include <Eigen/Core>
 #include <array>

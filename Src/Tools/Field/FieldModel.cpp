@@ -1,6 +1,6 @@
 #include "Tools/Field/FieldModel.h"
 
-#include "Tools/Math/Angle.h"
+#include "Libs/Math/Angle.h"
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 
 #include "Representations/Infrastructure/CameraInfo.h"
 #include "Representations/Perception/CameraMatrix.h"
-#include "Tools/Math/Pose2f.h"
+#include "Libs/Math/Pose2f.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -8,7 +8,7 @@
 #include "Representations/Perception/BackgroundTiles.h"
 #include "Representations/Perception/TileHistograms.h"
 #include "Simulator/Scene.h"
-#include "Tools/Colour/HistogramDistance.h"
+#include "Libs/Colour/HistogramDistance.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 #include "Modules/Configuration/BackgroundWallProvider/BackgroundWallProvider.h"
 
 #include "Framework/ConfigError.h"
-#include "Tools/Math/Angle.h"
+#include "Libs/Math/Angle.h"
 
 #include <cmath>
 #include <sstream>

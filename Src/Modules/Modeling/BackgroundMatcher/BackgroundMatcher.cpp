@@ -1,8 +1,8 @@
 #include "Modules/Modeling/BackgroundMatcher/BackgroundMatcher.h"
 
-#include "Tools/Colour/HistogramCoarsening.h"
-#include "Tools/Matching/RingAlignment.h"
-#include "Tools/Math/Angle.h"
+#include "Libs/Colour/HistogramCoarsening.h"
+#include "Libs/Matching/RingAlignment.h"
+#include "Libs/Math/Angle.h"
 
 #include <algorithm>
 #include <iostream>

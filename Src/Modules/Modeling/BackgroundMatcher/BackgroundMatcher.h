@@ -3,7 +3,7 @@
 //
 // Matching: the observed tiles of each wall row, ordered by bearing, are aligned against
 // the learned ring by dynamic programming for every offset around the ring (see
-// Tools/Matching/RingAlignment.h); an offset's cost becomes a likelihood, placed at the
+// Libs/Matching/RingAlignment.h); an offset's cost becomes a likelihood, placed at the
 // orientation the offset implies from the estimated position (and from its mirror image,
 // the other hypothesis of the symmetric field), giving a density over 360 degrees.
 // Learning: while the localization is confident (RobotPose, SideConfidence) and the
@@ -22,7 +22,7 @@
 #include "Representations/Modeling/SideConfidence.h"
 #include "Representations/Perception/BackgroundTiles.h"
 #include "Representations/Perception/TileHistograms.h"
-#include "Tools/Colour/HistogramDistance.h"
+#include "Libs/Colour/HistogramDistance.h"
 
 #include <filesystem>
 #include <string>

@@ -1,6 +1,6 @@
 #include "Modules/Modeling/SelfLocator/SelfLocator.h"
 
-#include "Tools/Math/Angle.h"
+#include "Libs/Math/Angle.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 #include "Modules/Perception/BallPerceptor/BallPerceptor.h"
 
 #include "Tools/Geometry/Projection.h"
-#include "Tools/Math/Angle.h"
+#include "Libs/Math/Angle.h"
 
 #include <Eigen/Dense>
 #include <algorithm>

@@ -8,7 +8,7 @@
 #include "Representations/Infrastructure/Image.h"
 #include "Representations/Perception/BackgroundTiles.h"
 #include "Representations/Perception/TileHistograms.h"
-#include "Tools/Colour/ColourClassifier.h"
+#include "Libs/Colour/ColourClassifier.h"
 
 #include <memory>
 

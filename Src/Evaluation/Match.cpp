@@ -1,0 +1,272 @@
+#include "Evaluation/Match.h"
+
+#include "Framework/Cycle.h"
+#include "Platform/Log/Logger.h"
+#include "Platform/Sim/SimulatedRobot.h"
+#include "Representations/Configuration/FieldDimensions.h"
+#include "Representations/Infrastructure/GroundTruthBall.h"
+#include "Representations/Infrastructure/GroundTruthRobotPose.h"
+#include "Representations/Modeling/RobotPose.h"
+#include "Representations/Modeling/SideConfidence.h"
+#include "Simulator/RendererPool.h"
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+#include <sys/resource.h>
+#include <thread>
+
+namespace tessera
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point from) { return std::chrono::duration<double>(Clock::now() - from).count(); }
+
+double cpuSeconds()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+/** The robots of the scene that play: the first `perTeam` of each team, in the scene's order. */
+void keepPlayers(Scene& scene, int perTeam)
+{
+  if(perTeam <= 0)
+    return;
+  std::vector<SceneRobot> kept;
+  int count[2] = {0, 0};
+  for(const SceneRobot& r : scene.robots)
+    if(count[r.team - 1] < perTeam)
+    {
+      kept.push_back(r);
+      ++count[r.team - 1];
+    }
+  scene.robots = kept;
+}
+
+struct Player
+{
+  std::unique_ptr<Cycle> cycle;
+  std::unique_ptr<SimulatedRobot> body;
+  std::unique_ptr<Logger> logger;
+  double renderTime = 0.0, cycleTime = 0.0; // s, as the thread that ran them measured them
+};
+
+template <typename T> const T* find(const Blackboard& b)
+{
+  return b.contains(representationName<T>()) ? &b.get<T>() : nullptr;
+}
+} // namespace
+
+std::vector<Disturbance> disturbancesOf(const std::vector<RefereeEvent>& events, int index)
+{
+  std::vector<Disturbance> result;
+  for(const RefereeEvent& e : events)
+  {
+    if(e.robot != index)
+      continue;
+    if(e.type == RefereeEventType::fall)
+      result.push_back({DisturbanceType::fall, e.time, e.end});
+    else if(e.type == RefereeEventType::penalty)
+      result.push_back({DisturbanceType::penalty, e.time, e.end});
+    else if(e.type == RefereeEventType::placement)
+      result.push_back({DisturbanceType::placement, e.time, e.time});
+  }
+  return result;
+}
+
+MatchResult runMatch(const MatchSetup& setup)
+{
+  MatchResult result;
+  Scene scene = loadScene(setup.scene, {}, setup.configRoot);
+  scene.seed = setup.seed;
+  if(setup.rules)
+    scene.match = *setup.rules;
+  if(setup.duration)
+    scene.match.duration = *setup.duration;
+  scene.match.validate(setup.scene.string() + " (with the command line's options)");
+  keepPlayers(scene, setup.playersPerTeam);
+  if(scene.robots.empty())
+    throw std::invalid_argument(setup.scene.string() + ": has no robots to play a match with");
+
+  const std::string location = setup.location.empty() ? scene.location : setup.location;
+  for(const auto& [kind, name] : {std::pair<std::string, std::string>{"Robots", setup.robot},
+                                  {"Locations", location}, {"Scenarios", setup.scenario}})
+    if(!std::filesystem::is_directory(setup.configRoot / kind / name))
+      throw ConfigError((setup.configRoot / kind / name).string() +
+                        ": no such configuration (available: " + folderNames(setup.configRoot / kind) + ")");
+  const Config config = Config::fromRoot(setup.configRoot, {setup.robot, location, setup.scenario});
+  RobotDimensions dimensions;
+  config.loadInto("robotDimensions", dimensions);
+
+  result.scenario = setup.scenario;
+  result.robotConfig = setup.robot;
+  result.location = location;
+  result.seed = setup.seed;
+
+  World world(scene, dimensions);
+  Referee referee(world, setup.seed);
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  result.threads = std::clamp(setup.threads > 0 ? setup.threads : cores, 1, static_cast<int>(world.robots().size()));
+  RendererPool renderers(result.threads, scene, dimensions);
+  const ModulesConfig modules = ModulesConfig::load(config);
+
+  std::vector<Player> players;
+  for(std::size_t i = 0; i < world.robots().size(); ++i)
+  {
+    Player p;
+    p.cycle = std::make_unique<Cycle>(config, modules);
+    p.cycle->measureModuleTimes(true);
+    const Blackboard& b = p.cycle->blackboard();
+    if(const FieldDimensions* f = find<FieldDimensions>(b))
+      if(std::abs(f->fieldLength - scene.field.fieldLength) > 1e-3f || std::abs(f->fieldWidth - scene.field.fieldWidth) > 1e-3f ||
+         f->goalColour != scene.field.goalColour)
+        throw ConfigError("location '" + location + "' configures a " + std::to_string(f->fieldLength) + " x " +
+                          std::to_string(f->fieldWidth) + " m field with " + f->goalColour + " goals, but " +
+                          setup.scene.string() + " has " + std::to_string(scene.field.fieldLength) + " x " +
+                          std::to_string(scene.field.fieldWidth) + " m with " + scene.field.goalColour +
+                          "; select a matching location (--location)");
+    p.body = std::make_unique<SimulatedRobot>(world, renderers.renderer(), static_cast<int>(i),
+                                              b.get<CameraIntrinsics>(), modules.platform);
+    const SimulatedNao& nao = world.robots()[i];
+    if(!setup.logDirectory.empty())
+    {
+      std::filesystem::create_directories(setup.logDirectory);
+      p.logger = std::make_unique<Logger>(
+          config, setup.logDirectory / ("team" + std::to_string(nao.team) + "-" + std::to_string(nao.number) + ".log"),
+          nlohmann::json{{"app", "simmatch"}, {"scene", setup.scene.string()}, {"scenario", setup.scenario},
+                         {"seed", setup.seed}, {"player", {nao.team, nao.number}}});
+    }
+    players.push_back(std::move(p));
+    result.robots.push_back({nao.team, nao.number, {}});
+  }
+
+  const double duration = scene.match.duration;
+  const double snapshotTime = setup.snapshotTime >= 0.0 ? setup.snapshotTime : 0.5 * duration;
+  int bestTiles = -1; // the fallback snapshot: the frame with the most tiles
+  bool snapshotTaken = false;
+  const auto start = Clock::now();
+  const double cpuStart = cpuSeconds();
+  double lastProgress = -1.0;
+  // The robots' part of a frame, side by side: it only reads the world and the referee, and
+  // each robot writes only its own blackboard, body and noise generator. What a robot asks
+  // for is applied after all have run (and acts from the next step on in any case), so every
+  // robot sees the world as physics left it, whatever the number of threads.
+  const RendererPool::Job robotFrame = [&](std::size_t i, Renderer& renderer)
+  {
+    Player& p = players[i];
+    Blackboard& b = p.cycle->blackboard();
+    const auto render = Clock::now();
+    p.body->writeFrame(b, CameraId::upper, renderer);
+    p.renderTime += seconds(render);
+    const auto cycle = Clock::now();
+    p.cycle->run();
+    p.cycleTime += seconds(cycle);
+  };
+  for(std::int64_t frame = 0; !referee.finished(); ++frame)
+  {
+    const double t = static_cast<double>(frame) / setup.frameRate;
+    const auto physics = Clock::now();
+    while(world.time() < t - 1e-9 && !referee.finished())
+    {
+      referee.prepareStep();
+      world.step();
+      referee.update();
+    }
+    result.physicsTime += seconds(physics);
+    if(referee.finished())
+      break;
+    for(std::size_t i = 0; i < players.size(); ++i)
+      players[i].cycle->blackboard().provide<GameState>() = referee.gameState(static_cast<int>(i));
+    const auto robots = Clock::now();
+    renderers.run(players.size(), robotFrame);
+    result.robotsTime += seconds(robots);
+    for(std::size_t i = 0; i < players.size(); ++i)
+    {
+      Player& p = players[i];
+      Blackboard& b = p.cycle->blackboard();
+      p.body->applyRequests(b);
+      if(p.logger)
+        p.logger->record(b, frame);
+      ++result.frames;
+
+      RobotFrame f;
+      f.time = world.time();
+      f.phase = referee.phase();
+      f.penalized = referee.penalized(static_cast<int>(i));
+      const GroundTruthRobotPose& truth = b.get<GroundTruthRobotPose>();
+      f.truth = truth.pose;
+      f.upright = truth.upright;
+      f.ball = b.get<GroundTruthBall>().position;
+      if(const RobotPose* pose = find<RobotPose>(b))
+      {
+        f.estimate = pose->pose;
+        f.estimateValid = pose->isValid;
+      }
+      if(const SideConfidence* side = find<SideConfidence>(b))
+        f.sideConfidence = side->confidence;
+      const OrientationPDF* pdf = find<OrientationPDF>(b);
+      if(pdf)
+      {
+        f.compassValid = pdf->isValid;
+        f.compassTiles = pdf->tilesUsed;
+        f.compassPeak = pdf->peak;
+        f.compassTrueMass = massNear(pdf->density, f.truth.rotation);
+      }
+      result.robots[i].track.frames.push_back(f);
+
+      // The camera figure: robot 0's first good frame after snapshotTime, else its frame with the most tiles.
+      if(i == 0 && !snapshotTaken && pdf && f.phase == GamePhase::playing && !f.penalized && f.compassValid &&
+         find<BackgroundTiles>(b) && find<TileHistograms>(b) && find<BackgroundModel>(b))
+      {
+        snapshotTaken = f.time >= snapshotTime && f.compassTiles >= setup.statistics.minCompassTiles;
+        if(snapshotTaken || f.compassTiles > bestTiles)
+        {
+          bestTiles = f.compassTiles;
+          result.snapshot = {true, static_cast<int>(i), f.time, b.get<Image>(), b.get<BackgroundTiles>(),
+                             b.get<TileHistograms>(), b.get<BackgroundModel>(), *pdf, f.truth, f.estimate};
+        }
+      }
+    }
+    if(setup.progress && world.time() - lastProgress >= 0.5)
+    {
+      lastProgress = world.time();
+      setup.progress(world.time(), duration);
+    }
+  }
+  result.wallTime = seconds(start);
+  // Every robot runs the same graph, so the modules line up.
+  for(const Player& p : players)
+  {
+    result.renderTime += p.renderTime;
+    result.cycleTime += p.cycleTime;
+    for(std::size_t m = 0; m < p.cycle->moduleTimes().size(); ++m)
+    {
+      const Cycle::ModuleTime& t = p.cycle->moduleTimes()[m];
+      if(result.moduleTimes.size() <= m)
+        result.moduleTimes.push_back({t.module, 0.0, 0});
+      result.moduleTimes[m].seconds += t.seconds;
+      result.moduleTimes[m].runs += t.runs;
+    }
+  }
+  result.cpuTime = cpuSeconds() - cpuStart;
+  result.simulatedTime = world.time();
+  if(setup.progress)
+    setup.progress(world.time(), duration);
+
+  result.events = referee.events();
+  for(std::size_t i = 0; i < result.robots.size(); ++i)
+    result.robots[i].track.disturbances = disturbancesOf(result.events, static_cast<int>(i));
+  for(int team = 1; team <= 2; ++team)
+  {
+    result.score[team - 1] = referee.score(team);
+    result.ownGoals[team - 1] = referee.ownGoals(team);
+  }
+  result.scene = scene;
+  return result;
+}
+} // namespace tessera

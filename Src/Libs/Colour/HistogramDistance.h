@@ -1,0 +1,35 @@
+// Distances between two normalized colour histograms, each 0 for equal histograms:
+//   chiSquare      sum (a-b)^2 / (a+b) over bins with a+b > 0      in [0, 2]
+//   bhattacharyya  sqrt(1 - sum sqrt(a*b)) (Hellinger form)         in [0, 1]
+//   intersection   1 - sum min(a, b)                                in [0, 1]
+//   l1             sum |a-b|                                        in [0, 2]
+// An empty histogram (pixelCount 0, all bins 0) is at the largest distance from any
+// non-empty one, and at distance 0 from another empty one.
+#pragma once
+
+#include "Libs/Colour/ColourHistogram.h"
+
+#include <nlohmann/json.hpp>
+
+namespace tessera
+{
+enum class HistogramDistance
+{
+  chiSquare,
+  bhattacharyya,
+  intersection,
+  l1
+};
+NLOHMANN_JSON_SERIALIZE_ENUM(HistogramDistance, {{HistogramDistance::chiSquare, "chiSquare"},
+                                                 {HistogramDistance::bhattacharyya, "bhattacharyya"},
+                                                 {HistogramDistance::intersection, "intersection"},
+                                                 {HistogramDistance::l1, "l1"}})
+
+float chiSquareDistance(const ColourHistogram& a, const ColourHistogram& b);
+float bhattacharyyaDistance(const ColourHistogram& a, const ColourHistogram& b);
+float intersectionDistance(const ColourHistogram& a, const ColourHistogram& b);
+float l1Distance(const ColourHistogram& a, const ColourHistogram& b);
+
+/** The distance of the given kind. */
+float histogramDistance(HistogramDistance kind, const ColourHistogram& a, const ColourHistogram& b);
+} // namespace tessera

@@ -1,0 +1,121 @@
+// The ring alignment DP on cases small enough to work out by hand.
+#include "Libs/Matching/RingAlignment.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+using namespace tessera;
+
+namespace
+{
+constexpr int columns = 6;
+
+/** Costs 0 where observed tile j meets ring column matches[j], 1 elsewhere. */
+ObservedRun runMatching(std::vector<int> expected, std::vector<int> matches)
+{
+  ObservedRun run;
+  run.expectedColumns = std::move(expected);
+  run.costs.assign(run.expectedColumns.size() * columns, 1.f);
+  for(std::size_t j = 0; j < matches.size(); ++j)
+    if(matches[j] >= 0)
+      run.costs[j * columns + static_cast<std::size_t>(matches[j])] = 0.f;
+  return run;
+}
+
+std::vector<float> align(const ObservedRun& run, const AlignmentPenalties& penalties)
+{
+  std::vector<float> costs(columns, 0.f);
+  addAlignmentCosts(run, columns, penalties, costs);
+  return costs;
+}
+
+void expectCosts(const std::vector<float>& actual, const std::vector<float>& expected)
+{
+  ASSERT_EQ(actual.size(), expected.size());
+  for(std::size_t d = 0; d < expected.size(); ++d)
+    EXPECT_NEAR(actual[d], expected[d], 1e-6f) << "offset " << d;
+}
+
+const AlignmentPenalties penalties{.occlusion = 0.5f, .ringSkip = 0.2f, .maxShift = 1};
+} // namespace
+
+TEST(RingAlignment, ExactRunCostsNothingAtItsOffsetAndDriftNextToIt)
+{
+  // Tiles expected at columns 0, 1, 2 really show 2, 3, 4: offset 2. Offsets 1 and 3 reach
+  // the same matches by drifting one tile from the start (0.2); elsewhere the cheapest is
+  // to call all three occluded (3 * 0.5), as any match costs 1.
+  expectCosts(align(runMatching({0, 1, 2}, {2, 3, 4}), penalties), {1.5f, 0.2f, 0.f, 0.2f, 1.5f, 1.5f});
+}
+
+TEST(RingAlignment, OccludedTileCostsThePenaltyAndKeepsTheOffset)
+{
+  // The middle tile shows an occluder (costs 1 everywhere): occluded, 0.5, at offset 2.
+  // Offset 1: drift 0.2 + 0 + 0.5 + 0 = 0.7; the other offsets: 1.5.
+  expectCosts(align(runMatching({0, 1, 2}, {2, -1, 4}), penalties), {1.5f, 0.7f, 0.5f, 0.7f, 1.5f, 1.5f});
+}
+
+TEST(RingAlignment, SkippedRingTileCostsOneDrift)
+{
+  // True columns 2, 4, 5: ring tile 3 falls between two observed tiles (parallax).
+  // Offset 2: 0, drift to +1 (0.2), 0 -> 0.2.
+  // Offset 3: drift -1 at the start (0.2), 0, back to 0 (0.2), 0 -> 0.4.
+  // Offset 4: tile 0 occluded (0.5; its band is columns 3-5), tile 1 at column 4 with
+  //   drift -1 (0.2), tile 2 at column 5, still -1 -> 0.7.
+  // Offset 1: drift +1 (0.2) to column 2; tile 1's band (1-3) and tile 2's reachable
+  //   column (4) miss: two occlusions -> 1.2.
+  // Offsets 5, 0: no match reachable, three occlusions -> 1.5.
+  expectCosts(align(runMatching({0, 1, 2}, {2, 4, 5}), penalties), {1.5f, 1.2f, 0.2f, 0.4f, 0.7f, 1.5f});
+}
+
+TEST(RingAlignment, WrapsAroundTheRingAndAddsToWhatIsThere)
+{
+  // Expected columns 5, 0 (wrapping) showing 1, 2: offset 2.
+  ObservedRun run = runMatching({5, 0}, {1, 2});
+  std::vector<float> costs(columns, 10.f);
+  addAlignmentCosts(run, columns, penalties, costs);
+  // Offsets 1 and 3: 0.2 drift; others: two occlusions, 1.0.
+  expectCosts(costs, {11.f, 10.2f, 10.f, 10.2f, 11.f, 11.f});
+}
+
+TEST(RingAlignment, ZeroShiftBandIsPlainComparisonAtTheOffset)
+{
+  AlignmentPenalties rigid = penalties;
+  rigid.maxShift = 0;
+  // Without drift offsets 1 and 3 can only call tiles occluded: min(1, 0.5) each.
+  expectCosts(align(runMatching({0, 1, 2}, {2, 3, 4}), rigid), {1.5f, 1.5f, 0.f, 1.5f, 1.5f, 1.5f});
+}
+
+TEST(RingAlignment, BacktracksTheCheapestAlignmentOfEachOffset)
+{
+  // The cases above: which ring column each tile matched (-1 occluded).
+  std::vector<float> costs(columns, 0.f);
+  std::vector<int> matched(3 * columns, -2);
+  addAlignmentCosts(runMatching({0, 1, 2}, {2, 4, 5}), columns, penalties, costs, {}, matched);
+  auto at = [&](int d) { return std::vector<int>(matched.begin() + 3 * d, matched.begin() + 3 * d + 3); };
+  EXPECT_EQ(at(2), (std::vector<int>{2, 4, 5})); // drift 0, +1, +1
+  EXPECT_EQ(at(3), (std::vector<int>{2, 4, 5})); // drift -1, 0, 0
+  EXPECT_EQ(at(4), (std::vector<int>{-1, 4, 5}));
+  EXPECT_EQ(at(1), (std::vector<int>{2, -1, -1}));
+  EXPECT_EQ(at(0), (std::vector<int>{-1, -1, -1}));
+
+  std::fill(costs.begin(), costs.end(), 0.f);
+  addAlignmentCosts(runMatching({0, 1, 2}, {2, -1, 4}), columns, penalties, costs, {}, matched);
+  EXPECT_EQ(at(2), (std::vector<int>{2, -1, 4}));
+}
+
+TEST(RingAlignment, EvaluatesOnlyTheOffsetsAskedFor)
+{
+  std::vector<float> costs(columns, 7.f);
+  const std::vector<int> offsets{2, 4};
+  addAlignmentCosts(runMatching({0, 1, 2}, {2, 4, 5}), columns, penalties, costs, offsets);
+  expectCosts(costs, {7.f, 7.f, 7.2f, 7.f, 7.7f, 7.f});
+}
+
+TEST(RingAlignment, RejectsMismatchedSizes)
+{
+  ObservedRun run = runMatching({0, 1}, {0, 1});
+  run.costs.pop_back();
+  std::vector<float> costs(columns, 0.f);
+  EXPECT_THROW(addAlignmentCosts(run, columns, penalties, costs), std::invalid_argument);
+}
