@@ -1,45 +1,154 @@
-// What simmatch writes: per match a JSON of every number (deterministic: same seed, same
-// file), its wall-clock timing apart, the tracks as CSV and three plots (the field with true
-// and estimated trajectories; orientation error and side confidence over time with falls,
-// penalties, goals and backdrop changes marked; a camera frame with its tiles and their
-// histograms beside the learned ones). Over matches: report.json, report.md, timing.json,
-// and for several scenarios a side-by-side comparison (mean and spread over the seeds).
+// The report over matches of one scenario (report.json): the options they ran with, the
+// definitions of the statistics, every match's outcome, and for team 1, team 2 and all
+// robots the mean, standard deviation, minimum and maximum over the matches of each
+// headline number; its wall-clock numbers apart (timing.json). For several scenarios on
+// the same seeds, their summaries side by side (compare.json). ReportText.h writes them as
+// Markdown, MatchPlots.h draws each match.
 #pragma once
 
-#include "Evaluation/Match.h"
+#include "Evaluation/MatchOutcome.h"
 
 #include <filesystem>
+#include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 namespace tessera
 {
-/** Every deterministic number of one match (no wall-clock time). */
-nlohmann::json matchJson(const MatchResult& match, const StatisticsParameters& parameters);
-/** Its wall-clock numbers: wallTime, simulatedTime, realTimeFactor, frames, robots. */
-nlohmann::json matchTiming(const MatchResult& match);
-/** Mean realTimeFactor over timing["matches"] (each a matchTiming()); NaN without matches. */
-double meanRealTimeFactor(const nlohmann::json& timing);
+/** Mean, sample standard deviation, minimum and maximum of the finite values among n; NaN if there are none. */
+struct Spread
+{
+  int n = 0;
+  double mean = std::numeric_limits<double>::quiet_NaN();
+  double sd = std::numeric_limits<double>::quiet_NaN();
+  double min = std::numeric_limits<double>::quiet_NaN();
+  double max = std::numeric_limits<double>::quiet_NaN();
+};
+TESSERA_SERIALIZE(Spread, n, mean, sd, min, max)
 
-/** Plots and tracks of one match into `directory`: field.png, timeline.png, camera.png (if a snapshot exists), tracks.csv. */
-void writeMatchPlots(const MatchResult& match, const StatisticsParameters& parameters, const std::filesystem::path& directory);
+Spread spread(const std::vector<double>& values);
+
+/** A team's or all robots' headline numbers over the matches. */
+struct HeadlineSpreads
+{
+  Spread correctShare, flippedShare, positionErrorMedian, positionErrorP95, orientationErrorMedian, orientationErrorP95,
+      compassPeakErrorMedian, compassPeakErrorP95, compassRejectsMirror, compassFrameShare, recoveryRate,
+      recoveryTimeMedian, disturbances, falls, penalties, goals, ownGoals, ownGoalsWhileFlipped;
+};
+
+/** A headline number: its key in the reports, how it is shown, where it is in a match and in the summary. */
+struct Headline
+{
+  enum Unit
+  {
+    share,
+    metres,
+    radians,
+    seconds,
+    count
+  };
+  const char* key;
+  const char* label;
+  Unit unit;
+  double (*of)(const GroupOutcome& group);
+  Spread HeadlineSpreads::*spread;
+};
+/** In the order of the reports' rows. */
+const std::vector<Headline>& headlines();
+
+/** Keyed by the headlines' keys. */
+void to_json(nlohmann::json& j, const HeadlineSpreads& spreads);
+
+struct ReportSummary
+{
+  HeadlineSpreads team1, team2, all;
+};
+void to_json(nlohmann::json& j, const ReportSummary& summary);
+
+/** A group of robots the summaries are over: its key in the reports, its name in text, where it is in a summary and in
+ * a match. */
+struct SummaryGroup
+{
+  const char* key;
+  const char* name;
+  HeadlineSpreads ReportSummary::*spreads;
+  const GroupOutcome& (*of)(const MatchOutcome& match);
+};
+/** team 1, team 2, all robots. */
+const std::vector<SummaryGroup>& summaryGroups();
+
+/** What the matches ran with. */
+struct ReportHeader
+{
+  std::string report = "simmatch";
+  std::string scene, sceneFile, scenario, robot, location;
+  float duration = 0.f; // simulated s of each match
+  int playersPerTeam = 0;
+  std::vector<std::uint32_t> seeds;
+};
+TESSERA_SERIALIZE(ReportHeader, report, scene, sceneFile, scenario, robot, location, duration, playersPerTeam, seeds)
+
+struct Report
+{
+  ReportHeader header;
+  std::map<std::string, std::string> definitions; // statisticsDefinitions()
+  StatisticsParameters statisticsParameters;
+  std::vector<MatchOutcome> matches; // in seed order
+  ReportSummary summary;
+};
+/** The header's fields, then definitions, statisticsParameters, matches and summary. */
+void to_json(nlohmann::json& j, const Report& report);
+
+/** The report over `matches` (in seed order), with the summary over them. */
+Report makeReport(const ReportHeader& header, std::vector<MatchOutcome> matches,
+                  const StatisticsParameters& parameters);
+
+/** The wall-clock side of a report (its timing.json). */
+struct ReportTiming
+{
+  std::vector<MatchTiming> matches;
+  int jobs = 0; // matches that ran at once (0: not known)
+  int threadsPerMatch = 1;
+  int cores = 0;
+  double totalWallTime = 0.0;                                           // s, all matches of the run
+  double meanRealTimeFactor = std::numeric_limits<double>::quiet_NaN(); // meanRealTimeFactor(matches)
+};
+TESSERA_SERIALIZE(ReportTiming, matches, jobs, threadsPerMatch, cores, totalWallTime, meanRealTimeFactor)
+
+/** Side by side: for each group and headline number, each scenario's spread over the same seeds. */
+struct Comparison
+{
+  std::vector<std::string> scenarios;
+  std::vector<std::uint32_t> seeds;
+  std::string scene;
+  std::vector<ReportSummary> summaries; // one a scenario
+};
+/** scenarios, seeds, scene and table[group][headline key][scenario]. */
+void to_json(nlohmann::json& j, const Comparison& comparison);
+
+/** The comparison of `reports`, one a scenario, in the order of `scenarios`. */
+Comparison makeComparison(const std::vector<std::string>& scenarios, const std::vector<Report>& reports);
+
+/** A scenario's report and its timing. */
+struct ScenarioReport
+{
+  Report report;
+  ReportTiming timing;
+};
 
 /**
- * The report over matches (matchJson's, in seed order) as report.json's contents:
- * `header` (scene, scenario, options) plus definitions, the matches and a summary with
- * mean, standard deviation, minimum and maximum over the matches of each headline number.
+ * The report over the matches whose match.json and timing.json are in `matchFolders` (in
+ * seed order). The header's seeds and location are taken from the matches; `timing` says
+ * how they ran (its matches and their mean real-time factor are filled in).
  */
-nlohmann::json reportJson(const nlohmann::json& header, const std::vector<nlohmann::json>& matches,
-                          const StatisticsParameters& parameters);
-/** report.md: the summary and per-match tables, definitions, timing and the plots' files. */
-std::string reportMarkdown(const nlohmann::json& report, const nlohmann::json& timing);
-/** The headline table (one row a team, mean over matches) as aligned text for a terminal. */
-std::string summaryTable(const nlohmann::json& report);
-
-/** Side by side: for each headline number and team, each scenario's mean, spread and range. */
-nlohmann::json comparisonJson(const std::vector<std::string>& scenarios, const std::vector<nlohmann::json>& reports);
-std::string comparisonMarkdown(const nlohmann::json& comparison);
+ScenarioReport readReport(ReportHeader header, const std::vector<std::filesystem::path>& matchFolders,
+                          ReportTiming timing, const StatisticsParameters& parameters);
+/** report.json, timing.json and report.md into `folder`. */
+void writeReport(const ScenarioReport& report, const std::filesystem::path& folder);
+/** compare.json and compare.md into `folder`. */
+void writeComparison(const Comparison& comparison, const std::filesystem::path& folder);
 
 /** Writes text or JSON (2-space indented, newline at the end) to a file; throws on failure. */
 void writeTextFile(const std::filesystem::path& file, const std::string& text);

@@ -236,7 +236,7 @@ std::string text(double value)
 }
 } // namespace
 
-nlohmann::json statisticsDefinitions(const StatisticsParameters& p)
+std::map<std::string, std::string> statisticsDefinitions(const StatisticsParameters& p)
 {
   const std::string l = text(p.metresPerRadian);
   return {

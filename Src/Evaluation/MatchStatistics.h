@@ -29,6 +29,7 @@
 #include "Libs/Math/Pose2f.h"
 
 #include <limits>
+#include <map>
 #include <span>
 #include <string>
 #include <vector>
@@ -153,5 +154,5 @@ float massNear(std::span<const float> density, float orientation);
 DirectionStatistics computeStatistics(std::span<const RobotTrack> tracks, const StatisticsParameters& parameters);
 
 /** The definitions above as text, keyed by statistic, for the reports. */
-nlohmann::json statisticsDefinitions(const StatisticsParameters& parameters);
+std::map<std::string, std::string> statisticsDefinitions(const StatisticsParameters& parameters);
 } // namespace tessera

@@ -2,7 +2,7 @@
 // flipped for exactly a quarter of the playing time, errors of known sizes, recoveries of
 // known lengths, compass frames with known peaks and masses.
 #include "Evaluation/MatchStatistics.h"
-#include "Evaluation/MatchReport.h"
+#include "Evaluation/MatchOutcome.h"
 
 #include "Libs/Math/Angle.h"
 
@@ -275,10 +275,10 @@ TEST(MatchStatistics, OwnGoalsWhileFlippedAreThoseOfARobotWithAFlippedEstimate)
                   goal(90.0, -1, 1)};     // nobody touched it
   match.ownGoals[0] = 2;
   match.ownGoals[1] = 1;
-  const nlohmann::json j = matchJson(match, StatisticsParameters{});
-  EXPECT_EQ(j["teams"][0]["ownGoalsWhileFlipped"], 1);
-  EXPECT_EQ(j["teams"][1]["ownGoalsWhileFlipped"], 1);
-  EXPECT_EQ(j["all"]["ownGoalsWhileFlipped"], 2);
-  EXPECT_EQ(j["all"]["ownGoals"], 3);
+  const MatchOutcome o = matchOutcome(match, StatisticsParameters{});
+  EXPECT_EQ(o.teams[0].ownGoalsWhileFlipped, 1);
+  EXPECT_EQ(o.teams[1].ownGoalsWhileFlipped, 1);
+  EXPECT_EQ(o.all.ownGoalsWhileFlipped, 2);
+  EXPECT_EQ(o.all.ownGoals, 3);
 }
 } // namespace tessera

@@ -4,7 +4,8 @@
 // gives the same report byte for byte; another seed another one; what the statistics say
 // agrees with the referee's events; the plots are written.
 #include "Framework/Config.h"
-#include "Evaluation/MatchReport.h"
+#include "Evaluation/MatchPlots.h"
+#include "Evaluation/ReportText.h"
 
 #include <gtest/gtest.h>
 
@@ -37,7 +38,7 @@ MatchSetup shortMatch(std::uint32_t seed)
 std::string report(const MatchResult& m)
 {
   const StatisticsParameters p;
-  return reportJson({{"scene", m.scene.name}, {"seeds", {m.seed}}}, {matchJson(m, p)}, p).dump(2);
+  return nlohmann::json(makeReport({}, {matchOutcome(m, p)}, p)).dump(2);
 }
 
 const MatchResult& firstRun()
@@ -55,8 +56,8 @@ TEST(Match, SameSeedSameReportOtherSeedOtherReport)
   const MatchResult c = runMatch(shortMatch(4));
   EXPECT_NE(report(a), report(c));
   // The timings are kept apart from the report: they differ between runs.
-  EXPECT_FALSE(matchJson(a, {}).contains("wallTime"));
-  EXPECT_GT(matchTiming(a)["realTimeFactor"].get<double>(), 0.0);
+  EXPECT_FALSE(nlohmann::json(matchOutcome(a, {})).contains("wallTime"));
+  EXPECT_GT(matchTiming(a).realTimeFactor, 0.0);
 }
 
 TEST(Match, FramesAtThirtyHertzAgreeWithTheRefereeAndAreReported)
@@ -94,10 +95,10 @@ TEST(Match, FramesAtThirtyHertzAgreeWithTheRefereeAndAreReported)
   // 12 stumbles and 6 calls a minute for 2 robots during ~18 s of PLAYING: some of each.
   EXPECT_GT(falls, 0);
   EXPECT_GT(penalties, 0);
-  const nlohmann::json j = matchJson(m, {});
-  EXPECT_EQ(j["all"]["statistics"]["falls"].get<int>(), falls);
-  EXPECT_EQ(j["all"]["statistics"]["penalties"].get<int>(), penalties);
-  EXPECT_EQ(j["teams"][0]["goals"].get<int>(), m.score[0]);
+  const MatchOutcome o = matchOutcome(m, {});
+  EXPECT_EQ(o.all.statistics.falls, falls);
+  EXPECT_EQ(o.all.statistics.penalties, penalties);
+  EXPECT_EQ(o.teams[0].goals, m.score[0]);
 
   // Reports and plots (in the same test: under ctest every test is a process that plays its own match).
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "tessera-match-test";
@@ -110,15 +111,16 @@ TEST(Match, FramesAtThirtyHertzAgreeWithTheRefereeAndAreReported)
   EXPECT_NE(header.find(",compass_true_mass,ball_x,ball_y"), std::string::npos) << header;
   ASSERT_TRUE(m.snapshot.valid);
   EXPECT_GE(m.snapshot.pdf.tilesUsed, 4);
-  const nlohmann::json r = reportJson({{"scene", "Lab2012"}, {"scenario", "Default"}, {"seeds", {3}}}, {matchJson(m, {})}, {});
-  EXPECT_NEAR(r["summary"]["all"]["correctShare"]["mean"].get<double>(), 1.0, 1e-12);
-  const nlohmann::json timing = {{"matches", {matchTiming(m)}}};
+  const Report r = makeReport({}, {matchOutcome(m, {})}, {});
+  EXPECT_NEAR(r.summary.all.correctShare.mean, 1.0, 1e-12);
+  ReportTiming timing;
+  timing.matches = {matchTiming(m)};
   const std::string md = reportMarkdown(r, timing);
   EXPECT_NE(md.find("| correct direction | 100.0 %"), std::string::npos);
   EXPECT_NE(md.find("## Definitions"), std::string::npos);
   EXPECT_NE(summaryTable(r).find("all robots"), std::string::npos);
-  const nlohmann::json c = comparisonJson({"A", "B"}, {r, r});
-  EXPECT_NE(comparisonMarkdown(c).find("| correct direction | 100.0 % | 100.0 % |"), std::string::npos);
+  EXPECT_NE(comparisonMarkdown(makeComparison({"A", "B"}, {r, r})).find("| correct direction | 100.0 % | 100.0 % |"),
+            std::string::npos);
   std::filesystem::remove_all(dir);
 }
 
@@ -182,9 +184,7 @@ TEST(Match, GoalEventsNameTheCreditedTeamAndTheLastToucher)
   RefereeEvent plain{RefereeEventType::goal, 90.0, 90.0, 1, 2, 2, "goal", 2, 88.8, true};
   RefereeEvent untouched{RefereeEventType::goal, 120.0, 120.0, -1, 0, 0, "goal", 1};
   m.events = {own, plain, untouched};
-  const nlohmann::json r =
-      reportJson({{"scene", "Lab2012"}, {"scenario", "Default"}, {"seeds", {1}}}, {matchJson(m, {})}, {});
-  const std::string md = reportMarkdown(r, {{"matches", nlohmann::json::array()}});
+  const std::string md = reportMarkdown(makeReport({}, {matchOutcome(m, {})}, {}), {});
   EXPECT_NE(md.find("48.0 s goal for team 2 (own goal, last touched by team 1 #2) by contact 0.5 s before"),
             std::string::npos)
       << md;

@@ -80,8 +80,8 @@ TEST(MatchThreads, OneThreadAndTwoGiveTheSameMatchFrameByFrame)
   EXPECT_EQ(one.score[0], two.score[0]);
   EXPECT_EQ(one.score[1], two.score[1]);
   const StatisticsParameters p;
-  EXPECT_EQ(reportJson({{"seeds", {one.seed}}}, {matchJson(one, p)}, p).dump(),
-            reportJson({{"seeds", {two.seed}}}, {matchJson(two, p)}, p).dump());
+  EXPECT_EQ(nlohmann::json(makeReport({}, {matchOutcome(one, p)}, p)).dump(),
+            nlohmann::json(makeReport({}, {matchOutcome(two, p)}, p)).dump());
   ASSERT_TRUE(one.snapshot.valid);
   ASSERT_TRUE(two.snapshot.valid);
   EXPECT_EQ(one.snapshot.time, two.snapshot.time);

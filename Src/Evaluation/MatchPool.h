@@ -1,0 +1,32 @@
+// Matches played side by side, each in a process of its own (a World, every robot's Cycle, a
+// Renderer with its OSMesa context for each of its threads), up to a number at a time. A match
+// process writes its files into its folder and exits; while it runs it tells the parent how far
+// it is through shared memory, and the parent draws a progress bar when stderr is a terminal.
+#pragma once
+
+#include "Evaluation/Match.h"
+
+#include <filesystem>
+#include <vector>
+
+namespace tessera
+{
+struct PoolMatch
+{
+  MatchSetup setup;                // its progress callback is the pool's
+  std::filesystem::path directory; // match.json, timing.json, plots and tracks; error.txt if it fails
+};
+
+struct PoolRun
+{
+  bool succeeded = true; // every match process exited with 0
+  double wallTime = 0.0; // s, all of them
+};
+
+/**
+ * Plays `matches` with at most `processes` at a time. `duration` is what each is to simulate
+ * (s), for the progress bar until it starts. A failed match is reported on stderr when its
+ * process ends, with the message from its error.txt.
+ */
+PoolRun playMatches(const std::vector<PoolMatch>& matches, int processes, double duration);
+} // namespace tessera
