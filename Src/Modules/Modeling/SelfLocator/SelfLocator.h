@@ -3,34 +3,34 @@
 // and the background compass's OrientationPDF (Sec. 4.3 and 5: each particle's weight is
 // multiplied by the density around its orientation).
 //
-// Motion: every particle moves by the odometry offset since the last frame, with noise.
-// Sensors: goal posts by bearing and distance (both goals look alike, so a post is
-//   explained by the best-fitting of the four, or of the two of its side when the
-//   crossbar showed it), line points against a precomputed distance map of the markings,
-//   the centre circle. All of them are point-symmetric: a particle and its mirror image
-//   through the field centre score alike, only the compass tells them apart.
-// Compass: used while the OrientationPDF is valid, informative and peaked near the
-//   estimate's orientation or its mirror image's, and `useOrientationPDF` is on (off: the
-//   NoCompass baseline). It weights the particles, and it feeds the belief in the playing
-//   direction; once that belief says the estimate is the mirror image of the truth, the
-//   particles are mirrored (the percepts cannot tell, so they explain both alike).
-// Augmented MCL: long- and short-term averages of how well the particles explain the
-//   percepts; when the short one drops below the long one (the robot was moved), some
-//   particles are replaced by poses drawn from the percepts (sensor resetting): two posts
-//   of one goal give two poses, mirror images of each other; one post or the centre
-//   circle a circle of poses.
+// Each frame:
+// Predict: every particle moves by the odometry offset since the last frame, with noise.
+// Weigh: by the percepts (PerceptModel: posts, line points, the centre circle, all of them
+//   point-symmetric) and, while it is usable, by the compass (CompassModel).
+// Estimate: the mean of the heaviest cluster of particles (ParticleClusters).
+// Side: the belief in the playing direction (SideBelief) follows the estimate and the
+//   compass; once it says the estimate is the mirror image of the truth, the particles are
+//   mirrored (the percepts cannot tell, so they explain both alike). SideConfidence is the
+//   belief, capped by the particle mass near the estimate against the mass near its mirror
+//   image.
+// Resample: augmented MCL keeps long- and short-term averages of how well the particles
+//   explain the percepts; when the short one drops below the long one (the robot was
+//   moved), some particles are replaced by poses drawn from the percepts (SensorResetting),
+//   each on the estimate's side while the side is decided (or the compass unused), else on
+//   the side the compass favours. Otherwise the particles are resampled when their weights
+//   have become uneven.
 // Start: on the own half's side lines (where the rules put robots in INITIAL), around a
 //   configured pose, anywhere on the own half, or anywhere; placed there again on entering
 //   INITIAL and on return from a penalty (GameState, written by the platform).
-// Estimate: the mean of the heaviest cluster of particles. SideConfidence: a belief in
-//   the playing direction fed by the start (the rules place robots on their own half) and
-//   the compass's odds of the mirrored orientation (each frame's clamped: the compass errs
-//   in runs), turned over when the estimate jumps to its mirror image, lost when it jumps
-//   elsewhere, fading with sensor resets while undecided; capped by the particle mass near
-//   the estimate against the mass near its mirror image.
 #pragma once
 
 #include "Framework/Module.h"
+#include "Modules/Modeling/SelfLocator/CompassModel.h"
+#include "Modules/Modeling/SelfLocator/Particle.h"
+#include "Modules/Modeling/SelfLocator/ParticleClusters.h"
+#include "Modules/Modeling/SelfLocator/PerceptModel.h"
+#include "Modules/Modeling/SelfLocator/SensorResetting.h"
+#include "Modules/Modeling/SelfLocator/SideBelief.h"
 #include "Representations/Configuration/FieldDimensions.h"
 #include "Representations/Infrastructure/FrameInfo.h"
 #include "Representations/Infrastructure/GameState.h"
@@ -40,11 +40,7 @@
 #include "Representations/MotionControl/OdometryData.h"
 #include "Representations/Perception/GoalPercept.h"
 #include "Representations/Perception/LinePercept.h"
-#include "Tools/Field/FieldModel.h"
-#include "Tools/Field/LineDistanceMap.h"
 
-#include <array>
-#include <memory>
 #include <optional>
 #include <random>
 #include <vector>
@@ -63,7 +59,7 @@ NLOHMANN_JSON_SERIALIZE_ENUM(InitialPlacement, {{InitialPlacement::sidelines, "s
                                                 {InitialPlacement::ownHalf, "ownHalf"},
                                                 {InitialPlacement::uniform, "uniform"}})
 
-struct SelfLocatorParameters
+struct ParticleFilterParameters
 {
   int particles = 200;
   int seed = 1;
@@ -82,85 +78,37 @@ struct SelfLocatorParameters
   float translationDiffusion = 0.004f; // m every frame, keeps the particles from collapsing
   float rotationDiffusion = 0.004f;    // rad every frame
 
-  // Sensor models (Gaussian errors; each percept may be an outlier with this probability).
-  float outlierProbability = 0.1f;
-  float postBearingDeviation = 0.05f;    // rad
-  float postDistanceDeviation = 0.15f;   // relative to the distance
-  float postMinDistanceDeviation = 0.1f; // m
-  float lineDeviation = 0.05f;           // m at the robot
-  float lineDeviationPerMetre = 0.05f;   // m more per metre of distance
-  int maxLinePoints = 40;                // an even subset of the percept's points
-  // the line points of a frame count as at most this many independent ones
-  float effectiveLinePoints = 10.f;
-  float circleDeviation = 0.15f; // m, of the centre, plus lineDeviationPerMetre per metre
-
-  // Compass (OrientationPDF).
-  bool useOrientationPDF = true;
-  float minInformativeness = 0.05f; // a flatter density is ignored
-  float orientationFloor = 0.1f;    // the density is mixed with this much of a flat one
-  // rad either side of a particle's orientation over which the density is summed for its
-  // weight: pi/2 weighs only the side (the lines give the orientation more precisely), 0 the
-  // density at the orientation itself
-  float orientationWindow = 1.5707964f;
-  // rad: a density peaked further from the estimate and its mirror image is ignored
-  float maxCompassDeviation = 0.25f;
-  float sideWindow = 1.5707964f;     // rad either side of the estimate's orientation that counts as it
-  float compassSideGain = 0.1f;      // of the compass's log-odds of the side added each frame
-  // the most a single frame's compass is believed about the side (its log-odds are clamped)
-  float compassReliability = 0.85f;
-  float flipBelow = 0.1f;            // side confidence below which the particles are mirrored
-  float knownSideConfidence = 0.99f; // after a placement on the own half
-  float maxSideConfidence = 0.999f;  // the belief in the side saturates here, so it can turn quickly
-
   // Augmented MCL with sensor resetting.
   float alphaSlow = 0.01f; // rate of the long-term average of the percepts' likelihood
   float alphaFast = 0.2f;  // rate of the short-term average
   float resetRatio = 0.9f; // short below this times long: start resetting
   // per percept, at the right pose: where the long-term average starts
   float expectedLikelihood = 0.8f;
-  float maxResetFraction = 0.2f;   // of the particles replaced in one frame
-  float goalWidthTolerance = 0.3f; // m: two posts this close to the goal's width apart are one goal
+  float maxResetFraction = 0.2f; // of the particles replaced in one frame
 
-  // Resampling and estimate.
+  // Resampling and validity.
   // effective sample size below this fraction of particles: resample
   float resampleThreshold = 0.6f;
-  float clusterRadius = 0.5f; // m: particles this close (and clusterAngle) form a cluster
-  float clusterAngle = 0.5f;  // rad
-  // the last estimate's cluster stays unless another is this much heavier
-  float keepClusterRatio = 1.5f;
   float validityRate = 0.1f; // per frame with percepts, of the validity's running average
   float minValidity = 0.5f;  // after a uniform start, RobotPose is valid from this on
 };
-TESSERA_SERIALIZE(SelfLocatorParameters, particles, seed, initialPlacement, startPose, startDeviation,
+TESSERA_SERIALIZE(ParticleFilterParameters, particles, seed, initialPlacement, startPose, startDeviation,
                   startRotationDeviation, resetOnGameState, translationNoise, rotationNoise, rotationPerMetre,
-                  translationDiffusion, rotationDiffusion, outlierProbability, postBearingDeviation,
-                  postDistanceDeviation, postMinDistanceDeviation, lineDeviation, lineDeviationPerMetre, maxLinePoints,
-                  effectiveLinePoints, circleDeviation, useOrientationPDF, minInformativeness, orientationFloor,
-                  orientationWindow, maxCompassDeviation, sideWindow, compassSideGain, compassReliability, flipBelow,
-                  knownSideConfidence, maxSideConfidence, alphaSlow, alphaFast, resetRatio, expectedLikelihood,
-                  maxResetFraction, goalWidthTolerance, resampleThreshold, clusterRadius, clusterAngle,
-                  keepClusterRatio, validityRate, minValidity)
+                  translationDiffusion, rotationDiffusion, alphaSlow, alphaFast, resetRatio, expectedLikelihood,
+                  maxResetFraction, resampleThreshold, validityRate, minValidity)
 
-/**
- * The pose that sees the posts of one goal at `left` and `right` (robot frame; left as
- * seen from the field, so at the larger bearing) if they are the opponent goal's; the
- * second pose is its mirror image, which sees the own goal the same way.
- */
-std::array<Pose2f, 2> posesFromGoal(const Eigen::Vector2f& left, const Eigen::Vector2f& right, const FieldModel& field);
-
-/**
- * The pose that sees a post standing at `post` (field frame) at `bearing` and `distance`,
- * when the direction from the robot to the post is `direction` (field frame).
- */
-Pose2f poseSeeingPost(const Eigen::Vector2f& post, float bearing, float distance, float direction);
-
-struct Particle
+/** The parameters by the part that uses them. */
+struct SelfLocatorParameters
 {
-  Pose2f pose;
-  float weight = 1.f;
-  // (cos, sin) of the rotation, while estimating
-  Eigen::Vector2f heading = Eigen::Vector2f::UnitX();
+  ParticleFilterParameters filter;
+  PerceptModelParameters percepts;
+  CompassParameters compass;
+  SideBeliefParameters side;
+  ClusterParameters clusters;
 };
+// selfLocator.json is one flat object: the groups' keys side by side (no key is in two groups).
+void to_json(nlohmann::json& json, const SelfLocatorParameters& parameters);
+void from_json(const nlohmann::json& json, SelfLocatorParameters& parameters);
 
 class SelfLocator : public Module
 {
@@ -182,45 +130,40 @@ public:
   const std::vector<Particle>& particles() const { return samples; }
 
 private:
-  struct Observations; // this frame's percepts, prepared for the sensor models
-
   void place(InitialPlacement placement);
   void placeOnSidelines(float minX, float maxX);
   void followGameState();
-  void moveByOdometry();
-  Observations observe() const;
+
+  void predict();
   /** Multiplies the weights by the percepts' likelihood; returns how many percepts were used. */
-  float weighByPercepts(const Observations& observations, bool compass);
-  /** 0..1: how well a pose explains the percepts, without outliers. */
-  float fit(const Pose2f& pose, const Observations& observations) const;
-  void estimate(bool compass);
+  float weigh(const Observations& observations, bool compass);
+  /** Writes RobotPose from the particles; returns the estimate. */
+  Pose2f estimate();
+  /** The playing direction, after the estimate moved from `previous` to `mean`. */
+  void believeSide(const std::optional<Pose2f>& previous, Pose2f mean, bool compass);
+  /** RobotPose's validity: a running average of how well the estimate explains the percepts. */
+  void judgeValidity(const Observations& observations, float percepts);
+  /** How many particles sensor resetting replaces this frame. */
+  int replacements(float percepts);
+  /** Whether the effective sample size has fallen below resampleThreshold. */
+  bool weightsUneven() const;
   void resample(int replaced, const Observations& observations, bool compass);
-  Pose2f drawFromPercepts(const Observations& observations, bool compass);
-  Pose2f drawAnywhere(bool compass);
-  /** Whether the belief in the playing direction is as sure as a placement by the rules makes it, either way. */
-  bool sideDecided() const;
+
   /** The pose or its mirror image, whichever the compass or the current estimate favours. */
   Pose2f preferSide(const Pose2f& pose, bool compass);
-  float drawOrientation(bool compass);
-  bool near(const Particle& particle, const Pose2f& centre, const Eigen::Vector2f& heading) const;
-  /** Weight of the particles within the cluster radius and angle of `centre`. */
-  float massNear(const Pose2f& centre) const;
-  float massNear(const Pose2f& centre, const Eigen::Vector2f& heading) const;
-  Pose2f meanNear(const Pose2f& centre, Eigen::Matrix3f* covariance) const;
-  bool compassUsable() const;
-  /** This frame's compass weight for every orientation bin (compassTable). */
-  void compassFactors();
-  float compassFactor(float orientation) const;
-  float gaussian(float sigma);
-  float uniform(float from, float to);
+
+  /** The last estimate, if it is known (see estimateKnown). */
+  std::optional<Pose2f> knownEstimate() const;
+  const FieldModel& field() const { return perceptModel->field(); }
 
   std::mt19937 random;
-  std::unique_ptr<FieldModel> field;
-  LineDistanceMap distanceMap;
+  std::optional<PerceptModel> perceptModel; // for the field of fieldFor
   FieldDimensions fieldFor;
+  CompassModel compassModel;
+  ParticleClusters clusters;
+  SideBelief side;
   std::vector<Particle> samples;
   std::vector<Particle> scratch;
-  OrientationBins compassTable{};
 
   bool placed = false;
   std::optional<Pose2f> lastOdometry;
@@ -231,8 +174,6 @@ private:
   std::optional<Pose2f> lastEstimate;
   // the start was a known placement, or the validity reached minValidity
   bool estimateKnown = false;
-  float sideOdds = 0.f; // log-odds that the estimate is not the mirror image of the truth
   float validity = 0.f;
-  float clusterRadiusSquared = 0.f, clusterCosine = 1.f;
 };
 } // namespace tessera
