@@ -17,13 +17,14 @@
 #include "Libs/Math/Pose2f.h"
 
 #include <Eigen/Geometry>
-#include <deque>
 #include <memory>
 #include <random>
 #include <vector>
 
 namespace tessera
 {
+struct OdeScene;
+
 /** What a robot is asked to do; applied from the next step on. */
 struct NaoCommand
 {
@@ -140,7 +141,6 @@ public:
   std::mt19937& random() { return random_; }
 
 private:
-  struct Ode;
   void stepRobot(SimulatedNao& robot, std::size_t index);
   void resolveCollisions(std::vector<Pose2f>& previous);
   void fall(SimulatedNao& robot, const Eigen::Vector2f& pushDirection);
@@ -153,28 +153,15 @@ private:
   void sense(SimulatedNao& robot, std::size_t index);
   float gaussian(float sigma);
 
-  /** A robot's own noise: generators, the sway's state, the inertial unit's bias and recent readings. */
-  struct RobotNoise
-  {
-    std::mt19937 sway, inertial, headJoints;
-    float envelope = 0.f;  // 0 standing .. 1 walking: the sway fades in and out over a step
-    float rollScale = 1.f; // this step's amplitudes relative to the nominal
-    float pitchScale = 1.f;
-    Eigen::Vector2f bias = Eigen::Vector2f::Zero(); // roll, pitch
-    std::deque<Eigen::Vector2f> history;            // true roll and pitch of the last steps, newest first
-  };
-
   Scene scene_;
   RobotDimensions dimensions_;
-  std::vector<SimulatedNao> robots_;
-  std::vector<Eigen::Vector3f> speedBias_; // per robot: slowly varying relative error of vx, vy, omega
-  std::vector<RobotNoise> noise_;
+  std::vector<SimulatedNao> robots_; // what the world shows of each robot; the rest of it is ode->bodies
   std::mt19937 random_;
   double time_ = 0.0;
   std::int64_t steps_ = 0;
   std::vector<int> ballTouches_;
   int ballToucher_ = -1;
   int kicker_ = -1; // the robot whose kick hit the ball in this step, or -1
-  std::unique_ptr<Ode> ode;
+  std::unique_ptr<OdeScene> ode;
 };
 } // namespace tessera
