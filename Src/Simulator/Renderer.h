@@ -70,7 +70,6 @@ private:
   void makeCurrent(int width, int height);
   void drawCamera(const Eigen::Isometry3f& cameraPose, const CameraInfo& info, const RenderState& state, int ownRobot);
   void drawWorld(const RenderState& state, int ownRobot, bool overview);
-  void updateBackdrop(double time);
   void readRgb(int width, int height, std::vector<std::uint8_t>& rgb) const;
 
   Scene scene;
