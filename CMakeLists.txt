@@ -64,6 +64,14 @@ function(tessera_library name folder)
 endfunction()
 
 tessera_library(TesseraFramework Src/Framework Eigen3::Eigen nlohmann_json::nlohmann_json)
+# The code revision the apps print with --version: worked out at every build, compiled in.
+set(revision_source ${CMAKE_BINARY_DIR}/Generated/Revision.cpp)
+add_custom_target(TesseraRevision
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${revision_source}
+                          -P ${CMAKE_SOURCE_DIR}/Make/cmake/Revision.cmake
+                  BYPRODUCTS ${revision_source} VERBATIM)
+target_sources(TesseraFramework PRIVATE ${revision_source})
+add_dependencies(TesseraFramework TesseraRevision)
 # The layers, each on the ones below it (Tests/Architecture checks the includes agree):
 # Framework < Libs (maths that knows no representation) < Representations < Tools
 # (helpers on representations) < Modules; Simulator and Platform use the robot code,

@@ -30,13 +30,16 @@ for log in "${logs[@]}"; do
   [ -f "$expected" ] || { echo "verify-nao: $name: no $expected" >&2; failed=1; continue; }
   for program in replay tessera; do
     replay_option=$([ "$program" = tessera ] && echo --replay || true)
-    if qemu-i386 "$bin/$program" $replay_option "$log" --expect "$expected" >"$work/$name.$program.txt" 2>&1; then
-      echo "verify-nao: $name: 32-bit $program: $(grep '^PASSED' "$work/$name.$program.txt")"
-    else
-      echo "verify-nao: $name: 32-bit $program differs from the host build's expectations:" >&2
-      sed 's/^/  /' "$work/$name.$program.txt" | tail -25 >&2
-      failed=1
-    fi
+    status=0
+    qemu-i386 "$bin/$program" $replay_option "$log" --expect "$expected" >"$work/$name.$program.txt" 2>&1 || status=$?
+    # The apps' exit status: 0 the outputs match, 1 they differ, anything else the run failed.
+    case "$status" in
+      0) echo "verify-nao: $name: 32-bit $program: $(grep '^PASSED' "$work/$name.$program.txt")"; continue ;;
+      1) echo "verify-nao: $name: 32-bit $program differs from the host build's expectations:" >&2 ;;
+      *) echo "verify-nao: $name: 32-bit $program failed to run (exit status $status):" >&2 ;;
+    esac
+    sed 's/^/  /' "$work/$name.$program.txt" | tail -25 >&2
+    failed=1
   done
 done
 exit "$failed"

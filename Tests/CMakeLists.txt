@@ -24,8 +24,22 @@ tessera_test(Platform/Log TesseraPlatformLog TesseraModules)
 tessera_test(Platform/Nao TesseraPlatformNao TesseraModules)
 if(NOT TESSERA_ROBOT_ONLY)
   tessera_test(Simulator TesseraSimulator)
-  tessera_test(Platform/Sim TesseraPlatformSim TesseraModules)
+  tessera_test(Platform/Sim TesseraEvaluation)
   tessera_test(Evaluation TesseraEvaluation)
+endif()
+
+# The apps' command-line convention, checked on the built executables.
+set(apps tessera tessera-graph replay)
+if(NOT TESSERA_ROBOT_ONLY)
+  list(APPEND apps logtool simshot simmatch simrecord tiledebug perceptiondebug)
+endif()
+tessera_test(Apps nlohmann_json::nlohmann_json)
+list(JOIN apps "," app_list)
+target_compile_definitions(testApps PRIVATE TESSERA_APPS="${app_list}")
+add_dependencies(testApps ${apps})
+if(NOT TESSERA_ROBOT_ONLY)
+  target_compile_definitions(testApps PRIVATE TESSERA_WITH_SIMULATOR)
+  target_link_libraries(testApps PRIVATE opencv_imgcodecs)
 endif()
 
 # Tests/Benchmarks/*.cpp -> bench (not part of ctest). Benchmarks compare with OpenCV and

@@ -12,10 +12,10 @@ tessera_app(tessera TesseraPlatformNao TesseraPlatformLog TesseraModules)
 
 if(NOT TESSERA_ROBOT_ONLY)
   # Apps that need OpenCV, ODE or OSMesa.
-  tessera_app(logtool TesseraPlatformLog opencv_imgproc opencv_imgcodecs)
+  tessera_app(logtool TesseraPlatformLog opencv_imgcodecs)
   tessera_app(simshot TesseraSimulator)
   tessera_app(simmatch TesseraEvaluation)
   tessera_app(simrecord TesseraPlatformSim TesseraPlatformLog TesseraModules)
   tessera_app(tiledebug TesseraEvaluation)
-  tessera_app(perceptiondebug TesseraPlatformSim TesseraModules opencv_imgcodecs)
+  tessera_app(perceptiondebug TesseraEvaluation opencv_imgcodecs)
 endif()

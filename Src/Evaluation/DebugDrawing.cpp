@@ -1,5 +1,7 @@
 #include "Evaluation/DebugDrawing.h"
 
+#include "Libs/Colour/FullRangeYuv.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -8,11 +10,10 @@
 
 namespace tessera
 {
-cv::Scalar yuvToBgr(float y, float cb, float cr)
+cv::Scalar yuvToBgr(std::uint8_t y, std::uint8_t u, std::uint8_t v)
 {
-  const auto clamp = [](float v) { return std::clamp(v, 0.f, 255.f); };
-  return cv::Scalar(clamp(y + 1.772f * (cb - 128.f)), clamp(y - 0.344136f * (cb - 128.f) - 0.714136f * (cr - 128.f)),
-                    clamp(y + 1.402f * (cr - 128.f)));
+  const Rgb c = yuvToRgb(y, u, v);
+  return cv::Scalar(c.b, c.g, c.r);
 }
 
 cv::Scalar histogramBinColour(std::size_t bin)
@@ -22,8 +23,8 @@ cv::Scalar histogramBinColour(std::size_t bin)
   if(bin == ColourHistogram::white)
     return cv::Scalar(245, 245, 245);
   const std::size_t layer = (bin - 2) / 4, colourClass = (bin - 2) % 4;
-  const float y = 45.f + 80.f * static_cast<float>(layer);
-  return yuvToBgr(y, (colourClass & 1) ? 178.f : 78.f, (colourClass & 2) ? 178.f : 78.f);
+  const auto y = static_cast<std::uint8_t>(45 + 80 * layer);
+  return yuvToBgr(y, (colourClass & 1) ? 178 : 78, (colourClass & 2) ? 178 : 78);
 }
 
 cv::Scalar tileColour(int index)
@@ -36,15 +37,8 @@ cv::Scalar tileColour(int index)
 
 cv::Mat imageToBgr(const Image& image)
 {
-  // OpenCV's YUV conversions assume BT.601 video range; the NAO delivers full range.
   cv::Mat bgr(image.height, image.width, CV_8UC3);
-  for(int y = 0; y < image.height; ++y)
-    for(int x = 0; x < image.width; ++x)
-    {
-      const cv::Scalar c = yuvToBgr(image.y(x, y), image.u(x, y), image.v(x, y));
-      bgr.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<std::uint8_t>(c[0]), static_cast<std::uint8_t>(c[1]),
-                                          static_cast<std::uint8_t>(c[2]));
-    }
+  yuyvToBgr(image.yuyv.data(), image.width, image.height, bgr.data);
   return bgr;
 }
 

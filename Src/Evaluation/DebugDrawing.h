@@ -11,8 +11,8 @@
 
 namespace tessera
 {
-/** BT.601 full range, the inverse of the camera's conversion. */
-cv::Scalar yuvToBgr(float y, float cb, float cr);
+/** A YUV colour (BT.601 full range, as the camera delivers it) for drawing. */
+cv::Scalar yuvToBgr(std::uint8_t y, std::uint8_t u, std::uint8_t v);
 /** A colour standing for each of the 14 bins: the middle of its part of YCbCr. */
 cv::Scalar histogramBinColour(std::size_t bin);
 /** A distinct colour per wall tile index. */

@@ -7,17 +7,23 @@
 
 namespace tessera
 {
-namespace
-{
-double toNumber(const std::string& name, const std::string& text)
+double toNumber(const std::string& what, const std::string& text)
 {
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
   if(text.empty() || *end != '\0' || !std::isfinite(value))
-    throw CommandLineError(name + " wants a number, not '" + text + "'");
+    throw CommandLineError(what + " wants a number, not '" + text + "'");
   return value;
 }
-} // namespace
+
+int toCount(const std::string& what, const std::string& text, int least)
+{
+  const double value = toNumber(what, text);
+  if(value != std::floor(value) || value < least || value > 1e9)
+    throw CommandLineError(what + " wants a whole number of at least " + std::to_string(least) + ", not '" + text +
+                           "'");
+  return static_cast<int>(value);
+}
 
 bool CommandLine::flag(const std::string& name)
 {
@@ -61,13 +67,19 @@ double CommandLine::number(const std::string& name, double fallback)
 int CommandLine::count(const std::string& name, int fallback, int least)
 {
   const std::optional<std::string> text = option(name);
-  if(!text)
-    return fallback;
-  const double value = toNumber(name, *text);
-  if(value != std::floor(value) || value < least || value > 1e9)
-    throw CommandLineError(name + " wants a whole number of at least " + std::to_string(least) + ", not '" + *text +
-                           "'");
-  return static_cast<int>(value);
+  return text ? toCount(name, *text, least) : fallback;
+}
+
+std::string CommandLine::choice(const std::string& name, const std::vector<std::string>& allowed,
+                                const std::string& fallback)
+{
+  const std::string value = option(name).value_or(fallback);
+  if(std::find(allowed.begin(), allowed.end(), value) != allowed.end())
+    return value;
+  std::string names;
+  for(const std::string& a : allowed)
+    names += (names.empty() ? "" : ", ") + a;
+  throw CommandLineError(name + " wants one of " + names + ", not '" + value + "'");
 }
 
 std::optional<std::vector<double>> CommandLine::numbers(const std::string& name, int count)

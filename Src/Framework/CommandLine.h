@@ -3,7 +3,8 @@
 //   CommandLine line(argc, argv);
 //   Config config = Config::fromCommandLine(line.arguments());   // --config/--robot/...
 //   const std::string out = line.value("--out", "report");
-//   const int frames = line.number("--frames", 30);
+//   const int frames = line.count("--frames", 30);
+//   const std::string camera = line.choice("--camera", {"upper", "lower"}, "upper");
 //   const std::vector<std::string> files = line.positional(1, 1);   // exactly one
 #pragma once
 
@@ -41,6 +42,8 @@ public:
   /** Takes `--name N` for a whole number N >= least; anything else is an error naming the option.
    */
   int count(const std::string& name, int fallback, int least = 0);
+  /** Takes `--name VALUE` for a VALUE among `allowed`; anything else is an error naming the option and them. */
+  std::string choice(const std::string& name, const std::vector<std::string>& allowed, const std::string& fallback);
   /** Takes `--name A B C...` with `count` values (e.g. a pose). */
   std::optional<std::vector<double>> numbers(const std::string& name, int count);
 
@@ -50,4 +53,9 @@ public:
 private:
   std::vector<std::string> args;
 };
+
+/** `text` as a number; an error naming `what` (an option, or a positional argument such as FRAME) if it is none. */
+double toNumber(const std::string& what, const std::string& text);
+/** `text` as a whole number of at least `least`; anything else is an error naming `what`. */
+int toCount(const std::string& what, const std::string& text, int least = 0);
 } // namespace tessera

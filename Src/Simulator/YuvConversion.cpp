@@ -6,22 +6,12 @@
 
 namespace tessera
 {
+using namespace fullRangeYuv;
+
 namespace
 {
-// BT.601 coefficients scaled by 2^16; each row of the chroma ones sums to 0 and the luma
-// ones to 2^16, so greys map to U = V = 128 and white to Y = 255 exactly.
-constexpr int yr = 19595, yg = 38470, yb = 7471;
-constexpr int ur = -11059, ug = -21709, ub = 32768;
-constexpr int vr = 32768, vg = -27439, vb = -5329;
-
 inline std::uint8_t clampByte(int value) { return static_cast<std::uint8_t>(std::clamp(value, 0, 255)); }
 } // namespace
-
-Yuv rgbToYuv(std::uint8_t r, std::uint8_t g, std::uint8_t b)
-{
-  return {clampByte((yr * r + yg * g + yb * b + 32768) >> 16), clampByte(((ur * r + ug * g + ub * b + 32768) >> 16) + 128),
-          clampByte(((vr * r + vg * g + vb * b + 32768) >> 16) + 128)};
-}
 
 void rgbaToYuyv(const std::uint8_t* rgba, int width, int height, int stride, bool bottomUp, Image& image)
 {

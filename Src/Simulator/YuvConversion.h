@@ -1,20 +1,14 @@
-// RGB to YUV422 as the NAO camera delivers it: YUYV, BT.601 full range (JPEG's YCbCr),
-// each pixel pair sharing the U and V of their mean colour.
+// RGB images to YUV422 as the NAO camera delivers it: YUYV, BT.601 full range (JPEG's
+// YCbCr, Libs/Colour/FullRangeYuv.h), each pixel pair sharing the U and V of their mean colour.
 #pragma once
+
+#include "Libs/Colour/FullRangeYuv.h"
 
 #include <cstdint>
 
 namespace tessera
 {
 struct Image;
-
-struct Yuv
-{
-  std::uint8_t y, u, v;
-};
-
-/** BT.601 full range of one colour, rounded (integer arithmetic, exact to the rounding). */
-Yuv rgbToYuv(std::uint8_t r, std::uint8_t g, std::uint8_t b);
 
 /**
  * Converts `width` x `height` RGBA pixels into `image` (resized to fit). `stride` is the

@@ -1,12 +1,14 @@
 // logtool: looks into a log without running anything: its header, its frames and what
 // they hold, one representation as JSON, its images as PNG, a range cut into a new log.
+#include "Framework/App.h"
+#include "Libs/Colour/FullRangeYuv.h"
 #include "Platform/Log/LogFile.h"
 #include "Representations/Infrastructure/Image.h"
 
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 using namespace tessera;
 
@@ -44,75 +46,90 @@ void info(const LogReader& log)
   if(!log.damage().empty())
     std::cout << "damage: " << log.damage() << "\n";
 }
+
+void list(const LogReader& log)
+{
+  for(std::size_t i = 0; i < log.frameCount(); ++i)
+  {
+    const LogFrame frame = log.frame(i);
+    std::cout << i << ": frame " << frame.frame;
+    for(const auto& [name, value] : frame.representations.items())
+      std::cout << " " << name << "(" << nlohmann::json::to_msgpack(value).size() << " B)";
+    std::cout << "\n";
+  }
+}
+
+/** Representation `name` of `frame`; an error saying what the frame holds if it holds no such thing. */
+const nlohmann::json& representation(const LogFrame& frame, const std::string& name)
+{
+  if(frame.representations.contains(name))
+    return frame.representations[name];
+  std::string held;
+  for(const auto& item : frame.representations.items())
+    held += " " + item.key();
+  throw std::invalid_argument("frame " + std::to_string(frame.frame) + " holds no " + name + " (it holds:" + held +
+                              ")");
+}
+
+/** The frames' images as PNG, converted from YUV as the camera (and the simulator) encodes them. */
+void writeImages(const LogReader& log, const std::string& directory, const std::string& name)
+{
+  std::filesystem::create_directories(directory);
+  std::size_t written = 0;
+  for(std::size_t i = 0; i < log.frameCount(); ++i)
+  {
+    const LogFrame frame = log.frame(i);
+    if(!frame.representations.contains(name))
+      continue;
+    const Image image = frame.representations[name].get<Image>();
+    cv::Mat bgr(image.height, image.width, CV_8UC3);
+    yuyvToBgr(image.yuyv.data(), image.width, image.height, bgr.data);
+    const std::string file = directory + "/" + name + "_" + std::to_string(frame.frame) + ".png";
+    if(!cv::imwrite(file, bgr))
+      throw std::runtime_error(file + ": cannot be written");
+    ++written;
+  }
+  std::cout << written << " images written to " << directory << "\n";
+}
+
+int inspect(CommandLine& line)
+{
+  // Each command's arguments, the command and the log included: the fewest and the most.
+  const std::map<std::string, std::pair<std::size_t, std::size_t>> arguments = {
+      {"info", {2, 2}}, {"list", {2, 2}}, {"dump", {3, 4}}, {"images", {3, 4}}, {"cut", {5, 5}}};
+  const std::vector<std::string> args = line.positional(2, 5);
+  const std::string& command = args[0];
+  const auto known = arguments.find(command);
+  if(known == arguments.end())
+    throw CommandLineError("unknown command '" + command + "' (see --help)");
+  if(args.size() < known->second.first || args.size() > known->second.second)
+    throw CommandLineError("logtool " + command + ": wrong number of arguments (see --help)");
+  if(command == "cut")
+  {
+    const auto first = static_cast<std::size_t>(toCount("FIRST", args[3]));
+    const auto last = static_cast<std::size_t>(toCount("LAST", args[4]));
+    std::cout << cutLog(args[1], args[2], first, last) << " frames written to " << args[2] << "\n";
+    return exitSuccess;
+  }
+  const std::size_t frameIndex = command == "dump" ? static_cast<std::size_t>(toCount("FRAME", args[2])) : 0;
+  const LogReader log(args[1]);
+  if(command == "info")
+    info(log);
+  else if(command == "list")
+    list(log);
+  else if(command == "dump")
+  {
+    const LogFrame frame = log.frame(frameIndex);
+    const nlohmann::json& value = args.size() == 4 ? representation(frame, args[3]) : frame.representations;
+    std::cout << readable(value).dump(2) << "\n";
+  }
+  else
+    writeImages(log, args[2], args.size() == 4 ? args[3] : "Image");
+  return exitSuccess;
+}
 } // namespace
 
 int main(int argc, char** argv)
 {
-  const std::vector<std::string> args(argv + 1, argv + argc);
-  if(args.size() < 2)
-  {
-    std::cerr << usage;
-    return 2;
-  }
-  try
-  {
-    const std::string& command = args[0];
-    if(command == "cut")
-    {
-      if(args.size() != 5)
-        throw std::invalid_argument(usage);
-      std::cout << cutLog(args[1], args[2], std::stoul(args[3]), std::stoul(args[4])) << " frames written to "
-                << args[2] << "\n";
-      return 0;
-    }
-    const LogReader log(args[1]);
-    if(command == "info")
-      info(log);
-    else if(command == "list")
-      for(std::size_t i = 0; i < log.frameCount(); ++i)
-      {
-        const LogFrame frame = log.frame(i);
-        std::cout << i << ": frame " << frame.frame;
-        for(const auto& [name, value] : frame.representations.items())
-          std::cout << " " << name << "(" << nlohmann::json::to_msgpack(value).size() << " B)";
-        std::cout << "\n";
-      }
-    else if(command == "dump" && args.size() >= 3)
-    {
-      const LogFrame frame = log.frame(std::stoul(args[2]));
-      const nlohmann::json& value = args.size() >= 4 ? frame.representations.at(args[3]) : frame.representations;
-      std::cout << readable(value).dump(2) << "\n";
-    }
-    else if(command == "images" && args.size() >= 3)
-    {
-      const std::string name = args.size() >= 4 ? args[3] : "Image";
-      std::filesystem::create_directories(args[2]);
-      std::size_t written = 0;
-      for(std::size_t i = 0; i < log.frameCount(); ++i)
-      {
-        const LogFrame frame = log.frame(i);
-        if(!frame.representations.contains(name))
-          continue;
-        const Image image = frame.representations[name].get<Image>();
-        cv::Mat yuyv(image.height, image.width, CV_8UC2, const_cast<std::uint8_t*>(image.yuyv.data())), bgr;
-        cv::cvtColor(yuyv, bgr, cv::COLOR_YUV2BGR_YUYV);
-        const std::string file = args[2] + "/" + name + "_" + std::to_string(frame.frame) + ".png";
-        if(!cv::imwrite(file, bgr))
-          throw std::runtime_error(file + ": cannot be written");
-        ++written;
-      }
-      std::cout << written << " images written to " << args[2] << "\n";
-    }
-    else
-    {
-      std::cerr << usage;
-      return 2;
-    }
-    return 0;
-  }
-  catch(const std::exception& e)
-  {
-    std::cerr << "logtool: " << e.what() << "\n";
-    return 1;
-  }
+  return runApp(argc, argv, usage, inspect);
 }

@@ -1,7 +1,7 @@
 // replay: runs a recorded log through the module graph. The log provides what the
 // platform provided, and what any module named with --feed provided; the other modules
 // run again, with this build's code and this configuration's parameters.
-#include "Framework/CommandLine.h"
+#include "Framework/App.h"
 #include "Platform/Log/Expectations.h"
 #include "Platform/Log/LogReplay.h"
 #include "Platform/Log/Logger.h"
@@ -36,130 +36,108 @@ std::vector<std::string> split(const std::string& list)
       items.push_back(item);
   return items;
 }
+
+int replayLog(CommandLine& line)
+{
+  std::vector<std::string> feed;
+  for(const std::string& list : line.all("--feed"))
+    for(const std::string& name : split(list))
+      feed.push_back(name);
+  const std::vector<std::string> print = line.all("--print");
+  const auto first = static_cast<std::size_t>(line.count("--first", 0));
+  const int lastOption = line.count("--last", -1, 0); // -1: to the end
+  const std::size_t last = lastOption < 0 ? static_cast<std::size_t>(-1) : static_cast<std::size_t>(lastOption);
+  const std::string outFile = line.value("--out", "");
+  const bool interactive = line.flag("--step");
+  const std::string expectFile = line.value("--expect", "");
+  const std::string writeExpectFile = line.value("--write-expect", "");
+  const std::vector<std::string> checked = split(line.value("--check", ""));
+  const double tolerance = line.number("--tolerance", 1e-4);
+  // The robot, location and scenario the log was recorded with are the defaults; the
+  // configuration options given here come after them and so win.
+  std::vector<std::string> configArgs;
+  for(const char* option : {"--config", "--robot", "--location", "--scenario"})
+    if(const auto value = line.option(option))
+      configArgs.insert(configArgs.end(), {option, *value});
+  const std::string logFile = line.positional(1, 1).front();
+
+  std::vector<std::string> selection;
+  const nlohmann::json recorded = LogReader(logFile).header().settings;
+  for(const char* key : {"robot", "location", "scenario"})
+    if(recorded.contains(key) && recorded[key].is_string())
+    {
+      selection.push_back(std::string("--") + key);
+      selection.push_back(recorded[key]);
+    }
+  selection.insert(selection.end(), configArgs.begin(), configArgs.end());
+  const Config config = Config::fromCommandLine(selection);
+  LogReplay replay(logFile, config, feed);
+  for(const std::string& name : replay.unread())
+    std::cerr << "replay: note: the log holds " << name << ", which no module of this configuration reads\n";
+  if(!replay.log().damage().empty())
+    std::cerr << "replay: warning: " << replay.log().damage() << "\n";
+  std::unique_ptr<Logger> logger;
+  if(!outFile.empty())
+    logger = std::make_unique<Logger>(replay.cycle().config(), outFile,
+                                      nlohmann::json{{"app", "replay"}, {"from", logFile}, {"feed", feed}});
+  std::optional<ExpectationCheck> expected;
+  if(!expectFile.empty())
+    expected.emplace(expectFile);
+  std::optional<Expectations> written;
+  if(!writeExpectFile.empty())
+  {
+    if(checked.empty())
+      throw CommandLineError("--write-expect needs --check REP[,REP]");
+    written = Expectations(checked, tolerance, std::filesystem::path(logFile).filename().string());
+  }
+  replay.seek(std::min(first, replay.frameCount()));
+  const auto start = std::chrono::steady_clock::now();
+  std::size_t played = 0;
+  while(replay.position() <= last && replay.step())
+  {
+    ++played;
+    const LogFrame& frame = replay.currentFrame();
+    if(logger)
+      logger->record(replay.cycle().blackboard(), frame.frame);
+    if(written)
+      written->add(frame.frame, replay.cycle().blackboard());
+    if(expected)
+      expected->check(played - 1, frame.frame, replay.cycle().blackboard(), std::cout);
+    for(const std::string& name : print)
+      std::cout << "frame " << frame.frame << " " << name << " "
+                << replay.cycle().blackboard().entry(name).toJson().dump() << "\n";
+    if(interactive)
+    {
+      std::cout << "[" << replay.position() - 1 << "/" << replay.frameCount() << "] frame " << frame.frame << " > "
+                << std::flush;
+      std::string line;
+      if(!std::getline(std::cin, line) || line == "q")
+        break;
+      if(!line.empty())
+        replay.seek(static_cast<std::size_t>(toCount("a frame position", line)));
+    }
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "replayed " << played << " of " << replay.log().frameCount() << " frames of " << logFile << " in "
+            << seconds << " s (" << (played ? 1000.0 * seconds / static_cast<double>(played) : 0.0)
+            << " ms a frame); the log provided: ";
+  for(const std::string& name : replay.fed())
+    std::cout << name << " ";
+  std::cout << "\n";
+  if(logger)
+    std::cout << "wrote " << logger->writer().framesWritten() << " frames to " << outFile << "\n";
+  if(written)
+  {
+    written->save(writeExpectFile);
+    std::cout << "wrote expectations of " << written->frameCount() << " frames to " << writeExpectFile << "\n";
+  }
+  if(expected)
+    return expected->finish(played, std::cout) ? exitSuccess : exitOutputsDiffer;
+  return exitSuccess;
+}
 } // namespace
 
 int main(int argc, char** argv)
 {
-  try
-  {
-    CommandLine line(argc, argv);
-    if(line.flag("--help") || line.flag("-h"))
-    {
-      std::cout << usage;
-      return 0;
-    }
-    std::vector<std::string> feed;
-    for(const std::string& list : line.all("--feed"))
-      for(const std::string& name : split(list))
-        feed.push_back(name);
-    const std::vector<std::string> print = line.all("--print");
-    const std::size_t first = static_cast<std::size_t>(line.number("--first", 0));
-    const double lastOption = line.number("--last", -1);
-    const std::size_t last = lastOption < 0 ? static_cast<std::size_t>(-1) : static_cast<std::size_t>(lastOption);
-    const std::string outFile = line.value("--out", "");
-    const bool interactive = line.flag("--step");
-    const std::string expectFile = line.value("--expect", "");
-    const std::string writeExpectFile = line.value("--write-expect", "");
-    const std::vector<std::string> checked = split(line.value("--check", ""));
-    const double tolerance = line.number("--tolerance", 1e-4);
-    // The robot, location and scenario the log was recorded with are the defaults; the
-    // configuration options given here come after them and so win.
-    std::vector<std::string> configArgs;
-    for(const char* option : {"--config", "--robot", "--location", "--scenario"})
-      if(const auto value = line.option(option))
-        configArgs.insert(configArgs.end(), {option, *value});
-    const std::string logFile = line.positional(1, 1).front();
-
-    std::vector<std::string> selection;
-    const nlohmann::json recorded = LogReader(logFile).header().settings;
-    for(const char* key : {"robot", "location", "scenario"})
-      if(recorded.contains(key) && recorded[key].is_string())
-      {
-        selection.push_back(std::string("--") + key);
-        selection.push_back(recorded[key]);
-      }
-    selection.insert(selection.end(), configArgs.begin(), configArgs.end());
-    const Config config = Config::fromCommandLine(selection);
-    LogReplay replay(logFile, config, feed);
-    for(const std::string& name : replay.unread())
-      std::cerr << "replay: note: the log holds " << name << ", which no module of this configuration reads\n";
-    if(!replay.log().damage().empty())
-      std::cerr << "replay: warning: " << replay.log().damage() << "\n";
-    std::unique_ptr<Logger> logger;
-    if(!outFile.empty())
-      logger = std::make_unique<Logger>(replay.cycle().config(), outFile,
-                                        nlohmann::json{{"app", "replay"}, {"from", logFile}, {"feed", feed}});
-    std::optional<Expectations> expected, written;
-    if(!expectFile.empty())
-      expected = Expectations::load(expectFile);
-    if(!writeExpectFile.empty())
-    {
-      if(checked.empty())
-        throw std::invalid_argument("--write-expect needs --check REP[,REP]");
-      written = Expectations(checked, tolerance, std::filesystem::path(logFile).filename().string());
-    }
-    std::size_t differences = 0;
-    replay.seek(std::min(first, replay.frameCount()));
-    const auto start = std::chrono::steady_clock::now();
-    std::size_t played = 0;
-    while(replay.position() <= last && replay.step())
-    {
-      ++played;
-      const LogFrame& frame = replay.currentFrame();
-      if(logger)
-        logger->record(replay.cycle().blackboard(), frame.frame);
-      if(written)
-        written->add(frame.frame, replay.cycle().blackboard());
-      if(expected)
-        for(const std::string& difference : expected->check(played - 1, frame.frame, replay.cycle().blackboard()))
-        {
-          if(++differences <= 50)
-            std::cout << "DIFFERS " << difference << "\n";
-        }
-      for(const std::string& name : print)
-        std::cout << "frame " << frame.frame << " " << name << " "
-                  << replay.cycle().blackboard().entry(name).toJson().dump() << "\n";
-      if(interactive)
-      {
-        std::cout << "[" << replay.position() - 1 << "/" << replay.frameCount() << "] frame " << frame.frame
-                  << " > " << std::flush;
-        std::string line;
-        if(!std::getline(std::cin, line) || line == "q")
-          break;
-        if(!line.empty())
-          replay.seek(std::stoul(line));
-      }
-    }
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cout << "replayed " << played << " of " << replay.log().frameCount() << " frames of " << logFile << " in "
-              << seconds << " s (" << (played ? 1000.0 * seconds / static_cast<double>(played) : 0.0)
-              << " ms a frame); the log provided: ";
-    for(const std::string& name : replay.fed())
-      std::cout << name << " ";
-    std::cout << "\n";
-    if(logger)
-      std::cout << "wrote " << logger->writer().framesWritten() << " frames to " << outFile << "\n";
-    if(written)
-    {
-      written->save(writeExpectFile);
-      std::cout << "wrote expectations of " << written->frameCount() << " frames to " << writeExpectFile << "\n";
-    }
-    if(expected)
-    {
-      if(played != expected->frameCount())
-      {
-        std::cout << "DIFFERS: replayed " << played << " frames, the expectations hold " << expected->frameCount() << "\n";
-        ++differences;
-      }
-      std::cout << (differences ? "FAILED" : "PASSED") << ": " << played << " frames against " << expectFile << ", "
-                << differences << " differences\n";
-      return differences ? 1 : 0;
-    }
-    return 0;
-  }
-  catch(const std::exception& e)
-  {
-    std::cerr << "replay: " << e.what() << "\n";
-    return 1;
-  }
+  return runApp(argc, argv, usage, replayLog);
 }

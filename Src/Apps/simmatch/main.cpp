@@ -3,7 +3,7 @@
 // every robot's Cycle, a Renderer with its OSMesa context for each of its --threads), up to
 // --jobs at a time; the parent draws a progress bar on a terminal and writes the report over
 // all matches.
-#include "Framework/CommandLine.h"
+#include "Framework/App.h"
 #include "Framework/Config.h"
 #include "Evaluation/MatchReport.h"
 #include "Simulator/Scene.h"
@@ -208,18 +208,10 @@ std::string readFile(const std::filesystem::path& file)
 }
 } // namespace
 
-int main(int argc, char** argv)
+int playMatches(CommandLine& line)
 {
-  try
   {
-    const std::vector<std::string> args(argv + 1, argv + argc);
-    for(const std::string& a : args)
-      if(a == "--help" || a == "-h")
-      {
-        std::cout << usage;
-        return 0;
-      }
-    const Options o = parse(args);
+    const Options o = parse(line.arguments());
     const Scene scene = loadScene(o.scene, {}, o.configRoot); // bad scenes fail here, before any process starts
     {
       Scene check = scene;
@@ -382,9 +374,9 @@ int main(int argc, char** argv)
     }
     return 0;
   }
-  catch(const std::exception& e)
-  {
-    std::cerr << "simmatch: " << e.what() << "\n";
-    return 1;
-  }
+}
+
+int main(int argc, char** argv)
+{
+  return runApp(argc, argv, usage, playMatches);
 }

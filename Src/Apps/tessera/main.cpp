@@ -1,7 +1,7 @@
 // tessera: the robot's program. Runs the module cycle on a NAO, one cycle a camera frame,
 // with the configuration in the Config folder beside its bin folder; or replays a log
 // through the same cycle (--replay), e.g. the cross-built binary on a desktop under qemu.
-#include "Framework/CommandLine.h"
+#include "Framework/App.h"
 #include "Framework/Cycle.h"
 #include "Modules/Modeling/BackgroundMatcher/BackgroundMatcher.h"
 #include "Platform/Log/Expectations.h"
@@ -54,142 +54,117 @@ std::string configBesideBinary()
   return "";
 }
 
+int runRobot(CommandLine& line)
+{
+  const std::string replayFile = line.value("--replay", "");
+  const std::string recordFile = line.value("--record", "");
+  const std::string expectFile = line.value("--expect", "");
+  const int maxFrames = line.count("--frames", -1, 0); // -1: until stopped
+  NaoRobotOptions options;
+  const std::string camera = line.choice("--camera", {"upper", "lower", "both"}, "upper");
+  if(camera == "upper")
+    options.cameras = {CameraId::upper};
+  else if(camera == "lower")
+    options.cameras = {CameraId::lower};
+  else
+    options.cameras = {CameraId::upper, CameraId::lower};
+  options.lola = !line.flag("--no-lola");
+  const bool saveModel = !line.flag("--no-save-model");
+  if(const auto pose = line.numbers("--pose", 3))
+    options.knownPose = Pose2f(normalizeAngle(static_cast<float>((*pose)[2])), static_cast<float>((*pose)[0]),
+                               static_cast<float>((*pose)[1]));
+  std::vector<std::string> configArgs;
+  for(const char* option : {"--config", "--robot", "--location", "--scenario"})
+    if(const auto value = line.option(option))
+      configArgs.insert(configArgs.end(), {option, *value});
+  line.positional(0, 0);
+  if(!expectFile.empty() && replayFile.empty())
+    throw CommandLineError("--expect compares a replay: it needs --replay LOG");
+
+  // The configuration: Config/ beside bin/ unless --config says otherwise; a replay
+  // defaults to the log's robot, location and scenario; the command line wins.
+  std::vector<std::string> selection;
+  if(std::find(configArgs.begin(), configArgs.end(), "--config") == configArgs.end())
+    if(const std::string beside = configBesideBinary(); !beside.empty())
+      selection = {"--config", beside};
+  if(!replayFile.empty())
+  {
+    const nlohmann::json recorded = LogReader(replayFile).header().settings;
+    for(const char* key : {"robot", "location", "scenario"})
+      if(recorded.contains(key) && recorded[key].is_string())
+        selection.insert(selection.end(), {std::string("--") + key, recorded[key].get<std::string>()});
+  }
+  selection.insert(selection.end(), configArgs.begin(), configArgs.end());
+  const Config config = Config::fromCommandLine(selection);
+
+  std::signal(SIGINT, requestStop);
+  std::signal(SIGTERM, requestStop);
+  long long cycles = 0;
+  auto more = [&] { return !stopRequested && (maxFrames < 0 || cycles < maxFrames); };
+  if(!replayFile.empty())
+  {
+    LogReplay replay(replayFile, config);
+    if(!replay.log().damage().empty())
+      std::cerr << "tessera: warning: " << replay.log().damage() << "\n";
+    std::unique_ptr<Logger> logger;
+    if(!recordFile.empty())
+      logger = std::make_unique<Logger>(replay.cycle().config(), recordFile,
+                                        nlohmann::json{{"app", "tessera"}, {"replay", replayFile}});
+    std::optional<ExpectationCheck> expected;
+    if(!expectFile.empty())
+      expected.emplace(expectFile);
+    while(more() && replay.step())
+    {
+      ++cycles;
+      const Blackboard& blackboard = replay.cycle().blackboard();
+      if(logger)
+        logger->record(blackboard, replay.currentFrame().frame);
+      if(expected)
+        expected->check(static_cast<std::size_t>(cycles - 1), replay.currentFrame().frame, blackboard, std::cout);
+    }
+    std::cout << "tessera: replayed " << cycles << " of " << replay.frameCount() << " frames of " << replayFile << "\n";
+    if(!expected)
+      return exitSuccess;
+    return expected->finish(static_cast<std::size_t>(cycles), std::cout) ? exitSuccess : exitOutputsDiffer;
+  }
+
+  // The robot keeps what it learns: BackgroundMatcher saves its knowledge base (per
+  // location, below the configuration root), whatever else its parameters say.
+  Config robotConfig = config;
+  if(saveModel)
+  {
+    BackgroundMatcherParameters matcher;
+    config.loadInto("backgroundMatcher", matcher);
+    matcher.saveModel = true;
+    robotConfig.setOverride("backgroundMatcher", nlohmann::json(matcher));
+  }
+  Cycle cycle(robotConfig);
+  NaoPlatformParameters parameters;
+  config.loadInto("naoPlatform", parameters);
+  NaoRobot robot(parameters, cycle.blackboard().get<CameraIntrinsics>(), cycle.blackboard().get<RobotDimensions>(),
+                 cycle.graph().modules().platform, options);
+  std::unique_ptr<Logger> logger;
+  if(!recordFile.empty())
+    logger = std::make_unique<Logger>(config, recordFile, nlohmann::json{{"app", "tessera"}});
+  std::cout << "tessera: robot " << config.selection().robot << ", location " << config.selection().location
+            << ", scenario " << config.selection().scenario << " (" << config.root().string() << "); "
+            << robot.describe()
+            << (saveModel ? "; the background model is saved" : "; the background model is not saved") << std::endl;
+  while(more())
+  {
+    robot.writeFrame(cycle.blackboard());
+    cycle.run();
+    if(logger)
+      logger->record(cycle.blackboard(), cycle.blackboard().get<FrameInfo>().frame);
+    robot.applyRequests(cycle.blackboard());
+    ++cycles;
+  }
+  std::cout << "tessera: stopped after " << cycles << " cycles" << std::endl;
+  return exitSuccess;
+}
 } // namespace
 
 int main(int argc, char** argv)
 {
-  try
-  {
-    CommandLine line(argc, argv);
-    if(line.flag("--help") || line.flag("-h"))
-    {
-      std::cout << usage;
-      return 0;
-    }
-    const std::string replayFile = line.value("--replay", "");
-    const std::string recordFile = line.value("--record", "");
-    const std::string expectFile = line.value("--expect", "");
-    const double maxFrames = line.number("--frames", -1);
-    NaoRobotOptions options;
-    const std::string camera = line.value("--camera", "upper");
-    if(camera == "upper")
-      options.cameras = {CameraId::upper};
-    else if(camera == "lower")
-      options.cameras = {CameraId::lower};
-    else if(camera == "both")
-      options.cameras = {CameraId::upper, CameraId::lower};
-    else
-      throw CommandLineError("--camera: '" + camera + "' is none of upper, lower, both");
-    options.lola = !line.flag("--no-lola");
-    const bool saveModel = !line.flag("--no-save-model");
-    if(const auto pose = line.numbers("--pose", 3))
-      options.knownPose = Pose2f(normalizeAngle(static_cast<float>((*pose)[2])), static_cast<float>((*pose)[0]),
-                                 static_cast<float>((*pose)[1]));
-    std::vector<std::string> configArgs;
-    for(const char* option : {"--config", "--robot", "--location", "--scenario"})
-      if(const auto value = line.option(option))
-        configArgs.insert(configArgs.end(), {option, *value});
-    line.positional(0, 0);
-    if(!expectFile.empty() && replayFile.empty())
-      throw CommandLineError("--expect compares a replay: it needs --replay LOG");
-
-    // The configuration: Config/ beside bin/ unless --config says otherwise; a replay
-    // defaults to the log's robot, location and scenario; the command line wins.
-    std::vector<std::string> selection;
-    if(std::find(configArgs.begin(), configArgs.end(), "--config") == configArgs.end())
-      if(const std::string beside = configBesideBinary(); !beside.empty())
-        selection = {"--config", beside};
-    if(!replayFile.empty())
-    {
-      const nlohmann::json recorded = LogReader(replayFile).header().settings;
-      for(const char* key : {"robot", "location", "scenario"})
-        if(recorded.contains(key) && recorded[key].is_string())
-          selection.insert(selection.end(), {std::string("--") + key, recorded[key].get<std::string>()});
-    }
-    selection.insert(selection.end(), configArgs.begin(), configArgs.end());
-    const Config config = Config::fromCommandLine(selection);
-
-    std::signal(SIGINT, requestStop);
-    std::signal(SIGTERM, requestStop);
-    long long cycles = 0;
-    auto more = [&] { return !stopRequested && (maxFrames < 0 || cycles < static_cast<long long>(maxFrames)); };
-    if(!replayFile.empty())
-    {
-      LogReplay replay(replayFile, config);
-      if(!replay.log().damage().empty())
-        std::cerr << "tessera: warning: " << replay.log().damage() << "\n";
-      std::unique_ptr<Logger> logger;
-      if(!recordFile.empty())
-        logger = std::make_unique<Logger>(replay.cycle().config(), recordFile,
-                                          nlohmann::json{{"app", "tessera"}, {"replay", replayFile}});
-      std::optional<Expectations> expected;
-      if(!expectFile.empty())
-        expected = Expectations::load(expectFile);
-      std::size_t differences = 0;
-      while(more() && replay.step())
-      {
-        ++cycles;
-        const Blackboard& blackboard = replay.cycle().blackboard();
-        if(logger)
-          logger->record(blackboard, replay.currentFrame().frame);
-        if(expected)
-          for(const std::string& difference :
-              expected->check(static_cast<std::size_t>(cycles - 1), replay.currentFrame().frame, blackboard))
-            if(++differences <= 50)
-              std::cout << "DIFFERS " << difference << "\n";
-      }
-      std::cout << "tessera: replayed " << cycles << " of " << replay.frameCount() << " frames of " << replayFile
-                << "\n";
-      if(!expected)
-        return 0;
-      if(static_cast<std::size_t>(cycles) != expected->frameCount())
-      {
-        std::cout << "DIFFERS: replayed " << cycles << " frames, the expectations hold " << expected->frameCount()
-                  << "\n";
-        ++differences;
-      }
-      std::cout << (differences ? "FAILED" : "PASSED") << ": " << cycles << " frames against " << expectFile << ", "
-                << differences << " differences\n";
-      return differences ? 1 : 0;
-    }
-
-    // The robot keeps what it learns: BackgroundMatcher saves its knowledge base (per
-    // location, below the configuration root), whatever else its parameters say.
-    Config robotConfig = config;
-    if(saveModel)
-    {
-      BackgroundMatcherParameters matcher;
-      config.loadInto("backgroundMatcher", matcher);
-      matcher.saveModel = true;
-      robotConfig.setOverride("backgroundMatcher", nlohmann::json(matcher));
-    }
-    Cycle cycle(robotConfig);
-    NaoPlatformParameters parameters;
-    config.loadInto("naoPlatform", parameters);
-    NaoRobot robot(parameters, cycle.blackboard().get<CameraIntrinsics>(), cycle.blackboard().get<RobotDimensions>(),
-                   cycle.graph().modules().platform, options);
-    std::unique_ptr<Logger> logger;
-    if(!recordFile.empty())
-      logger = std::make_unique<Logger>(config, recordFile, nlohmann::json{{"app", "tessera"}});
-    std::cout << "tessera: robot " << config.selection().robot << ", location " << config.selection().location
-              << ", scenario " << config.selection().scenario << " (" << config.root().string() << "); "
-              << robot.describe()
-              << (saveModel ? "; the background model is saved" : "; the background model is not saved") << std::endl;
-    while(more())
-    {
-      robot.writeFrame(cycle.blackboard());
-      cycle.run();
-      if(logger)
-        logger->record(cycle.blackboard(), cycle.blackboard().get<FrameInfo>().frame);
-      robot.applyRequests(cycle.blackboard());
-      ++cycles;
-    }
-    std::cout << "tessera: stopped after " << cycles << " cycles" << std::endl;
-    return 0;
-  }
-  catch(const std::exception& e)
-  {
-    std::cerr << "tessera: " << e.what() << "\n";
-    return 1;
-  }
+  return runApp(argc, argv, usage, runRobot);
 }

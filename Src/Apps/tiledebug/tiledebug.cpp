@@ -5,8 +5,10 @@
 // framed in the tile's colour. The image is either rendered from a simulator scene as a
 // robot there sees it (--scene), or read from a file (--image, any format OpenCV reads)
 // and paired with the pose and head angles given on the command line.
-#include "Framework/CommandLine.h"
+#include "Evaluation/DebugDrawing.h"
+#include "Framework/App.h"
 #include "Framework/Cycle.h"
+#include "Libs/Geometry/PolygonScan.h"
 #include "Representations/Configuration/BackgroundWall.h"
 #include "Representations/Infrastructure/Image.h"
 #include "Representations/Infrastructure/JointAngles.h"
@@ -16,16 +18,15 @@
 #include "Representations/Perception/TileHistograms.h"
 #include "Representations/Perception/TorsoMatrix.h"
 #include "Simulator/Renderer.h"
+#include "Simulator/RobotPlacement.h"
 #include "Simulator/Scene.h"
 #include "Simulator/World.h"
 #include "Simulator/YuvConversion.h"
-#include "Libs/Geometry/PolygonScan.h"
 #include "Tools/Geometry/Projection.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include <cstdio>
 #include <iomanip>
 #include <iostream>
 #include <optional>
@@ -36,68 +37,20 @@ using namespace tessera;
 
 namespace
 {
-void usage()
-{
-  std::cerr << "usage: tiledebug [--config DIR] [--robot R] [--location L] [--scenario S]\n"
-               "                 (--scene SCENE.json [--player TEAM:NUMBER] | --image FILE)\n"
-               "                 [--pose X Y ROTATION] [--head YAW PITCH] [--camera upper|lower] [--out "
-               "FILE.png]\n"
-               "With --scene the pose is in the scene's global frame (team 1 plays towards +x) and "
-               "defaults\n"
-               "to the player's start pose and the location to the scene's; with --image it is the field\n"
-               "pose the image was taken from.\n"
-               "Writes FILE.png (default tiledebug.png) and prints the tiles found.\n";
-}
-
-/** BT.601 full range, the inverse of the camera's conversion, for drawing bins in their colour. */
-cv::Scalar yuvToBgr(float y, float cb, float cr)
-{
-  const auto clamp = [](float v) { return std::clamp(v, 0.f, 255.f); };
-  return cv::Scalar(clamp(y + 1.772f * (cb - 128.f)), clamp(y - 0.344136f * (cb - 128.f) - 0.714136f * (cr - 128.f)),
-                    clamp(y + 1.402f * (cr - 128.f)));
-}
-
-/** A colour standing for each of the 14 bins: the middle of its part of YCbCr. */
-cv::Scalar binColour(std::size_t bin)
-{
-  if(bin == ColourHistogram::black)
-    return cv::Scalar(20, 20, 20);
-  if(bin == ColourHistogram::white)
-    return cv::Scalar(245, 245, 245);
-  const std::size_t layer = (bin - 2) / 4, colourClass = (bin - 2) % 4;
-  const float y = 45.f + 80.f * static_cast<float>(layer);
-  return yuvToBgr(y, (colourClass & 1) ? 178.f : 78.f, (colourClass & 2) ? 178.f : 78.f);
-}
-
-/** A distinct outline colour per tile index. */
-cv::Scalar tileColour(int index)
-{
-  cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar((index * 37) % 180, 230, 255)), bgr;
-  cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
-  const cv::Vec3b c = bgr.at<cv::Vec3b>(0, 0);
-  return cv::Scalar(c[0], c[1], c[2]);
-}
-
-cv::Mat yuyvToBgr(const Image& image)
-{
-  cv::Mat yuyv(image.height, image.width, CV_8UC2, const_cast<std::uint8_t*>(image.yuyv.data())), bgr;
-  // OpenCV's YUV conversions are BT.601 "video range"; convert full range by hand instead.
-  bgr.create(image.height, image.width, CV_8UC3);
-  for(int y = 0; y < image.height; ++y)
-    for(int x = 0; x < image.width; ++x)
-    {
-      const cv::Scalar c = yuvToBgr(image.y(x, y), image.u(x, y), image.v(x, y));
-      bgr.at<cv::Vec3b>(y, x) =
-          cv::Vec3b(static_cast<std::uint8_t>(c[0]), static_cast<std::uint8_t>(c[1]), static_cast<std::uint8_t>(c[2]));
-    }
-  return bgr;
-}
+const char* usage =
+    "usage: tiledebug [--config DIR] [--robot R] [--location L] [--scenario S]\n"
+    "                 (--scene SCENE.json [--player TEAM:NUMBER] | --image FILE)\n"
+    "                 [--pose X Y ROTATION] [--head YAW PITCH] [--camera upper|lower] [--out FILE.png]\n"
+    "With --scene the pose is in the scene's global frame (team 1 plays towards +x) and defaults\n"
+    "to the player's start pose and the location to the scene's; with --image it is the field\n"
+    "pose the image was taken from.\n"
+    "Writes FILE.png (default tiledebug.png) and prints the tiles found.\n";
 
 cv::Mat drawPicture(const Image& image, const CameraMatrix& cameraMatrix, const CameraInfo& cameraInfo,
                     const FieldDimensions& field, const BackgroundTiles& tiles, const TileHistograms& histograms)
 {
   const int scale = image.width < 640 ? 2 : 1;
-  cv::Mat camera = yuyvToBgr(image);
+  cv::Mat camera = imageToBgr(image);
   if(scale != 1)
     cv::resize(camera, camera, cv::Size(), scale, scale, cv::INTER_NEAREST);
   const auto point = [&](const Eigen::Vector2f& p)
@@ -133,27 +86,11 @@ cv::Mat drawPicture(const Image& image, const CameraMatrix& cameraMatrix, const 
     cv::line(camera, point({0.f, *h.yAt(0.f)}), point({static_cast<float>(cameraInfo.width), *h.yAt(cameraInfo.width)}),
              cv::Scalar(0, 255, 255), 1, cv::LINE_AA, 4);
 
-  // Tiles in image order, left to right (decreasing bearing), so that the charts read like the
-  // image.
+  drawTiles(camera, tiles, scale);
+  // The charts in image order, left to right (decreasing bearing), so that they read like the image.
   std::vector<std::size_t> order(tiles.tiles.size());
   for(std::size_t i = 0; i < order.size(); ++i)
     order[i] = order.size() - 1 - i;
-  for(std::size_t i : order)
-  {
-    const VisibleTile& t = tiles.tiles[i];
-    std::vector<cv::Point> quad;
-    Eigen::Vector2f centre = Eigen::Vector2f::Zero();
-    for(const Eigen::Vector2f& c : t.quad)
-    {
-      quad.push_back(point(c));
-      centre += 0.25f * c;
-    }
-    cv::polylines(camera, quad, true, tileColour(t.index), 2, cv::LINE_AA, 4);
-    const std::string label = std::to_string(t.index);
-    const cv::Point at = point(centre) / 16 - cv::Point(4 * static_cast<int>(label.size()), -4);
-    cv::putText(camera, label, at, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
-    cv::putText(camera, label, at, cv::FONT_HERSHEY_SIMPLEX, 0.4, tileColour(t.index), 1, cv::LINE_AA);
-  }
 
   const int cellWidth = 80, cellHeight = 84, margin = 6;
   const int perRow = std::max(1, camera.cols / cellWidth);
@@ -177,176 +114,138 @@ cv::Mat drawPicture(const Image& image, const CameraMatrix& cameraMatrix, const 
     cv::rectangle(picture, frame, tileColour(t.index), 2);
     cv::putText(picture, std::to_string(t.index), origin + cv::Point(margin, 16), cv::FONT_HERSHEY_SIMPLEX, 0.4,
                 tileColour(t.index), 1, cv::LINE_AA);
-    const int barWidth = (frame.width - 8) / static_cast<int>(ColourHistogram::numberOfBins);
-    const int baseY = frame.y + frame.height - 4, fullHeight = frame.height - 24;
-    for(std::size_t bin = 0; bin < ColourHistogram::numberOfBins; ++bin)
-    {
-      const int height = static_cast<int>(std::lround(histogram[bin] * fullHeight));
-      const int x = frame.x + 4 + static_cast<int>(bin) * barWidth;
-      cv::rectangle(picture, cv::Rect(x, baseY - std::max(height, 1), barWidth - 1, std::max(height, 1)),
-                    binColour(bin), cv::FILLED);
-    }
+    drawHistogram(picture, cv::Rect(frame.x + 4, frame.y + 20, frame.width - 8, frame.height - 24), histogram);
   }
   return picture;
+}
+
+int drawTileDebug(CommandLine& line)
+{
+  const ConfigOptions options = ConfigOptions::take(line.arguments());
+  const std::string scenePath = line.value("--scene", ""), imagePath = line.value("--image", "");
+  const std::string out = line.value("--out", "tiledebug.png");
+  const CameraId camera =
+      line.choice("--camera", {"upper", "lower"}, "upper") == "upper" ? CameraId::upper : CameraId::lower;
+  const RobotPlacement placement = RobotPlacement::take(line);
+  line.positional(0, 0);
+  if(scenePath.empty() == imagePath.empty())
+    throw CommandLineError("give either --scene or --image (see --help)");
+  // A scene's location is the default one.
+  std::optional<Scene> loaded;
+  if(!scenePath.empty())
+    loaded = loadScene(scenePath, {}, options.root);
+  const Config config = Config::fromOptions(options, loaded ? loaded->location : std::string());
+
+  // The compass's first two steps, fed as the platform would feed them.
+  Cycle cycle(config,
+              ModulesConfig{{"Image", "CameraInfo", "JointAngles", "TorsoMatrix", "RobotPose", "FieldDimensions"},
+                            {{"RobotDimensions", "ConfigurationDataProvider"},
+                             {"CameraCalibration", "ConfigurationDataProvider"},
+                             {"CameraIntrinsics", "ConfigurationDataProvider"},
+                             {"BackgroundWall", "BackgroundWallProvider"},
+                             {"CameraMatrix", "CameraMatrixProvider"},
+                             {"BackgroundTiles", "TileProjector"},
+                             {"TileHistograms", "HistogramProvider"}}});
+  Blackboard& b = cycle.blackboard();
+  const CameraInfo info = b.get<CameraIntrinsics>()[camera];
+  b.provide<CameraInfo>() = info;
+  Image& image = b.provide<Image>();
+  TorsoMatrix& torso = b.provide<TorsoMatrix>();
+  RobotPose& robotPose = b.provide<RobotPose>();
+  JointAngles& joints = b.provide<JointAngles>();
+
+  if(loaded)
+  {
+    const Scene& scene = *loaded;
+    b.provide<FieldDimensions>() = scene.field;
+    World world(scene, b.get<RobotDimensions>());
+    const int index = placement.apply(world);
+    const SimulatedNao& robot = world.robots()[static_cast<std::size_t>(index)];
+    // The global frame serves as the field frame: the tiles' indices are global ones.
+    robotPose.pose = robot.pose;
+    const Eigen::Isometry3f ground = Eigen::Translation3f(robot.pose.translation.x(), robot.pose.translation.y(), 0.f) *
+                                     Eigen::AngleAxisf(robot.pose.rotation, Eigen::Vector3f::UnitZ());
+    torso.pose = ground.inverse() * world.torsoPose(index);
+    joints.headYaw = robot.headYaw;
+    joints.headPitch = robot.headPitch;
+    Renderer renderer(scene, b.get<RobotDimensions>());
+    renderer.renderCamera(world.cameraPose(index, camera == CameraId::upper), info, world.renderState(), index, image);
+  }
+  else
+  {
+    cv::Mat bgr = cv::imread(imagePath, cv::IMREAD_COLOR);
+    if(bgr.empty())
+      throw std::runtime_error(imagePath + ": cannot be read as an image");
+    if(bgr.cols != info.width || bgr.rows != info.height)
+    {
+      std::cerr << "tiledebug: " << imagePath << " is " << bgr.cols << "x" << bgr.rows << ", scaled to the "
+                << info.width << "x" << info.height << " of the " << (camera == CameraId::upper ? "upper" : "lower")
+                << " camera\n";
+      cv::resize(bgr, bgr, cv::Size(info.width, info.height), 0, 0, cv::INTER_AREA);
+    }
+    cv::Mat rgba;
+    cv::cvtColor(bgr, rgba, cv::COLOR_BGR2RGBA);
+    rgbaToYuyv(rgba.data, rgba.cols, rgba.rows, rgba.cols, false, image);
+    config.loadInto("fieldDimensions", b.provide<FieldDimensions>());
+    robotPose.pose = placement.pose.value_or(Pose2f());
+    joints.headYaw = placement.head ? placement.head->yaw : 0.f;
+    joints.headPitch = placement.head ? placement.head->pitch : 0.f;
+  }
+  image.camera = camera;
+  robotPose.isValid = true;
+  cycle.run();
+
+  const BackgroundTiles& tiles = b.get<BackgroundTiles>();
+  const TileHistograms& histograms = b.get<TileHistograms>();
+  std::cout << "tiledebug: pose (" << robotPose.pose.translation.x() << ", " << robotPose.pose.translation.y() << ", "
+            << robotPose.pose.rotation << "), " << tiles.tiles.size() << " of " << b.get<BackgroundWall>().size()
+            << " wall tiles in view\n  index row column bearing(deg) distance(m) pixels  top bins\n";
+  for(std::size_t i = 0; i < tiles.tiles.size(); ++i)
+  {
+    const VisibleTile& t = tiles.tiles[i];
+    const ColourHistogram& h = histograms.histograms[i];
+    std::vector<std::size_t> bins(ColourHistogram::numberOfBins);
+    for(std::size_t k = 0; k < bins.size(); ++k)
+      bins[k] = k;
+    std::sort(bins.begin(), bins.end(), [&](std::size_t x, std::size_t y) { return h[x] > h[y]; });
+    std::cout << std::fixed << std::setprecision(1) << std::setw(7) << t.index << std::setw(4) << t.row << std::setw(7)
+              << t.column << std::setw(13) << t.bearing * 180.f / pi << std::setw(12) << std::setprecision(2)
+              << t.distance << std::setw(8) << static_cast<int>(h.pixelCount) << "  ";
+    for(std::size_t k = 0; k < 3; ++k)
+      std::cout << bins[k] << ":" << std::setprecision(2) << h[bins[k]] << " ";
+    std::cout << "\n";
+  }
+  // What the thresholds act on: the spread of luma and chroma radius over the tiles' pixels.
+  std::vector<float> lumas, radii;
+  for(const VisibleTile& t : tiles.tiles)
+    scanPolygon(t.quad, image.width, image.height,
+                [&](int row, int begin, int end)
+                {
+                  for(int x = begin; x < end; ++x)
+                  {
+                    lumas.push_back(image.y(x, row));
+                    radii.push_back(std::hypot(image.u(x, row) - 128.f, image.v(x, row) - 128.f));
+                  }
+                });
+  if(!lumas.empty())
+  {
+    std::sort(lumas.begin(), lumas.end());
+    std::sort(radii.begin(), radii.end());
+    const auto at = [](const std::vector<float>& v, float q)
+    { return v[static_cast<std::size_t>(q * (v.size() - 1))]; };
+    std::cout << std::setprecision(1) << "  tile pixels: Y 10/50/90% " << at(lumas, 0.1f) << " / " << at(lumas, 0.5f)
+              << " / " << at(lumas, 0.9f) << ", chroma radius 10/50/90% " << at(radii, 0.1f) << " / " << at(radii, 0.5f)
+              << " / " << at(radii, 0.9f) << "\n";
+  }
+  const cv::Mat picture = drawPicture(image, b.get<CameraMatrix>(), info, b.get<FieldDimensions>(), tiles, histograms);
+  if(!cv::imwrite(out, picture))
+    throw std::runtime_error(out + ": cannot be written");
+  std::cout << "tiledebug: wrote " << out << " (" << picture.cols << "x" << picture.rows << ")\n";
+  return exitSuccess;
 }
 } // namespace
 
 int main(int argc, char** argv)
 {
-  try
-  {
-    CommandLine line(argc, argv);
-    if(line.flag("--help") || line.flag("-h"))
-      return usage(), 0;
-    const ConfigOptions options = ConfigOptions::take(line.arguments());
-    const std::string scenePath = line.value("--scene", ""), imagePath = line.value("--image", "");
-    const std::string player = line.value("--player", "1:1"), out = line.value("--out", "tiledebug.png");
-    const std::string cameraName = line.value("--camera", "upper");
-    if(cameraName != "upper" && cameraName != "lower")
-      throw std::invalid_argument("--camera: expected upper or lower, got '" + cameraName + "'");
-    const CameraId camera = cameraName == "upper" ? CameraId::upper : CameraId::lower;
-    const std::optional<std::vector<double>> givenPose = line.numbers("--pose", 3),
-                                             givenHead = line.numbers("--head", 2);
-    const Pose2f pose = givenPose ? Pose2f(static_cast<float>((*givenPose)[2]), static_cast<float>((*givenPose)[0]),
-                                           static_cast<float>((*givenPose)[1]))
-                                  : Pose2f();
-    const float headYaw = givenHead ? static_cast<float>((*givenHead)[0]) : 0.f;
-    const float headPitch = givenHead ? static_cast<float>((*givenHead)[1]) : 0.f;
-    line.positional(0, 0);
-    if(scenePath.empty() == imagePath.empty())
-      return usage(), std::cerr << "tiledebug: give either --scene or --image\n", 2;
-    // A scene's location is the default one.
-    std::optional<Scene> loaded;
-    if(!scenePath.empty())
-      loaded = loadScene(scenePath, {}, options.root);
-    const Config config = Config::fromOptions(options, loaded ? loaded->location : std::string());
-
-    // The compass's first two steps, fed as the platform would feed them.
-    Cycle cycle(config,
-                ModulesConfig{{"Image", "CameraInfo", "JointAngles", "TorsoMatrix", "RobotPose", "FieldDimensions"},
-                              {{"RobotDimensions", "ConfigurationDataProvider"},
-                               {"CameraCalibration", "ConfigurationDataProvider"},
-                               {"CameraIntrinsics", "ConfigurationDataProvider"},
-                               {"BackgroundWall", "BackgroundWallProvider"},
-                               {"CameraMatrix", "CameraMatrixProvider"},
-                               {"BackgroundTiles", "TileProjector"},
-                               {"TileHistograms", "HistogramProvider"}}});
-    Blackboard& b = cycle.blackboard();
-    const CameraInfo info = b.get<CameraIntrinsics>()[camera];
-    b.provide<CameraInfo>() = info;
-    Image& image = b.provide<Image>();
-    TorsoMatrix& torso = b.provide<TorsoMatrix>();
-    RobotPose& robotPose = b.provide<RobotPose>();
-    JointAngles& joints = b.provide<JointAngles>();
-
-    if(loaded)
-    {
-      const Scene& scene = *loaded;
-      b.provide<FieldDimensions>() = scene.field;
-      World world(scene, b.get<RobotDimensions>());
-      int team = 0, num = 0;
-      if(std::sscanf(player.c_str(), "%d:%d", &team, &num) != 2)
-        throw std::invalid_argument("--player: expected TEAM:NUMBER, got '" + player + "'");
-      const int index = world.findRobot(team, num);
-      if(index < 0)
-        throw std::invalid_argument(scenePath + ": has no robot " + player);
-      if(givenPose)
-        world.placeRobot(index, pose);
-      SimulatedNao& robot = world.robots()[static_cast<std::size_t>(index)];
-      if(givenHead)
-      {
-        robot.command.headYaw = robot.headYaw = std::clamp(headYaw, NaoHeadLimits::minYaw, NaoHeadLimits::maxYaw);
-        robot.command.headPitch = robot.headPitch =
-            std::clamp(headPitch, NaoHeadLimits::minPitch, NaoHeadLimits::maxPitch);
-      }
-      // The global frame serves as the field frame: the tiles' indices are global ones.
-      robotPose.pose = robot.pose;
-      const Eigen::Isometry3f ground =
-          Eigen::Translation3f(robot.pose.translation.x(), robot.pose.translation.y(), 0.f) *
-          Eigen::AngleAxisf(robot.pose.rotation, Eigen::Vector3f::UnitZ());
-      torso.pose = ground.inverse() * world.torsoPose(index);
-      joints.headYaw = robot.headYaw;
-      joints.headPitch = robot.headPitch;
-      Renderer renderer(scene, b.get<RobotDimensions>());
-      renderer.renderCamera(world.cameraPose(index, camera == CameraId::upper), info, world.renderState(), index,
-                            image);
-    }
-    else
-    {
-      cv::Mat bgr = cv::imread(imagePath, cv::IMREAD_COLOR);
-      if(bgr.empty())
-        throw std::runtime_error(imagePath + ": cannot be read as an image");
-      if(bgr.cols != info.width || bgr.rows != info.height)
-      {
-        std::cerr << "tiledebug: " << imagePath << " is " << bgr.cols << "x" << bgr.rows << ", scaled to the "
-                  << info.width << "x" << info.height << " of the " << (camera == CameraId::upper ? "upper" : "lower")
-                  << " camera\n";
-        cv::resize(bgr, bgr, cv::Size(info.width, info.height), 0, 0, cv::INTER_AREA);
-      }
-      cv::Mat rgba;
-      cv::cvtColor(bgr, rgba, cv::COLOR_BGR2RGBA);
-      rgbaToYuyv(rgba.data, rgba.cols, rgba.rows, rgba.cols, false, image);
-      config.loadInto("fieldDimensions", b.provide<FieldDimensions>());
-      robotPose.pose = pose;
-      joints.headYaw = headYaw;
-      joints.headPitch = headPitch;
-    }
-    image.camera = camera;
-    robotPose.isValid = true;
-    cycle.run();
-
-    const BackgroundTiles& tiles = b.get<BackgroundTiles>();
-    const TileHistograms& histograms = b.get<TileHistograms>();
-    std::cout << "tiledebug: pose (" << robotPose.pose.translation.x() << ", " << robotPose.pose.translation.y() << ", "
-              << robotPose.pose.rotation << "), " << tiles.tiles.size() << " of " << b.get<BackgroundWall>().size()
-              << " wall tiles in view\n  index row column bearing(deg) distance(m) pixels  top bins\n";
-    for(std::size_t i = 0; i < tiles.tiles.size(); ++i)
-    {
-      const VisibleTile& t = tiles.tiles[i];
-      const ColourHistogram& h = histograms.histograms[i];
-      std::vector<std::size_t> bins(ColourHistogram::numberOfBins);
-      for(std::size_t k = 0; k < bins.size(); ++k)
-        bins[k] = k;
-      std::sort(bins.begin(), bins.end(), [&](std::size_t x, std::size_t y) { return h[x] > h[y]; });
-      std::cout << std::fixed << std::setprecision(1) << std::setw(7) << t.index << std::setw(4) << t.row
-                << std::setw(7) << t.column << std::setw(13) << t.bearing * 180.f / pi << std::setw(12)
-                << std::setprecision(2) << t.distance << std::setw(8) << static_cast<int>(h.pixelCount) << "  ";
-      for(std::size_t k = 0; k < 3; ++k)
-        std::cout << bins[k] << ":" << std::setprecision(2) << h[bins[k]] << " ";
-      std::cout << "\n";
-    }
-    // What the thresholds act on: the spread of luma and chroma radius over the tiles' pixels.
-    std::vector<float> lumas, radii;
-    for(const VisibleTile& t : tiles.tiles)
-      scanPolygon(t.quad, image.width, image.height,
-                  [&](int row, int begin, int end)
-                  {
-                    for(int x = begin; x < end; ++x)
-                    {
-                      lumas.push_back(image.y(x, row));
-                      radii.push_back(std::hypot(image.u(x, row) - 128.f, image.v(x, row) - 128.f));
-                    }
-                  });
-    if(!lumas.empty())
-    {
-      std::sort(lumas.begin(), lumas.end());
-      std::sort(radii.begin(), radii.end());
-      const auto at = [](const std::vector<float>& v, float q)
-      { return v[static_cast<std::size_t>(q * (v.size() - 1))]; };
-      std::cout << std::setprecision(1) << "  tile pixels: Y 10/50/90% " << at(lumas, 0.1f) << " / " << at(lumas, 0.5f)
-                << " / " << at(lumas, 0.9f) << ", chroma radius 10/50/90% " << at(radii, 0.1f) << " / "
-                << at(radii, 0.5f) << " / " << at(radii, 0.9f) << "\n";
-    }
-    const cv::Mat picture =
-        drawPicture(image, b.get<CameraMatrix>(), info, b.get<FieldDimensions>(), tiles, histograms);
-    if(!cv::imwrite(out, picture))
-      throw std::runtime_error(out + ": cannot be written");
-    std::cout << "tiledebug: wrote " << out << " (" << picture.cols << "x" << picture.rows << ")\n";
-    return 0;
-  }
-  catch(const std::exception& e)
-  {
-    std::cerr << "tiledebug: " << e.what() << "\n";
-    return 1;
-  }
+  return runApp(argc, argv, usage, drawTileDebug);
 }

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 
 namespace tessera
@@ -27,7 +28,8 @@ void compare(const nlohmann::json& expected, const nlohmann::json& actual, doubl
     }
   }
   else if(expected.type() != actual.type())
-    differences.push_back(path + ": expected " + expected.dump().substr(0, 80) + ", got " + actual.dump().substr(0, 80));
+    differences.push_back(path + ": expected " + expected.dump().substr(0, 80) + ", got " +
+                          actual.dump().substr(0, 80));
   else if(expected.is_array())
   {
     if(expected.size() != actual.size())
@@ -64,7 +66,10 @@ std::vector<std::string> compareJson(const nlohmann::json& expected, const nlohm
 
 Expectations::Expectations(std::vector<std::string> representations, double tolerance, std::string log)
 {
-  json = {{"log", log}, {"tolerance", tolerance}, {"representations", representations}, {"frames", nlohmann::json::array()}};
+  json = {{"log", log},
+          {"tolerance", tolerance},
+          {"representations", representations},
+          {"frames", nlohmann::json::array()}};
 }
 
 Expectations Expectations::load(const std::filesystem::path& file)
@@ -86,7 +91,8 @@ void Expectations::add(std::int64_t frame, const Blackboard& blackboard)
   json["frames"].push_back(std::move(entry));
 }
 
-std::vector<std::string> Expectations::check(std::size_t position, std::int64_t frame, const Blackboard& blackboard) const
+std::vector<std::string> Expectations::check(std::size_t position, std::int64_t frame,
+                                             const Blackboard& blackboard) const
 {
   const std::string where = "frame " + std::to_string(frame);
   if(position >= json["frames"].size())
@@ -120,5 +126,24 @@ void Expectations::save(const std::filesystem::path& file) const
       throw std::runtime_error(temporary.string() + ": cannot be written");
   }
   std::filesystem::rename(temporary, file);
+}
+
+void ExpectationCheck::check(std::size_t position, std::int64_t frame, const Blackboard& blackboard, std::ostream& out)
+{
+  for(const std::string& difference : expected.check(position, frame, blackboard))
+    if(++differences <= 50)
+      out << "DIFFERS " << difference << "\n";
+}
+
+bool ExpectationCheck::finish(std::size_t played, std::ostream& out)
+{
+  if(played != expected.frameCount())
+  {
+    out << "DIFFERS: replayed " << played << " frames, the expectations hold " << expected.frameCount() << "\n";
+    ++differences;
+  }
+  out << (differences ? "FAILED" : "PASSED") << ": " << played << " frames against " << file << ", " << differences
+      << " differences\n";
+  return differences == 0;
 }
 } // namespace tessera

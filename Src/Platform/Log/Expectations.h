@@ -8,6 +8,7 @@
 #include "Framework/Blackboard.h"
 
 #include <filesystem>
+#include <iosfwd>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -41,5 +42,28 @@ public:
 private:
   Expectations() = default;
   nlohmann::json json;
+};
+
+/**
+ * A replay checked against stored expectations, reported as replay --expect and tessera
+ * --replay --expect report it: the differences as "DIFFERS ..." lines (the first 50), then
+ * one line "PASSED" or "FAILED" with the frames and the count of differences.
+ */
+class ExpectationCheck
+{
+public:
+  /** Loads the expectations; a malformed file is an error naming it. */
+  explicit ExpectationCheck(const std::string& file) : expected(Expectations::load(file)), file(file) {}
+
+  /** Checks what the blackboard holds against the `position`-th frame's expectation. */
+  void check(std::size_t position, std::int64_t frame, const Blackboard& blackboard, std::ostream& out);
+  /** After `played` frames (other than the expectations hold is a difference too): the last line; true if all agreed.
+   */
+  bool finish(std::size_t played, std::ostream& out);
+
+private:
+  Expectations expected;
+  std::string file;
+  std::size_t differences = 0;
 };
 } // namespace tessera

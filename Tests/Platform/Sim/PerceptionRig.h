@@ -1,13 +1,10 @@
-// For the perception tests and benchmarks on rendered frames: one simulated robot in a
-// scene (with image noise, without errors in its camera matrix) running the perception
-// modules (ColourTableProvider, FieldBoundaryProvider, GoalPerceptor, LinePerceptor,
-// BallPerceptor) behind the CameraMatrixProvider, and the
-// ground truth they are judged by, worked out from FieldDimensions alone: where the
-// posts stand and how far a field point is from the nearest field marking.
+// For the perception tests on rendered frames: the perception rig in a scene with image
+// noise but without errors in the camera matrix, and the ground truth the percepts are
+// judged by, worked out from FieldDimensions alone: where the posts stand and how far a
+// field point is from the nearest field marking.
 #pragma once
 
-#include "Framework/Cycle.h"
-#include "Platform/Sim/SimulatedRobot.h"
+#include "Evaluation/PerceptionRig.h"
 #include "Representations/Configuration/FieldDimensions.h"
 #include "Representations/Infrastructure/GroundTruthRobotPose.h"
 #include "Simulator/Scene.h"
@@ -22,30 +19,13 @@
 
 namespace tessera::perception
 {
-inline ModulesConfig perceptionModules()
-{
-  return ModulesConfig{{"Image", "CameraInfo", "JointAngles", "FrameInfo", "TorsoMatrix", "InertialData", "OdometryData",
-                        "GroundTruthRobotPose", "GroundTruthBall"},
-                       {{"FieldDimensions", "ConfigurationDataProvider"},
-                        {"RobotDimensions", "ConfigurationDataProvider"},
-                        {"CameraCalibration", "ConfigurationDataProvider"},
-                        {"CameraIntrinsics", "ConfigurationDataProvider"},
-                        {"CameraMatrix", "CameraMatrixProvider"},
-                        {"ColourTable", "ColourTableProvider"},
-                        {"FieldBoundary", "FieldBoundaryProvider"},
-                        {"GoalPercept", "GoalPerceptor"},
-                        {"LinePercept", "LinePerceptor"},
-                        {"BallPercept", "BallPerceptor"}}};
-}
-
 /** A scene with robot 1:1 (team 1: its field frame is the global frame) running the perception. */
-struct Rig
+struct Rig : PerceptionRig
 {
   /** `alone`: the other robots leave the scene, so that nothing hides what a test expects to be seen. */
   Rig(const std::string& sceneName, bool alone, const std::string& location = "Default")
-      : scene(load(sceneName, alone)), world(scene), renderer(scene), index(world.findRobot(1, 1)),
-        cycle(Config::fromRoot(TESSERA_SOURCE_DIR "/Config", {"Default", location, "Default"}), perceptionModules()),
-        robot(world, renderer, index, cycle.blackboard().get<CameraIntrinsics>())
+      : PerceptionRig(load(sceneName, alone),
+                      Config::fromRoot(TESSERA_SOURCE_DIR "/Config", {"Default", location, "Default"}))
   {
   }
 
@@ -66,26 +46,8 @@ struct Rig
     return s;
   }
 
-  /** Renders the view from `pose` (global = team 1 frame) with the head turned, and runs the perception on it. */
-  void look(const Pose2f& pose, float headYaw, float headPitch, CameraId camera = CameraId::upper)
-  {
-    world.placeRobot(index, pose);
-    world.robots()[static_cast<std::size_t>(index)].headYaw = headYaw;
-    world.robots()[static_cast<std::size_t>(index)].headPitch = headPitch;
-    robot.writeFrame(cycle.blackboard(), camera);
-    cycle.run();
-  }
-
-  template <typename T> const T& get() const { return cycle.blackboard().get<T>(); }
   const FieldDimensions& field() const { return get<FieldDimensions>(); }
   Pose2f truePose() const { return get<GroundTruthRobotPose>().pose; }
-
-  Scene scene;
-  World world;
-  Renderer renderer;
-  int index;
-  Cycle cycle;
-  SimulatedRobot robot;
 };
 
 /** The four posts' centres on the ground, field frame. */
@@ -96,7 +58,10 @@ inline std::array<Eigen::Vector2f, 4> truePosts(const FieldDimensions& f)
 }
 
 /** Seen from the field, the left post of its goal: +y at the +x goal, -y at the -x goal. */
-inline bool isLeftPost(const Eigen::Vector2f& post) { return post.x() * post.y() > 0.f; }
+inline bool isLeftPost(const Eigen::Vector2f& post)
+{
+  return post.x() * post.y() > 0.f;
+}
 
 inline float distanceToSegment(const Eigen::Vector2f& p, const Eigen::Vector2f& a, const Eigen::Vector2f& b)
 {
@@ -114,11 +79,12 @@ inline float distanceToMarkings(const FieldDimensions& f, const Eigen::Vector2f&
 {
   const float l = f.halfLength(), w = f.halfWidth(), h = 0.5f * f.lineWidth;
   std::vector<std::pair<Eigen::Vector2f, Eigen::Vector2f>> lines = {
-      {{-l, w - h}, {l, w - h}},   {{-l, -w + h}, {l, -w + h}}, {{-l + h, -w}, {-l + h, w}},
-      {{l - h, -w}, {l - h, w}},   {{0.f, -w}, {0.f, w}},        {{-0.05f, 0.f}, {0.05f, 0.f}}};
+      {{-l, w - h}, {l, w - h}}, {{-l, -w + h}, {l, -w + h}}, {{-l + h, -w}, {-l + h, w}},
+      {{l - h, -w}, {l - h, w}}, {{0.f, -w}, {0.f, w}},       {{-0.05f, 0.f}, {0.05f, 0.f}}};
   for(const float side : {-1.f, 1.f})
   {
-    for(const auto& [length, width] : {std::pair{f.penaltyAreaLength, f.penaltyAreaWidth}, {f.goalAreaLength, f.goalAreaWidth}})
+    for(const auto& [length, width] :
+        {std::pair{f.penaltyAreaLength, f.penaltyAreaWidth}, {f.goalAreaLength, f.goalAreaWidth}})
     {
       if(length <= 0.f || width <= 0.f)
         continue;
@@ -138,5 +104,8 @@ inline float distanceToMarkings(const FieldDimensions& f, const Eigen::Vector2f&
 }
 
 /** Robot frame -> field frame. */
-inline Eigen::Vector2f toField(const Pose2f& robotPose, const Eigen::Vector2f& relative) { return robotPose * relative; }
+inline Eigen::Vector2f toField(const Pose2f& robotPose, const Eigen::Vector2f& relative)
+{
+  return robotPose * relative;
+}
 } // namespace tessera::perception

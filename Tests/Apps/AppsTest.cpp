@@ -1,0 +1,195 @@
+// The apps' command-line convention (Framework/App.h), checked on the built executables:
+// --help prints the usage on standard output and exits 0, --version prints the revision,
+// a bad option, value or input exits 2 with a message naming it, outputs that differ from
+// regression expectations exit 1. And logtool's images against simshot's renderings.
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifdef TESSERA_WITH_SIMULATOR
+#include <opencv2/imgcodecs.hpp>
+#endif
+
+namespace
+{
+const std::filesystem::path bin = TESSERA_BINARY_DIR "/bin";
+const std::string logs = TESSERA_SOURCE_DIR "/Tests/Regression/Logs/";
+
+std::vector<std::string> apps()
+{
+  std::vector<std::string> names;
+  std::stringstream list(TESSERA_APPS);
+  for(std::string name; std::getline(list, name, ',');)
+    names.push_back(name);
+  return names;
+}
+
+std::string readText(const std::filesystem::path& file)
+{
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/** A folder of its own for each test, removed at its end. */
+class Apps : public testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    folder = std::filesystem::temp_directory_path() / ("tessera-apps-" + std::to_string(std::random_device{}()));
+    std::filesystem::create_directories(folder);
+  }
+  void TearDown() override { std::filesystem::remove_all(folder); }
+
+  struct Result
+  {
+    int status = -1;
+    std::string out, err;
+  };
+
+  /** Runs `app arguments` in the source folder (the apps find ./Config and ./Scenes there). */
+  Result run(const std::string& app, const std::string& arguments) const
+  {
+    const std::filesystem::path out = folder / "stdout.txt", err = folder / "stderr.txt";
+    const std::string command = "cd " TESSERA_SOURCE_DIR " && " + (bin / app).string() + " " + arguments + " >" +
+                                out.string() + " 2>" + err.string() + " </dev/null";
+    const int status = std::system(command.c_str());
+    Result result;
+    result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.out = readText(out);
+    result.err = readText(err);
+    return result;
+  }
+
+  std::filesystem::path folder;
+};
+
+TEST_F(Apps, HelpPrintsTheUsageOnStandardOutputAndExitsZero)
+{
+  for(const std::string& app : apps())
+  {
+    const Result result = run(app, "--help");
+    EXPECT_EQ(result.status, 0) << app;
+    EXPECT_EQ(result.out.rfind("usage: " + app, 0), 0u) << app << " printed: " << result.out;
+    EXPECT_EQ(result.err, "") << app;
+  }
+}
+
+TEST_F(Apps, VersionPrintsTheRevisionAndExitsZero)
+{
+  for(const std::string& app : apps())
+  {
+    const Result result = run(app, "--version");
+    EXPECT_EQ(result.status, 0) << app;
+    ASSERT_GT(result.out.size(), app.size() + 2) << app << " printed: " << result.out;
+    EXPECT_EQ(result.out.substr(0, app.size() + 1), app + " ") << app;
+    EXPECT_EQ(result.out.back(), '\n') << app;
+  }
+}
+
+TEST_F(Apps, AnUnknownOptionExitsTwoNamingIt)
+{
+  for(const std::string& app : apps())
+  {
+    const Result result = run(app, "--no-such-option");
+    EXPECT_EQ(result.status, 2) << app;
+    EXPECT_NE(result.err.find("--no-such-option"), std::string::npos) << app << " said: " << result.err;
+  }
+}
+
+TEST_F(Apps, ABadValueExitsTwoNamingTheOptionOrArgument)
+{
+  const Result dump = run("logtool", "dump " + logs + "labStanding.log abc");
+  EXPECT_EQ(dump.status, 2);
+  EXPECT_EQ(dump.err, "logtool: FRAME wants a number, not 'abc'\n");
+  const Result beyond = run("logtool", "dump " + logs + "labStanding.log 99");
+  EXPECT_EQ(beyond.status, 2);
+  EXPECT_NE(beyond.err.find("99"), std::string::npos) << beyond.err;
+  const Result camera = run("tessera", "--camera sideways");
+  EXPECT_EQ(camera.status, 2);
+  EXPECT_EQ(camera.err, "tessera: --camera wants one of upper, lower, both, not 'sideways'\n");
+  const Result first = run("replay", logs + "labStanding.log --first -3");
+  EXPECT_EQ(first.status, 2);
+  EXPECT_EQ(first.err, "replay: --first wants a whole number of at least 0, not '-3'\n");
+}
+
+TEST_F(Apps, AnUnreadableInputExitsTwo)
+{
+  for(const char* app : {"replay", "logtool info"})
+  {
+    const Result result = run(app, (folder / "missing.log").string());
+    EXPECT_EQ(result.status, 2) << app;
+    EXPECT_NE(result.err.find("missing.log"), std::string::npos) << app << " said: " << result.err;
+  }
+}
+
+TEST_F(Apps, OutputsThatDifferFromTheExpectationsExitOne)
+{
+  const std::string log = logs + "labStanding.log", expected = logs + "labStanding.expected.json";
+  EXPECT_EQ(run("replay", log + " --expect " + expected).status, 0);
+  // The same expectations but for one number: the replay differs there.
+  nlohmann::json changed = nlohmann::json::parse(readText(expected));
+  changed["frames"][0]["BackgroundTiles"]["robotPose"]["rotation"] = 1.0;
+  const std::filesystem::path file = folder / "changed.expected.json";
+  std::ofstream(file) << changed.dump();
+  for(const std::string& app : {"replay " + log, "tessera --replay " + log})
+  {
+    const Result result =
+        run(app.substr(0, app.find(' ')), app.substr(app.find(' ') + 1) + " --expect " + file.string());
+    EXPECT_EQ(result.status, 1) << app << ": " << result.err;
+    EXPECT_NE(result.out.find("FAILED"), std::string::npos) << app;
+  }
+}
+
+#ifdef TESSERA_WITH_SIMULATOR
+TEST_F(Apps, PerceptionDebugTakesOnlyACameraItHas)
+{
+  const Result result = run("perceptiondebug", "Scenes/Lab2012.json --camera both");
+  EXPECT_EQ(result.status, 2);
+  EXPECT_EQ(result.err, "perceptiondebug: --camera wants one of upper, lower, not 'both'\n");
+}
+
+// What the simulator renders, through its YUV and back through logtool, is what simshot
+// writes straight from the renderer's RGB: equal but for the camera's image noise and the
+// chroma two pixels share. (Decoded as OpenCV's video-range YUV, dark pixels come out darker
+// and light ones lighter, by up to 16 levels.)
+TEST_F(Apps, LogtoolImagesHaveTheColoursSimshotRenders)
+{
+  const std::string selection = " --robot Regression --location Default --scenario Default";
+  const std::string log = (folder / "one.log").string();
+  ASSERT_EQ(run("simrecord", "Scenes/Lab2012.json --frames 1 --out " + log + selection).status, 0);
+  ASSERT_EQ(run("logtool", "images " + log + " " + (folder / "images").string()).status, 0);
+  ASSERT_EQ(
+      run("simshot", "Scenes/Lab2012.json --overview 16x16 --out " + (folder / "shot").string() + selection).status, 0);
+  const cv::Mat fromLog = cv::imread((folder / "images" / "Image_0.png").string());
+  const cv::Mat rendered = cv::imread((folder / "shot" / "upper.png").string());
+  ASSERT_FALSE(fromLog.empty());
+  ASSERT_EQ(fromLog.size(), rendered.size());
+  double difference = 0.0, bias = 0.0; // mean absolute and mean signed difference per channel
+  for(int y = 0; y < fromLog.rows; ++y)
+    for(int x = 0; x < fromLog.cols; ++x)
+      for(int c = 0; c < 3; ++c)
+      {
+        const int d = fromLog.at<cv::Vec3b>(y, x)[c] - rendered.at<cv::Vec3b>(y, x)[c];
+        difference += std::abs(d);
+        bias += d;
+      }
+  const double values = 3.0 * fromLog.rows * fromLog.cols;
+  // Measured: 3.5 and 0.2 levels, the image noise; decoded as video range: 7.1 and -2.7.
+  EXPECT_LT(difference / values, 5.0);
+  EXPECT_LT(std::abs(bias / values), 1.0);
+}
+#endif
+} // namespace
