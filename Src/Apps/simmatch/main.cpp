@@ -123,89 +123,87 @@ Options parse(std::vector<std::string> args)
 }
 } // namespace
 
-int playMatches(CommandLine& line)
+int simulate(CommandLine& line)
 {
+  const Options o = parse(line.arguments());
+  const Scene scene = loadScene(o.scene, {}, o.configRoot); // bad scenes fail here, before any process starts
   {
-    const Options o = parse(line.arguments());
-    const Scene scene = loadScene(o.scene, {}, o.configRoot); // bad scenes fail here, before any process starts
-    {
-      Scene check = scene;
-      if(o.duration)
-        check.match.duration = *o.duration;
-      check.match.validate(o.scene.string());
-    }
-    const float duration = o.duration.value_or(scene.match.duration);
-    int perTeam = 0;
-    for(int team = 1; team <= 2; ++team)
-    {
-      int n = 0;
-      for(const SceneRobot& r : scene.robots)
-        n += r.team == team ? 1 : 0;
-      perTeam = std::max(perTeam, o.players > 0 ? std::min(n, o.players) : n);
-    }
-
-    std::vector<PoolMatch> matches;
-    for(const std::string& scenario : o.scenarios)
-      for(int k = 0; k < o.matches; ++k)
-      {
-        PoolMatch match;
-        MatchSetup& setup = match.setup;
-        setup.scene = o.scene;
-        setup.configRoot = o.configRoot;
-        setup.robot = o.robot;
-        setup.location = o.location;
-        setup.scenario = scenario;
-        setup.duration = o.duration;
-        setup.seed = o.seed + static_cast<std::uint32_t>(k);
-        setup.playersPerTeam = o.players;
-        setup.threads = o.threads;
-        setup.statistics = o.statistics;
-        setup.snapshotTime = o.snapshot;
-        match.directory = (o.compare ? o.out / scenario : o.out) / ("match-" + std::to_string(setup.seed));
-        if(o.log)
-          setup.logDirectory = match.directory / "logs";
-        matches.push_back(match);
-      }
-    std::filesystem::create_directories(o.out);
-    const PoolRun run = o.reportOnly ? PoolRun() : playMatches(matches, o.jobs, duration);
-    if(!run.succeeded)
-      return 1;
-
-    std::vector<Report> reports;
-    for(const std::string& scenario : o.scenarios)
-    {
-      ReportHeader header;
-      header.scene = scene.name;
-      header.sceneFile = o.scene.string();
-      header.scenario = scenario;
-      header.robot = o.robot;
-      header.duration = duration;
-      header.playersPerTeam = perTeam;
-      ReportTiming timing;
-      timing.jobs = std::min(o.jobs, static_cast<int>(matches.size()));
-      timing.threadsPerMatch = o.threads;
-      timing.cores = static_cast<int>(std::thread::hardware_concurrency());
-      timing.totalWallTime = run.wallTime;
-      std::vector<std::filesystem::path> folders;
-      for(const PoolMatch& match : matches)
-        if(match.setup.scenario == scenario)
-          folders.push_back(match.directory);
-      const ScenarioReport report = readReport(header, folders, timing, o.statistics);
-      const std::filesystem::path folder = o.compare ? o.out / scenario : o.out;
-      writeReport(report, folder);
-      std::cout << runSummary(report) << "report: " << (folder / "report.md").string() << "\n\n";
-      reports.push_back(report.report);
-    }
-    if(o.compare)
-    {
-      writeComparison(makeComparison(o.scenarios, reports), o.out);
-      std::cout << "comparison: " << (o.out / "compare.md").string() << "\n";
-    }
-    return 0;
+    Scene check = scene;
+    if(o.duration)
+      check.match.duration = *o.duration;
+    check.match.validate(o.scene.string());
   }
+  const float duration = o.duration.value_or(scene.match.duration);
+  int perTeam = 0;
+  for(int team = 1; team <= 2; ++team)
+  {
+    int n = 0;
+    for(const SceneRobot& r : scene.robots)
+      n += r.team == team ? 1 : 0;
+    perTeam = std::max(perTeam, o.players > 0 ? std::min(n, o.players) : n);
+  }
+
+  std::vector<PoolMatch> matches;
+  for(const std::string& scenario : o.scenarios)
+    for(int k = 0; k < o.matches; ++k)
+    {
+      PoolMatch match;
+      MatchSetup& setup = match.setup;
+      setup.scene = o.scene;
+      setup.configRoot = o.configRoot;
+      setup.robot = o.robot;
+      setup.location = o.location;
+      setup.scenario = scenario;
+      setup.duration = o.duration;
+      setup.seed = o.seed + static_cast<std::uint32_t>(k);
+      setup.playersPerTeam = o.players;
+      setup.threads = o.threads;
+      setup.statistics = o.statistics;
+      setup.snapshotTime = o.snapshot;
+      match.directory = (o.compare ? o.out / scenario : o.out) / ("match-" + std::to_string(setup.seed));
+      if(o.log)
+        setup.logDirectory = match.directory / "logs";
+      matches.push_back(match);
+    }
+  std::filesystem::create_directories(o.out);
+  const PoolRun run = o.reportOnly ? PoolRun() : playMatches(matches, o.jobs, duration);
+  if(!run.succeeded)
+    return exitError; // the failed matches are named above
+
+  std::vector<Report> reports;
+  for(const std::string& scenario : o.scenarios)
+  {
+    ReportHeader header;
+    header.scene = scene.name;
+    header.sceneFile = o.scene.string();
+    header.scenario = scenario;
+    header.robot = o.robot;
+    header.duration = duration;
+    header.playersPerTeam = perTeam;
+    ReportTiming timing;
+    timing.jobs = std::min(o.jobs, static_cast<int>(matches.size()));
+    timing.threadsPerMatch = o.threads;
+    timing.cores = static_cast<int>(std::thread::hardware_concurrency());
+    timing.totalWallTime = run.wallTime;
+    std::vector<std::filesystem::path> folders;
+    for(const PoolMatch& match : matches)
+      if(match.setup.scenario == scenario)
+        folders.push_back(match.directory);
+    const ScenarioReport report = readReport(header, folders, timing, o.statistics);
+    const std::filesystem::path folder = o.compare ? o.out / scenario : o.out;
+    writeReport(report, folder);
+    std::cout << runSummary(report) << "report: " << (folder / "report.md").string() << "\n\n";
+    reports.push_back(report.report);
+  }
+  if(o.compare)
+  {
+    writeComparison(makeComparison(o.scenarios, reports), o.out);
+    std::cout << "comparison: " << (o.out / "compare.md").string() << "\n";
+  }
+  return exitSuccess;
 }
 
 int main(int argc, char** argv)
 {
-  return runApp(argc, argv, usage, playMatches);
+  return runApp(argc, argv, usage, simulate);
 }
