@@ -3,8 +3,9 @@
 # NAO V4 target (32-bit, -march=atom, static) and runs it under qemu-i386 on every
 # regression log in Tests/Regression/Logs, comparing with the expectations the host build
 # stored there (`<name>.expected.json`, with their tolerance):
-#   1. the 32-bit `replay LOG --expect EXPECTED` (the compass modules rerun on the log);
-#   2. the 32-bit robot program itself, `tessera --replay LOG --expect EXPECTED`.
+#   1. the 32-bit `replay LOG --scenario Replay --expect EXPECTED` (the compass modules rerun
+#      on the log's images and pose, as CTest's Regression tests do);
+#   2. the 32-bit robot program itself, `tessera --replay LOG --scenario Replay --expect EXPECTED`.
 #   Make/verify-nao.sh [--no-build]        exit 0 when every log matches
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
@@ -30,7 +31,8 @@ for log in "${logs[@]}"; do
   [ -f "$expected" ] || { echo "verify-nao: $name: no $expected" >&2; failed=1; continue; }
   for program in replay tessera; do
     replay_option=$([ "$program" = tessera ] && echo --replay || true)
-    if qemu-i386 "$bin/$program" $replay_option "$log" --expect "$expected" >"$work/$name.$program.txt" 2>&1; then
+    if qemu-i386 "$bin/$program" $replay_option "$log" --scenario Replay --expect "$expected" \
+      >"$work/$name.$program.txt" 2>&1; then
       echo "verify-nao: $name: 32-bit $program: $(grep '^PASSED' "$work/$name.$program.txt")"
     else
       echo "verify-nao: $name: 32-bit $program differs from the host build's expectations:" >&2

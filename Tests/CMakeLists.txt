@@ -39,12 +39,14 @@ if(TESSERA_BUILD_BENCHMARKS AND NOT TESSERA_ROBOT_ONLY)
   target_compile_definitions(bench PRIVATE TESSERA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 
-# Regression: each log in Tests/Regression/Logs is replayed through the module graph and
-# its compass outputs compared with the stored expectations (Util/recordRegressionLogs.sh).
+# Regression: each log in Tests/Regression/Logs is replayed through the compass modules with
+# the logged pose (the Replay scenario) and their outputs compared with the stored
+# expectations (Util/recordRegressionLogs.sh).
 file(GLOB regression_logs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Regression/Logs/*.log)
 foreach(log IN LISTS regression_logs)
   get_filename_component(name ${log} NAME_WE)
   add_test(NAME Regression.${name}
-           COMMAND replay ${log} --expect ${CMAKE_CURRENT_SOURCE_DIR}/Regression/Logs/${name}.expected.json
+           COMMAND replay ${log} --scenario Replay
+                   --expect ${CMAKE_CURRENT_SOURCE_DIR}/Regression/Logs/${name}.expected.json
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()

@@ -12,9 +12,10 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bin="${TESSERA_BUILD:-$root/Build/Release}/bin"
 logs="$root/Tests/Regression/Logs"
 cd "$root"
-# Recorded and replayed as the robot "Regression" (upper camera at 320 x 240, to keep the
-# logs small) with the Default scenario, whose pose comes from the platform. The location
-# is the scene's field; the replay finds it in the log's header.
+# Recorded as the robot "Regression" (upper camera at 320 x 240, to keep the logs small) in
+# the Oracle scenario (the compass on the pose from ground truth), replayed in the Replay
+# scenario (the compass on the logged pose), as CTest replays them. The location is the
+# scene's field; the replay finds it and the robot in the log's header.
 checked="CameraMatrix,BackgroundTiles,TileHistograms,OrientationPDF"
 tolerance=1e-3
 
@@ -29,12 +30,12 @@ if [ "${1:-}" != "--expectations" ]; then
   for entry in "${regression_logs[@]}"; do
     read -r name scene location player frames vx vy omega <<<"$entry"
     "$bin/simrecord" "$scene" --player "$player" --frames "$frames" --walk "$vx" "$vy" "$omega" \
-      --out "$logs/$name.log" --robot Regression --location "$location" --scenario Default
+      --out "$logs/$name.log" --robot Regression --location "$location" --scenario Oracle
   done
 fi
 for log in "$logs"/*.log; do
   name="$(basename "$log" .log)"
-  "$bin/replay" "$log" --check "$checked" --tolerance "$tolerance" \
+  "$bin/replay" "$log" --scenario Replay --check "$checked" --tolerance "$tolerance" \
     --write-expect "$logs/$name.expected.json" >/dev/null
   echo "recordRegressionLogs: $name: expectations in Tests/Regression/Logs/$name.expected.json"
 done

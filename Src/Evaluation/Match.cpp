@@ -130,8 +130,8 @@ MatchResult runMatch(const MatchSetup& setup)
                           setup.scene.string() + " has " + std::to_string(scene.field.fieldLength) + " x " +
                           std::to_string(scene.field.fieldWidth) + " m with " + scene.field.goalColour +
                           "; select a matching location (--location)");
-    p.body = std::make_unique<SimulatedRobot>(world, renderers.renderer(), static_cast<int>(i),
-                                              b.get<CameraIntrinsics>(), modules.platform);
+    p.body =
+        std::make_unique<SimulatedRobot>(world, renderers.renderer(), static_cast<int>(i), b.get<CameraIntrinsics>());
     const SimulatedNao& nao = world.robots()[i];
     if(!setup.logDirectory.empty())
     {

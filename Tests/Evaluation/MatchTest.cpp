@@ -1,5 +1,5 @@
 // A short simulated match end to end: Lab2012, one robot a team at 320 x 240 (the
-// Regression robot), the Default scenario (pose from the platform's ground truth), with
+// Regression robot), the Oracle scenario (the compass on the pose from ground truth), with
 // frequent stumbles and random penalties so that the seed matters. The same seed twice
 // gives the same report byte for byte; another seed another one; what the statistics say
 // agrees with the referee's events; the plots are written.
@@ -20,7 +20,7 @@ MatchSetup shortMatch(std::uint32_t seed)
   setup.scene = TESSERA_SOURCE_DIR "/Scenes/Lab2012.json";
   setup.configRoot = TESSERA_SOURCE_DIR "/Config";
   setup.robot = "Regression";
-  setup.scenario = "Default";
+  setup.scenario = "Oracle";
   setup.seed = seed;
   setup.playersPerTeam = 1;
   MatchRules rules;
@@ -71,7 +71,7 @@ TEST(Match, FramesAtThirtyHertzAgreeWithTheRefereeAndAreReported)
     EXPECT_NEAR(static_cast<double>(frames.size()), 600.0, 1.0);
     for(std::size_t i = 1; i < frames.size(); ++i)
       ASSERT_LE(frames[i].time - frames[i - 1].time, 0.041);
-    // The pose comes from ground truth in the Default scenario: never flipped, no error.
+    // The pose comes from ground truth in the Oracle scenario: never flipped, no error.
     const DirectionStatistics s = computeStatistics(std::span<const RobotTrack>(&r.track, 1), {});
     EXPECT_NEAR(s.correctShare, 1.0, 1e-12);
     EXPECT_NEAR(s.positionError.p95, 0.0, 1e-6);
@@ -110,7 +110,8 @@ TEST(Match, FramesAtThirtyHertzAgreeWithTheRefereeAndAreReported)
   EXPECT_NE(header.find(",compass_true_mass,ball_x,ball_y"), std::string::npos) << header;
   ASSERT_TRUE(m.snapshot.valid);
   EXPECT_GE(m.snapshot.pdf.tilesUsed, 4);
-  const nlohmann::json r = reportJson({{"scene", "Lab2012"}, {"scenario", "Default"}, {"seeds", {3}}}, {matchJson(m, {})}, {});
+  const nlohmann::json r =
+      reportJson({{"scene", "Lab2012"}, {"scenario", "Oracle"}, {"seeds", {3}}}, {matchJson(m, {})}, {});
   EXPECT_NEAR(r["summary"]["all"]["correctShare"]["mean"].get<double>(), 1.0, 1e-12);
   const nlohmann::json timing = {{"matches", {matchTiming(m)}}};
   const std::string md = reportMarkdown(r, timing);

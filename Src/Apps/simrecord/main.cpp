@@ -61,7 +61,7 @@ int main(int argc, char** argv)
       throw std::invalid_argument(sceneFile + ": has no robot " + std::to_string(team) + ":" + std::to_string(number));
     const ModulesConfig modules = ModulesConfig::load(config);
     Cycle cycle(config, modules);
-    SimulatedRobot robot(world, renderer, index, cycle.blackboard().get<CameraIntrinsics>(), modules.platform);
+    SimulatedRobot robot(world, renderer, index, cycle.blackboard().get<CameraIntrinsics>());
     Logger logger(config, logFile, {{"app", "simrecord"}, {"scene", sceneFile}, {"player", {team, number}}});
 
     Blackboard requests; // what a behaviour would ask for: a head sweep and the walk

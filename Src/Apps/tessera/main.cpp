@@ -4,6 +4,7 @@
 #include "Framework/CommandLine.h"
 #include "Framework/Cycle.h"
 #include "Modules/Modeling/BackgroundMatcher/BackgroundMatcher.h"
+#include "Modules/Modeling/SelfLocator/SelfLocator.h"
 #include "Platform/Log/Expectations.h"
 #include "Platform/Log/LogReplay.h"
 #include "Platform/Log/Logger.h"
@@ -28,8 +29,8 @@ const char* usage = "usage: tessera [options]               run the cycle on the
                     "  --camera C       upper (default), lower, or both (alternately, a cycle each)\n"
                     "  --no-lola        no joint or inertial sensors (NAO V4/V5, camera tests): head straight\n"
                     "  --no-save-model  do not save the learned background model (saved by default on the robot)\n"
-                    "  --pose X Y ROT   where the robot was placed (m, m, rad; own field frame); the compass\n"
-                    "                   learns while it stands there\n"
+                    "  --pose X Y ROT   where the robot was placed (m, m, rad; own field frame): the SelfLocator\n"
+                    "                   starts there, sure of the side, so the compass learns from the start\n"
                     "  --config DIR --robot R --location L --scenario S   the configuration; by default Config/\n"
                     "                   beside bin/, else ./Config; a replay defaults to the log's selection\n";
 
@@ -82,9 +83,10 @@ int main(int argc, char** argv)
       throw CommandLineError("--camera: '" + camera + "' is none of upper, lower, both");
     options.lola = !line.flag("--no-lola");
     const bool saveModel = !line.flag("--no-save-model");
+    std::optional<Pose2f> placedAt;
     if(const auto pose = line.numbers("--pose", 3))
-      options.knownPose = Pose2f(normalizeAngle(static_cast<float>((*pose)[2])), static_cast<float>((*pose)[0]),
-                                 static_cast<float>((*pose)[1]));
+      placedAt = Pose2f(normalizeAngle(static_cast<float>((*pose)[2])), static_cast<float>((*pose)[0]),
+                        static_cast<float>((*pose)[1]));
     std::vector<std::string> configArgs;
     for(const char* option : {"--config", "--robot", "--location", "--scenario"})
       if(const auto value = line.option(option))
@@ -163,11 +165,20 @@ int main(int argc, char** argv)
       matcher.saveModel = true;
       robotConfig.setOverride("backgroundMatcher", nlohmann::json(matcher));
     }
+    // Placed by hand (--pose): the localization starts there instead of on the side lines.
+    if(placedAt)
+    {
+      SelfLocatorParameters locator;
+      config.loadInto("selfLocator", locator);
+      locator.initialPlacement = InitialPlacement::startPose;
+      locator.startPose = *placedAt;
+      robotConfig.setOverride("selfLocator", nlohmann::json(locator));
+    }
     Cycle cycle(robotConfig);
     NaoPlatformParameters parameters;
     config.loadInto("naoPlatform", parameters);
     NaoRobot robot(parameters, cycle.blackboard().get<CameraIntrinsics>(), cycle.blackboard().get<RobotDimensions>(),
-                   cycle.graph().modules().platform, options);
+                   options);
     std::unique_ptr<Logger> logger;
     if(!recordFile.empty())
       logger = std::make_unique<Logger>(config, recordFile, nlohmann::json{{"app", "tessera"}});

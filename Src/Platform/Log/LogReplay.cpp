@@ -18,7 +18,9 @@ ModulesConfig feedFromLog(ModulesConfig modules, const std::vector<std::string>&
 {
   for(const std::string& platform : modules.platform)
     if(!contains(logged, platform))
-      throw LogError(logName + ": does not hold " + platform + ", which the platform provides in " + modules.source);
+      throw LogError(logName + ": does not hold " + platform + ", which the platform provides in " + modules.source +
+                     "; replay it in a scenario whose platform it holds (--scenario), e.g. Replay: the compass"
+                     " on the logged images and pose");
   for(const std::string& name : feed)
   {
     std::vector<std::string> representations;

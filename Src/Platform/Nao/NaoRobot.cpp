@@ -3,11 +3,9 @@
 #include "Platform/Nao/NaoSensors.h"
 #include "Representations/Infrastructure/FrameInfo.h"
 #include "Representations/Infrastructure/Image.h"
-#include "Representations/Modeling/RobotPose.h"
-#include "Representations/Modeling/SideConfidence.h"
 #include "Representations/MotionControl/HeadMotionRequest.h"
+#include "Representations/MotionControl/OdometryData.h"
 
-#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <sstream>
@@ -36,13 +34,9 @@ std::string cameraDevice(const std::string& configured, const std::vector<std::s
 }
 
 NaoRobot::NaoRobot(const NaoPlatformParameters& parameters, const CameraIntrinsics& intrinsics,
-                   const RobotDimensions& dimensions, const std::vector<std::string>& platform,
-                   const NaoRobotOptions& options)
+                   const RobotDimensions& dimensions, const NaoRobotOptions& options)
     : parameters(parameters), intrinsics(intrinsics), dimensions(dimensions), options(options)
 {
-  auto listed = [&](const char* name) { return std::find(platform.begin(), platform.end(), name) != platform.end(); };
-  writesPose = listed(representationName<RobotPose>());
-  writesSide = listed(representationName<SideConfidence>());
   if(options.cameras.empty())
     throw CameraError("NAO platform: no camera selected");
   start = now();
@@ -104,22 +98,7 @@ void NaoRobot::writeFrame(Blackboard& blackboard)
     blackboard.provide<JointAngles>() = JointAngles{0.f, 0.f, time};
   blackboard.provide<InertialData>() = inertial;
   blackboard.provide<TorsoMatrix>() = torsoMatrixFromInertial(inertial, dimensions);
-
-  if(writesPose)
-  {
-    RobotPose& pose = blackboard.provide<RobotPose>();
-    pose = RobotPose{};
-    pose.timestamp = time;
-    if(options.knownPose)
-    {
-      pose.pose = *options.knownPose;
-      pose.covariance = Eigen::Matrix3f::Identity() * 1e-4f;
-      pose.isValid = true;
-      pose.validity = 1.f;
-    }
-  }
-  if(writesSide)
-    blackboard.provide<SideConfidence>().confidence = options.knownPose ? 1.f : 0.5f;
+  blackboard.provide<OdometryData>() = OdometryData{Pose2f(), time};
 }
 
 void NaoRobot::applyRequests(const Blackboard& blackboard)

@@ -1,9 +1,9 @@
 // The real NAO as a platform: before each cycle it writes the next camera image (Image,
 // CameraInfo, FrameInfo) and what the body senses at that moment (JointAngles,
 // InertialData, TorsoMatrix: from LoLA on a V6), and after it applies HeadMotionRequest.
-// Where modules.json lists RobotPose and SideConfidence as platform outputs (no
-// SelfLocator yet) it writes the pose the robot was placed at, if one is given (then the
-// background compass learns), else an invalid pose.
+// There is no motion engine yet, so the body does not walk: its OdometryData stays where it
+// started. Nothing writes GameState yet (no GameController client): it keeps its default,
+// INITIAL. Where the robot is, the modules say (the SelfLocator).
 #pragma once
 
 #include "Framework/Blackboard.h"
@@ -12,10 +12,8 @@
 #include "Platform/Nao/NaoCamera.h"
 #include "Representations/Configuration/RobotDimensions.h"
 #include "Representations/Infrastructure/CameraInfo.h"
-#include "Libs/Math/Pose2f.h"
 
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,8 +43,7 @@ TESSERA_SERIALIZE(NaoPlatformParameters, upperCameraDevice, lowerCameraDevice, f
 struct NaoRobotOptions
 {
   std::vector<CameraId> cameras = {CameraId::upper}; // both: alternate upper and lower, a cycle each
-  bool lola = true;                // false: no joint or inertial sensors (head assumed straight, robot upright)
-  std::optional<Pose2f> knownPose; // where the robot was placed, own team's field frame
+  bool lola = true; // false: no joint or inertial sensors (head assumed straight, robot upright)
 };
 
 /** The camera device to use: `configured`, or the first of `candidates` that exists (else the last,
@@ -56,12 +53,9 @@ std::string cameraDevice(const std::string& configured, const std::vector<std::s
 class NaoRobot
 {
 public:
-  /**
-   * Opens the cameras and connects to LoLA; a device that is missing or refuses is an
-   * error naming it. `platform` is what modules.json says the platform writes.
-   */
+  /** Opens the cameras and connects to LoLA; a device that is missing or refuses is an error naming it. */
   NaoRobot(const NaoPlatformParameters& parameters, const CameraIntrinsics& intrinsics,
-           const RobotDimensions& dimensions, const std::vector<std::string>& platform, const NaoRobotOptions& options);
+           const RobotDimensions& dimensions, const NaoRobotOptions& options);
 
   /** Waits for the next image and writes the platform's representations. */
   void writeFrame(Blackboard& blackboard);
@@ -76,7 +70,6 @@ private:
   CameraIntrinsics intrinsics;
   RobotDimensions dimensions;
   NaoRobotOptions options;
-  bool writesPose = false, writesSide = false;
   std::vector<std::unique_ptr<NaoCamera>> cameras;
   std::unique_ptr<LolaBody> body;
   std::size_t nextCamera = 0;

@@ -8,28 +8,21 @@
 #include "Representations/Infrastructure/JointAngles.h"
 #include "Representations/MotionControl/HeadMotionRequest.h"
 #include "Representations/MotionControl/MotionRequest.h"
-#include "Representations/Modeling/RobotPose.h"
-#include "Representations/Modeling/SideConfidence.h"
 #include "Representations/MotionControl/OdometryData.h"
 #include "Representations/Perception/TorsoMatrix.h"
 
-#include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace tessera
 {
-SimulatedRobot::SimulatedRobot(World& world, Renderer& renderer, int robotIndex, const CameraIntrinsics& intrinsics,
-                               const std::vector<std::string>& platformRepresentations)
+SimulatedRobot::SimulatedRobot(World& world, Renderer& renderer, int robotIndex, const CameraIntrinsics& intrinsics)
     : world(world), renderer(renderer), index(robotIndex), intrinsics(intrinsics),
       imageNoise(world.scene().noise.enabled ? world.scene().noise.image : ImageNoiseLevels{0.f, 0.f},
                  robotRandom(world.scene().seed, world.robots().at(static_cast<std::size_t>(robotIndex)).team,
                              world.robots().at(static_cast<std::size_t>(robotIndex)).number, NoiseSource::image))
 {
-  auto listed = [&](const char* name) {
-    return std::find(platformRepresentations.begin(), platformRepresentations.end(), name) != platformRepresentations.end();
-  };
-  oraclePose = listed(representationName<RobotPose>());
-  oracleSide = listed(representationName<SideConfidence>());
   if(robotIndex < 0 || robotIndex >= static_cast<int>(world.robots().size()))
     throw std::out_of_range("SimulatedRobot: the world has no robot " + std::to_string(robotIndex));
 }
@@ -76,18 +69,6 @@ void SimulatedRobot::writeFrame(Blackboard& blackboard, CameraId camera, Rendere
   trueBall.velocity = toTeamFrame(Eigen::Vector2f(ball.velocity.head<2>()));
   trueBall.relative = robot.pose.inverse() * Eigen::Vector2f(ball.position.head<2>());
   trueBall.timestamp = time;
-
-  if(oraclePose)
-  {
-    RobotPose& pose = blackboard.provide<RobotPose>();
-    pose.pose = toTeamFrame(robot.pose);
-    pose.covariance = Eigen::Matrix3f::Identity() * 1e-6f;
-    pose.isValid = true;
-    pose.validity = 1.f;
-    pose.timestamp = time;
-  }
-  if(oracleSide)
-    blackboard.provide<SideConfidence>().confidence = 1.f;
 }
 
 void SimulatedRobot::applyRequests(const Blackboard& blackboard)

@@ -4,8 +4,8 @@
 // inertial unit's angles (the body's own when the scene's noise is off) — into the robot's
 // blackboard, plus ground truth (GroundTruthRobotPose, GroundTruthBall) in the robot's own team
 // frame (team 2 sees the global frame rotated by pi). It applies the robot's MotionRequest and
-// HeadMotionRequest to the simulated body. Where the module graph has the platform write
-// RobotPose and SideConfidence (no SelfLocator yet), it writes them from ground truth.
+// HeadMotionRequest to the simulated body. What the robot believes (RobotPose, SideConfidence)
+// is the modules' business: the SelfLocator's, or the OraclePoseProvider's from ground truth.
 #pragma once
 
 #include "Framework/Blackboard.h"
@@ -16,20 +16,13 @@
 #include "Libs/Math/Pose2f.h"
 
 #include <cstdint>
-#include <string>
-#include <vector>
 
 namespace tessera
 {
 class SimulatedRobot
 {
 public:
-  /**
-   * `platformRepresentations` is the module graph's platform list (ModulesConfig::platform):
-   * RobotPose and SideConfidence are written (as oracles from ground truth) only if it names them.
-   */
-  SimulatedRobot(World& world, Renderer& renderer, int robotIndex, const CameraIntrinsics& intrinsics,
-                 const std::vector<std::string>& platformRepresentations = {});
+  SimulatedRobot(World& world, Renderer& renderer, int robotIndex, const CameraIntrinsics& intrinsics);
 
   /** Renders `camera` as the world is now and writes the frame's representations. */
   void writeFrame(Blackboard& blackboard, CameraId camera) { writeFrame(blackboard, camera, renderer); }
@@ -54,6 +47,5 @@ private:
   CameraIntrinsics intrinsics;
   ImageNoise imageNoise;
   std::int64_t frames = 0;
-  bool oraclePose = false, oracleSide = false;
 };
 } // namespace tessera

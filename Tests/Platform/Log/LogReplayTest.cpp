@@ -149,6 +149,28 @@ TEST_F(LogReplayTest, SeekAndStep)
   EXPECT_THROW(replay.seek(11), LogError);
 }
 
+TEST_F(LogReplayTest, AGraphWhosePlatformTheLogLacksIsAnErrorThatSaysWhatToDo)
+{
+  const Config config = Config::fromRoot(root);
+  {
+    Logger logger({"ReplaySquare"}, config, root / "squares.log");
+    Blackboard blackboard;
+    blackboard.provide<ReplaySquare>();
+    logger.record(blackboard, 0);
+  }
+  try
+  {
+    LogReplay replay(root / "squares.log", config);
+    FAIL() << "expected a LogError";
+  }
+  catch(const LogError& e)
+  {
+    EXPECT_THAT(e.what(), HasSubstr("squares.log: does not hold FrameInfo, which the platform provides in " +
+                                    (root / "Scenarios/Default/modules.json").string()));
+    EXPECT_THAT(e.what(), HasSubstr("replay it in a scenario whose platform it holds (--scenario)"));
+  }
+}
+
 TEST_F(LogReplayTest, FeedingWhatTheLogLacksIsAnError)
 {
   const Config config = Config::fromRoot(root);

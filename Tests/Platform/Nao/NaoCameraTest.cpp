@@ -103,7 +103,7 @@ TEST(NaoRobot, WithoutCamerasTheErrorNamesTheDevice)
   parameters.upperCameraDevice = "/dev/tessera-no-such-video0";
   try
   {
-    NaoRobot robot(parameters, CameraIntrinsics{}, RobotDimensions{}, {}, NaoRobotOptions{});
+    NaoRobot robot(parameters, CameraIntrinsics{}, RobotDimensions{}, NaoRobotOptions{});
     FAIL() << "a robot without cameras started";
   }
   catch(const CameraError& e)

@@ -32,11 +32,11 @@ RenderedTiles render(const Pose2f& pose, float headYaw)
   const int index = world.findRobot(1, 1);
   world.placeRobot(index, pose);
   world.robots()[static_cast<std::size_t>(index)].headYaw = headYaw;
-  Config config = Config::fromRoot(TESSERA_SOURCE_DIR "/Config", {"Default", "Lab2012", "Default"});
+  Config config = Config::fromRoot(TESSERA_SOURCE_DIR "/Config", {"Default", "Lab2012", "Oracle"});
   config.setOverride("backgroundMatcher", {{"loadModel", false}, {"saveModel", false}});
   const ModulesConfig modules = ModulesConfig::load(config);
   Cycle cycle(config, modules);
-  SimulatedRobot robot(world, renderer, index, cycle.blackboard().get<CameraIntrinsics>(), modules.platform);
+  SimulatedRobot robot(world, renderer, index, cycle.blackboard().get<CameraIntrinsics>());
   robot.writeFrame(cycle.blackboard(), CameraId::upper);
   cycle.run();
   return {cycle.blackboard().get<Image>(), cycle.blackboard().get<BackgroundTiles>(),

@@ -93,7 +93,7 @@ Match play(bool mirrored, const Pose2f& start, const Eigen::Vector2f& ball, doub
   CameraIntrinsics tiny; // nothing looks at the image
   tiny.upper.width = 16;
   tiny.upper.height = 12;
-  SimulatedRobot robot(world, renderer, 0, tiny, modules.platform);
+  SimulatedRobot robot(world, renderer, 0, tiny);
 
   const FieldDimensions& field = scene.field;
   const float inside = field.halfLength() + field.ballRadius; // the whole ball behind the line
@@ -125,8 +125,11 @@ Match play(bool mirrored, const Pose2f& start, const Eigen::Vector2f& ball, doub
     model.velocity = Eigen::Rotation2Df(-truth.pose.rotation) * trueBall.velocity;
     model.lastSeen = trueBall.timestamp;
     model.isValid = true;
-    if(mirrored)
-      board.provide<RobotPose>().pose = truth.pose.mirrored();
+    RobotPose& pose = board.provide<RobotPose>();
+    pose.pose = mirrored ? truth.pose.mirrored() : truth.pose;
+    pose.isValid = true;
+    pose.validity = 1.f;
+    pose.timestamp = truth.timestamp;
 
     cycle.run();
     const bool kick = board.get<MotionRequest>().kick;

@@ -179,28 +179,49 @@ TEST(SimulatedRobot, GroundTruthIsInTheRobotsTeamFrame)
   EXPECT_NEAR(two.get<GroundTruthBall>().relative.x(), 1.8f, 1e-4f);
   EXPECT_NEAR(two.get<GroundTruthBall>().relative.y(), -0.5f, 1e-4f);
   EXPECT_FALSE(two.get<InertialData>().fallen);
-  EXPECT_FALSE(two.contains("RobotPose")); // not asked for: a SelfLocator provides it
+  EXPECT_FALSE(two.contains("RobotPose")); // never the platform's: a module provides it
+  EXPECT_FALSE(two.contains("SideConfidence"));
 }
 
-TEST(SimulatedRobot, DefaultGraphGetsOraclePoseFromThePlatform)
+namespace
+{
+/** One frame of red 2 (global (1.2, -0.8) facing -x) through the graph of `scenario`. */
+Pose2f poseInScenario(const std::string& scenario, float* sideConfidence = nullptr)
 {
   const Scene scene = lab();
   World world(scene);
   Renderer renderer(scene);
-  const Config config = Config::fromRoot(TESSERA_SOURCE_DIR "/Config");
-  const ModulesConfig modules = ModulesConfig::load(config);
-  SimulatedRobot red(world, renderer, world.findRobot(2, 2), CameraIntrinsics{}, modules.platform);
-  Cycle cycle(config, modules);
+  const Config config = Config::fromRoot(TESSERA_SOURCE_DIR "/Config", {"Default", "Default", scenario});
+  Cycle cycle(config);
+  SimulatedRobot red(world, renderer, world.findRobot(2, 2), CameraIntrinsics{});
   red.writeFrame(cycle.blackboard(), CameraId::upper);
-  cycle.run(); // the whole default graph runs on a simulated frame
-  if(std::find(modules.platform.begin(), modules.platform.end(), "RobotPose") == modules.platform.end())
-    GTEST_SKIP() << "the default graph has its own SelfLocator";
-  // Red 2 at global (1.2, -0.8) facing -x: (-1.2, 0.8) facing +x in red's frame.
-  const RobotPose& pose = cycle.blackboard().get<RobotPose>();
-  EXPECT_TRUE(pose.isValid);
-  EXPECT_NEAR(pose.pose.translation.x(), -1.2f, 1e-5f);
-  EXPECT_NEAR(pose.pose.translation.y(), 0.8f, 1e-5f);
-  EXPECT_NEAR(std::abs(pose.pose.rotation), 0.f, 1e-4f);
+  cycle.run();
+  if(sideConfidence)
+    *sideConfidence = cycle.blackboard().get<SideConfidence>().confidence;
+  EXPECT_TRUE(cycle.blackboard().get<RobotPose>().isValid) << scenario;
+  return cycle.blackboard().get<RobotPose>().pose;
+}
+} // namespace
+
+TEST(SimulatedRobot, TheOracleScenarioKnowsThePoseInTheTeamFrame)
+{
+  // Red 2 at global (1.2, -0.8) facing -x is at (-1.2, 0.8) facing +x in red's frame.
+  float side = 0.f;
+  const Pose2f pose = poseInScenario("Oracle", &side);
+  EXPECT_NEAR(pose.translation.x(), -1.2f, 1e-5f);
+  EXPECT_NEAR(pose.translation.y(), 0.8f, 1e-5f);
+  EXPECT_NEAR(std::abs(pose.rotation), 0.f, 1e-4f);
+  EXPECT_EQ(side, 1.f);
+}
+
+TEST(SimulatedRobot, TheDefaultGraphRunsOnASimulatedFrame)
+{
+  // The pose is the SelfLocator's first estimate, not the truth at (-1.2, 0.8): its start on a
+  // side line of the own half (the 6 x 4 m field's at y = +-2), facing into the field.
+  const Pose2f pose = poseInScenario("Default");
+  EXPECT_LT(pose.translation.x(), 0.f);
+  EXPECT_NEAR(std::abs(pose.translation.y()), 2.f, 0.3f);
+  EXPECT_LT(pose.translation.y() * std::sin(pose.rotation), 0.f);
 }
 
 TEST(SimulatedRobot, AppliesMotionAndHeadRequests)
