@@ -31,7 +31,7 @@ for log in "${logs[@]}"; do
   for program in replay tessera; do
     replay_option=$([ "$program" = tessera ] && echo --replay || true)
     status=0
-    qemu-i386 "$bin/$program" $replay_option "$log" --expect "$expected" >"$work/$name.$program.txt" 2>&1 || status=$?
+    qemu-i386 "$bin/$program" $replay_option "$log" --scenario Replay --expect "$expected" >"$work/$name.$program.txt" 2>&1 || status=$?
     # The apps' exit status: 0 the outputs match, 1 they differ, anything else the run failed.
     case "$status" in
       0) echo "verify-nao: $name: 32-bit $program: $(grep '^PASSED' "$work/$name.$program.txt")"; continue ;;

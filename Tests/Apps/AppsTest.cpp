@@ -138,7 +138,7 @@ TEST_F(Apps, AnUnreadableInputExitsTwo)
 TEST_F(Apps, OutputsThatDifferFromTheExpectationsExitOne)
 {
   const std::string log = logs + "labStanding.log", expected = logs + "labStanding.expected.json";
-  EXPECT_EQ(run("replay", log + " --expect " + expected).status, 0);
+  EXPECT_EQ(run("replay", log + " --scenario Replay --expect " + expected).status, 0);
   // The same expectations but for one number: the replay differs there.
   nlohmann::json changed = nlohmann::json::parse(readText(expected));
   changed["frames"][0]["BackgroundTiles"]["robotPose"]["rotation"] = 1.0;
@@ -147,7 +147,7 @@ TEST_F(Apps, OutputsThatDifferFromTheExpectationsExitOne)
   for(const std::string& app : {"replay " + log, "tessera --replay " + log})
   {
     const Result result =
-        run(app.substr(0, app.find(' ')), app.substr(app.find(' ') + 1) + " --expect " + file.string());
+        run(app.substr(0, app.find(' ')), app.substr(app.find(' ') + 1) + " --scenario Replay --expect " + file.string());
     EXPECT_EQ(result.status, 1) << app << ": " << result.err;
     EXPECT_NE(result.out.find("FAILED"), std::string::npos) << app;
   }
@@ -167,7 +167,7 @@ TEST_F(Apps, PerceptionDebugTakesOnlyACameraItHas)
 // and light ones lighter, by up to 16 levels.)
 TEST_F(Apps, LogtoolImagesHaveTheColoursSimshotRenders)
 {
-  const std::string selection = " --robot Regression --location Default --scenario Default";
+  const std::string selection = " --robot Regression --location Default --scenario Oracle";
   const std::string log = (folder / "one.log").string();
   ASSERT_EQ(run("simrecord", "Scenes/Lab2012.json --frames 1 --out " + log + selection).status, 0);
   ASSERT_EQ(run("logtool", "images " + log + " " + (folder / "images").string()).status, 0);

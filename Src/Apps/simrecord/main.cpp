@@ -43,7 +43,7 @@ int record(CommandLine& line)
   const int index = placement.apply(world);
   const ModulesConfig modules = ModulesConfig::load(config);
   Cycle cycle(config, modules);
-  SimulatedRobot robot(world, renderer, index, cycle.blackboard().get<CameraIntrinsics>(), modules.platform);
+  SimulatedRobot robot(world, renderer, index, cycle.blackboard().get<CameraIntrinsics>());
   Logger logger(config, logFile,
                 {{"app", "simrecord"}, {"scene", sceneFile}, {"player", {placement.team, placement.number}}});
 
