@@ -145,8 +145,8 @@ int runRobot(CommandLine& line)
   {
     SelfLocatorParameters locator;
     config.loadInto("selfLocator", locator);
-    locator.initialPlacement = InitialPlacement::startPose;
-    locator.startPose = *placedAt;
+    locator.filter.initialPlacement = InitialPlacement::startPose;
+    locator.filter.startPose = *placedAt;
     robotConfig.setOverride("selfLocator", nlohmann::json(locator));
   }
   Cycle cycle(robotConfig);
