@@ -1,8 +1,10 @@
 // logtool: looks into a log without running anything: its header, its frames and what
-// they hold, one representation as JSON, its images as PNG, a range cut into a new log.
+// they hold, one representation as JSON, its images as PNG, a range cut into a new log, the
+// whole log as MCAP for Foxglove or Lichtblick.
 #include "Framework/App.h"
 #include "Libs/Colour/FullRangeYuv.h"
 #include "Platform/Log/LogFile.h"
+#include "Platform/Log/McapExport.h"
 #include "Representations/Infrastructure/Image.h"
 
 #include <filesystem>
@@ -18,7 +20,8 @@ const char* usage = "usage: logtool info LOG\n"
                     "       logtool list LOG\n"
                     "       logtool dump LOG FRAME [REPRESENTATION]   (FRAME: 0-based position)\n"
                     "       logtool images LOG DIR [REPRESENTATION]   (default Image; one PNG a frame)\n"
-                    "       logtool cut LOG OUT FIRST LAST\n";
+                    "       logtool cut LOG OUT FIRST LAST\n"
+                    "       logtool mcap LOG OUT.mcap   (every representation a channel; opens in Foxglove)\n";
 
 /** Binary blobs (pixels) shown by their size, so that a dump stays readable. */
 nlohmann::json readable(const nlohmann::json& value)
@@ -96,7 +99,7 @@ int inspect(CommandLine& line)
 {
   // Each command's arguments, the command and the log included: the fewest and the most.
   const std::map<std::string, std::pair<std::size_t, std::size_t>> arguments = {
-      {"info", {2, 2}}, {"list", {2, 2}}, {"dump", {3, 4}}, {"images", {3, 4}}, {"cut", {5, 5}}};
+      {"info", {2, 2}}, {"list", {2, 2}}, {"dump", {3, 4}}, {"images", {3, 4}}, {"cut", {5, 5}}, {"mcap", {3, 3}}};
   const std::vector<std::string> args = line.positional(2, 5);
   const std::string& command = args[0];
   const auto known = arguments.find(command);
@@ -122,6 +125,12 @@ int inspect(CommandLine& line)
     const LogFrame frame = log.frame(frameIndex);
     const nlohmann::json& value = args.size() == 4 ? representation(frame, args[3]) : frame.representations;
     std::cout << readable(value).dump(2) << "\n";
+  }
+  else if(command == "mcap")
+  {
+    std::cout << exportLog(log, args[2]) << " messages written to " << args[2] << "\n";
+    if(!log.damage().empty())
+      std::cerr << "logtool: " << log.damage() << "; the frames before it are in " << args[2] << "\n";
   }
   else
     writeImages(log, args[2], args.size() == 4 ? args[3] : "Image");

@@ -1,0 +1,26 @@
+// A log as MCAP channels that Foxglove and Lichtblick open: every logged representation as
+// JSON on the topic /<Representation> (binary blobs as base64 strings), stamped with the
+// frame's FrameInfo time; images (values with YUYV pixels) as foxglove.RawImage, and the
+// poses (RobotPose, GroundTruthRobotPose) also as foxglove.PoseInFrame on
+// /<Representation>/pose in the frame "field" (the robot's own team's field frame).
+// RobotPose, GroundTruthRobotPose and FrameInfo get JSON schemas of their fields; the other
+// representations the generic {"type": "object"}.
+#pragma once
+
+#include "Libs/Mcap/Foxglove.h"
+#include "Platform/Log/LogFile.h"
+
+#include <cstdint>
+#include <string>
+
+namespace tessera
+{
+/**
+ * Writes the frames of `log` into `out`, each topic prefixed with `topicPrefix` (e.g.
+ * "/team1-2" when several robots' logs share a file). Returns the messages written.
+ */
+std::uint64_t exportLog(const LogReader& log, foxglove::JsonMcap& out, const std::string& topicPrefix = "");
+
+/** `log` alone into the MCAP file `file`; returns the messages written. */
+std::uint64_t exportLog(const LogReader& log, const std::filesystem::path& file);
+} // namespace tessera
