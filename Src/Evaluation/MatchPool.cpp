@@ -1,5 +1,6 @@
 #include "Evaluation/MatchPool.h"
 
+#include "Evaluation/MatchMcap.h"
 #include "Evaluation/MatchPlots.h"
 #include "Evaluation/MatchReport.h"
 
@@ -75,6 +76,8 @@ private:
     writeJsonFile(match.directory / "match.json", matchOutcome(result, setup.statistics));
     writeJsonFile(match.directory / "timing.json", matchTiming(result));
     writeMatchPlots(result, setup.statistics, match.directory);
+    if(match.mcap)
+      writeMatchMcap(result, setup.statistics, match.directory / "match.mcap", setup.logDirectory);
     progress.state = 2;
   }
   catch(const std::exception& e)

@@ -15,6 +15,7 @@ struct PoolMatch
 {
   MatchSetup setup;                // its progress callback is the pool's
   std::filesystem::path directory; // match.json, timing.json, plots and tracks; error.txt if it fails
+  bool mcap = false;               // also match.mcap (MatchMcap.h)
 };
 
 struct PoolRun

@@ -19,8 +19,8 @@ namespace
 {
 const char* usage =
     "usage: simmatch [--scene SCENE.json] [--scenario NAME | --compare A,B,...] [--duration S] [--seed N]\n"
-    "                [--matches K] [--jobs J] [--threads T] [--players N] [--out DIR] [--log] [--snapshot S]\n"
-    "                [--min-tiles N]\n"
+    "                [--matches K] [--jobs J] [--threads T] [--players N] [--out DIR] [--log] [--mcap]\n"
+    "                [--snapshot S] [--min-tiles N]\n"
     "                [--config DIR] [--robot R] [--location L]\n"
     "Plays K matches of the scene (seeds N .. N+K-1) with each robot running the scenario's module\n"
     "graph, and writes report.json, report.md, timing.json and per match plots into DIR.\n"
@@ -35,6 +35,8 @@ const char* usage =
     "  --location   Config/Locations/<L> for the robots (default: the one the scene names)\n"
     "  --out        default Build/Reports/simmatch\n"
     "  --log        a log per robot (logger.json's selection) in DIR/match-<seed>/logs\n"
+    "  --mcap       the match as an MCAP timeline for Foxglove/Lichtblick in DIR/match-<seed>/match.mcap\n"
+    "               (poses, ball, referee events, the field; with --log also the logged representations)\n"
     "  --snapshot   time (s) of the camera figure (default mid-match); --min-tiles N for the compass statistics\n"
     "  --report-only  plays nothing: writes the reports again from DIR's match-*/match.json (same options)\n"
     "A progress bar (simulated time, real-time factor) is drawn when stderr is a terminal.\n";
@@ -52,6 +54,7 @@ struct Options
   int players = 0;
   std::filesystem::path out = "Build/Reports/simmatch";
   bool log = false;
+  bool mcap = false;
   bool reportOnly = false;
   double snapshot = -1.0;
   std::filesystem::path configRoot = "Config";
@@ -100,6 +103,7 @@ Options parse(std::vector<std::string> args)
   o.players = line.count("--players", 0, 1);
   o.out = line.value("--out", o.out.string());
   o.log = line.flag("--log");
+  o.mcap = line.flag("--mcap");
   o.reportOnly = line.flag("--report-only");
   o.snapshot = line.number("--snapshot", o.snapshot);
   o.statistics.minCompassTiles = line.count("--min-tiles", o.statistics.minCompassTiles, 1);
@@ -163,6 +167,7 @@ int simulate(CommandLine& line)
       match.directory = (o.compare ? o.out / scenario : o.out) / ("match-" + std::to_string(setup.seed));
       if(o.log)
         setup.logDirectory = match.directory / "logs";
+      match.mcap = o.mcap;
       matches.push_back(match);
     }
   std::filesystem::create_directories(o.out);
