@@ -11,6 +11,8 @@ apt_install "${packages[@]}"
 if [ -x "$TESSERA_ROOT/Util/fetchBackdrops.sh" ]; then
   "$TESSERA_ROOT/Util/fetchBackdrops.sh"
 fi
+# The independent MCAP reader of the tests (npm; after fetchBackdrops.sh, which installs npm if missing).
+"$TESSERA_ROOT/Util/installMcapReader.sh"
 
 cmake -S "$TESSERA_ROOT" -B "$TESSERA_BUILD" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
 cmake --build "$TESSERA_BUILD" -j "$TESSERA_JOBS"

@@ -42,6 +42,16 @@ if(NOT TESSERA_ROBOT_ONLY)
   target_link_libraries(testApps PRIVATE opencv_imgcodecs)
 endif()
 
+# MCAP files of logtool and simmatch read back by an independent reader (@mcap/core on node;
+# skipped where Util/installMcapReader.sh has not installed it).
+if(NOT TESSERA_ROBOT_ONLY)
+  add_test(NAME Apps.McapRoundTrip
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Apps/Mcap/mcapRoundTrip.sh $<TARGET_FILE_DIR:logtool>
+                   ${CMAKE_BINARY_DIR}/McapRoundTrip
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Apps.McapRoundTrip PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
+
 # Tests/Benchmarks/*.cpp -> bench (not part of ctest). Benchmarks compare with OpenCV and
 # measure the simulator, so a robot-only build has none.
 if(TESSERA_BUILD_BENCHMARKS AND NOT TESSERA_ROBOT_ONLY)

@@ -1,10 +1,12 @@
 #include "Evaluation/MatchMcap.h"
 
+#include "Libs/Colour/FullRangeYuv.h"
 #include "Libs/Mcap/Foxglove.h"
 #include "Platform/Log/McapExport.h"
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/imgcodecs.hpp>
 
 namespace tessera
 {
@@ -105,6 +107,17 @@ std::string describe(const RefereeEvent& e)
   return text;
 }
 
+/** Logged camera images as JPEG (quality 90): raw, a match's images would be gigabytes; the logs keep them lossless. */
+json jpegImage(std::uint64_t ns, const Image& image)
+{
+  cv::Mat bgr(image.height, image.width, CV_8UC3);
+  yuyvToBgr(image.yuyv.data(), image.width, image.height, bgr.data);
+  std::vector<std::uint8_t> jpeg;
+  if(!cv::imencode(".jpg", bgr, jpeg, {cv::IMWRITE_JPEG_QUALITY, 90}))
+    throw std::runtime_error("cannot encode a camera image as JPEG");
+  return foxglove::compressedImage(ns, json(image.camera).get<std::string>(), "jpeg", jpeg);
+}
+
 json stateOf(const RobotFrame& f, const StatisticsParameters& parameters)
 {
   const bool flipped = f.estimateValid && isFlipped(f.estimate, f.truth, parameters.metresPerRadian);
@@ -200,7 +213,7 @@ void writeMatchMcap(const MatchResult& match, const StatisticsParameters& parame
         logs.push_back(entry.path());
     std::sort(logs.begin(), logs.end());
     for(const std::filesystem::path& log : logs)
-      exportLog(LogReader(log), out, "/" + log.stem().string());
+      exportLog(LogReader(log), out, "/" + log.stem().string(), jpegImage);
   }
   writer.close();
 }

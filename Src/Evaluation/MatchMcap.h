@@ -8,7 +8,8 @@
 //   /team<T>-<N>/state     JSON: what the statistics see each frame (phase, flipped, errors, compass)
 //   /ball                  foxglove.PoseInFrame
 //   /referee               foxglove.Log, one a referee event; /referee/events the events as JSON
-//   /team<T>-<N>/<Representation>  what each robot logged, if the match was logged (McapExport.h)
+//   /team<T>-<N>/<Representation>  what each robot logged, if the match was logged (McapExport.h;
+//                          camera images as JPEG foxglove.CompressedImage)
 #pragma once
 
 #include "Evaluation/Match.h"

@@ -99,10 +99,20 @@ json sceneUpdateSchema()
   return object("foxglove.SceneUpdate", {{"deletions", arrayOf(deletion)}, {"entities", arrayOf(entity)}});
 }
 
+/** Metres and quaternions to the micrometre: floats' noise digits would double the file. */
+double rounded(double value)
+{
+  return std::round(value * 1e6) / 1e6;
+}
+
+json point(const Eigen::Vector3f& p)
+{
+  return {{"x", rounded(p.x())}, {"y", rounded(p.y())}, {"z", rounded(p.z())}};
+}
+
 json primitivePose(const Eigen::Vector3f& at)
 {
-  return {{"position", {{"x", at.x()}, {"y", at.y()}, {"z", at.z()}}},
-          {"orientation", {{"x", 0.0}, {"y", 0.0}, {"z", 0.0}, {"w", 1.0}}}};
+  return {{"position", point(at)}, {"orientation", {{"x", 0.0}, {"y", 0.0}, {"z", 0.0}, {"w", 1.0}}}};
 }
 } // namespace
 
@@ -162,6 +172,15 @@ json rawImage(std::uint64_t ns, const std::string& frame, int width, int height,
           {"data", base64(data.data(), data.size())}};
 }
 
+json compressedImage(std::uint64_t ns, const std::string& frame, const std::string& format,
+                     const std::vector<std::uint8_t>& data)
+{
+  return {{"timestamp", timestamp(ns)},
+          {"frame_id", frame},
+          {"data", base64(data.data(), data.size())},
+          {"format", format}};
+}
+
 json log(std::uint64_t ns, int level, const std::string& message, const std::string& name)
 {
   return {
@@ -185,7 +204,7 @@ json lineList(const std::vector<Eigen::Vector3f>& points, float thickness, const
 {
   json list = json::array();
   for(const Eigen::Vector3f& p : points)
-    list.push_back({{"x", p.x()}, {"y", p.y()}, {"z", p.z()}});
+    list.push_back(point(p));
   return {{"type", 2},
           {"pose", primitivePose(Eigen::Vector3f::Zero())},
           {"thickness", thickness},
@@ -235,6 +254,11 @@ const json& schema(const std::string& name)
                                      {"encoding", string()},
                                      {"step", integer()},
                                      {"data", {{"type", "string"}, {"contentEncoding", "base64"}}}});
+    s["foxglove.CompressedImage"] =
+        object("foxglove.CompressedImage", {{"timestamp", timeSchema()},
+                                            {"frame_id", string()},
+                                            {"data", {{"type", "string"}, {"contentEncoding", "base64"}}},
+                                            {"format", string()}});
     s["foxglove.Log"] = object("foxglove.Log", {{"timestamp", timeSchema()},
                                                 {"level", integer()},
                                                 {"message", string()},

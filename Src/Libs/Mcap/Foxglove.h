@@ -34,6 +34,9 @@ nlohmann::json poseInFrame(std::uint64_t ns, const std::string& frame, const Pos
 /** foxglove.RawImage; `encoding` as Foxglove names it, e.g. "yuyv"; `step` bytes a row. */
 nlohmann::json rawImage(std::uint64_t ns, const std::string& frame, int width, int height, const std::string& encoding,
                         int step, const std::vector<std::uint8_t>& data);
+/** foxglove.CompressedImage; `format` "jpeg" or "png", `data` the encoded file. */
+nlohmann::json compressedImage(std::uint64_t ns, const std::string& frame, const std::string& format,
+                               const std::vector<std::uint8_t>& data);
 /** foxglove.Log; level 1 debug, 2 info, 3 warning, 4 error, 5 fatal. */
 nlohmann::json log(std::uint64_t ns, int level, const std::string& message, const std::string& name);
 
@@ -48,7 +51,8 @@ nlohmann::json text(const Eigen::Vector3f& at, const std::string& text, float si
 /** foxglove.SceneUpdate of `entities`, deleting nothing. */
 nlohmann::json sceneUpdate(const nlohmann::json& entities);
 
-/** The JSON schema of "foxglove.PoseInFrame", "foxglove.RawImage", "foxglove.Log" or "foxglove.SceneUpdate". */
+/** The JSON schema of "foxglove.PoseInFrame", "foxglove.RawImage", "foxglove.CompressedImage", "foxglove.Log" or
+ * "foxglove.SceneUpdate". */
 const nlohmann::json& schema(const std::string& name);
 
 /** JSON channels on an McapWriter: a topic's channel (and its schema, shared by name) is added when first written. */

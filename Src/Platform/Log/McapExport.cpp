@@ -64,7 +64,8 @@ bool isYuyvImage(const json& value)
 }
 } // namespace
 
-std::uint64_t exportLog(const LogReader& log, foxglove::JsonMcap& out, const std::string& topicPrefix)
+std::uint64_t exportLog(const LogReader& log, foxglove::JsonMcap& out, const std::string& topicPrefix,
+                        const McapImageEncoder& encoder)
 {
   std::uint64_t written = 0;
   double time = 0.0; // a frame without FrameInfo keeps the last frame's time
@@ -78,6 +79,12 @@ std::uint64_t exportLog(const LogReader& log, foxglove::JsonMcap& out, const std
     for(const auto& [name, value] : values.items())
     {
       const std::string topic = topicPrefix + "/" + name;
+      if(isYuyvImage(value) && encoder)
+      {
+        out.write(topic, "foxglove.CompressedImage", ns, encoder(ns, value.get<Image>()));
+        ++written;
+        continue;
+      }
       if(isYuyvImage(value))
       {
         const int width = value["width"].get<int>();

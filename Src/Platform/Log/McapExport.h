@@ -9,17 +9,24 @@
 
 #include "Libs/Mcap/Foxglove.h"
 #include "Platform/Log/LogFile.h"
+#include "Representations/Infrastructure/Image.h"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 
 namespace tessera
 {
+/** An image as a foxglove.CompressedImage message (at ns); the log layer has no image codec, its callers may. */
+using McapImageEncoder = std::function<nlohmann::json(std::uint64_t ns, const Image& image)>;
+
 /**
  * Writes the frames of `log` into `out`, each topic prefixed with `topicPrefix` (e.g.
- * "/team1-2" when several robots' logs share a file). Returns the messages written.
+ * "/team1-2" when several robots' logs share a file); images as foxglove.RawImage, or as
+ * foxglove.CompressedImage by `encoder` if it is given. Returns the messages written.
  */
-std::uint64_t exportLog(const LogReader& log, foxglove::JsonMcap& out, const std::string& topicPrefix = "");
+std::uint64_t exportLog(const LogReader& log, foxglove::JsonMcap& out, const std::string& topicPrefix = "",
+                        const McapImageEncoder& encoder = {});
 
 /** `log` alone into the MCAP file `file`; returns the messages written. */
 std::uint64_t exportLog(const LogReader& log, const std::filesystem::path& file);

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Installs the independent MCAP reader the tests check Tessera's MCAP files with: the npm
+# packages @mcap/core and @foxglove/schemas at the versions of Tests/Apps/Mcap/package-lock.json,
+# into Build/NodeModules/mcap (npm ci: exactly the locked versions, from the npm registry).
+# Idempotent: does nothing when that folder already holds the locked versions. Needs node and
+# npm (Make/packages.txt lists nodejs; Util/fetchBackdrops.sh installs npm where it is missing).
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+SOURCE="$ROOT/Tests/Apps/Mcap"
+TARGET="$ROOT/Build/NodeModules/mcap"
+
+fail() { echo "installMcapReader: $*" >&2; exit 1; }
+
+if [ -d "$TARGET/node_modules/@mcap/core" ] && cmp -s "$SOURCE/package-lock.json" "$TARGET/package-lock.json"; then
+  exit 0
+fi
+command -v npm >/dev/null || fail "npm not found; install npm (Debian: apt-get install npm) and re-run"
+mkdir -p "$TARGET"
+cp "$SOURCE/package.json" "$SOURCE/package-lock.json" "$TARGET/"
+echo "installMcapReader: installing @mcap/core and @foxglove/schemas into ${TARGET#$ROOT/}"
+(cd "$TARGET" && npm ci --silent --no-audit --no-fund >/dev/null) ||
+  fail "npm ci in $TARGET failed (is the npm registry reachable?)"
