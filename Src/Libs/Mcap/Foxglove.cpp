@@ -150,9 +150,9 @@ json colour(const Colour& c)
 
 json pose(const Pose2f& p, float z)
 {
-  return {
-      {"position", {{"x", p.translation.x()}, {"y", p.translation.y()}, {"z", z}}},
-      {"orientation", {{"x", 0.0}, {"y", 0.0}, {"z", std::sin(0.5 * p.rotation)}, {"w", std::cos(0.5 * p.rotation)}}}};
+  const double half = 0.5 * p.rotation;
+  return {{"position", point({p.translation.x(), p.translation.y(), z})},
+          {"orientation", {{"x", 0.0}, {"y", 0.0}, {"z", rounded(std::sin(half))}, {"w", rounded(std::cos(half))}}}};
 }
 
 json poseInFrame(std::uint64_t ns, const std::string& frame, const Pose2f& p, float z)
