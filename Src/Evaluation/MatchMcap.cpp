@@ -28,6 +28,12 @@ std::string robotName(const MatchRobot& robot)
   return "team" + std::to_string(robot.team) + "-" + std::to_string(robot.number);
 }
 
+/** The frame id of a team's field frame: what its robots log is in it. */
+std::string teamFrame(int team)
+{
+  return "team" + std::to_string(team) + "/field";
+}
+
 /** Team 2 sees the field turned by pi (Referee::toTeam). */
 Pose2f toGlobal(int team, const Pose2f& pose)
 {
@@ -193,6 +199,9 @@ void writeMatchMcap(const MatchResult& match, const StatisticsParameters& parame
     if(static_cast<double>(ns) * 1e-9 >= nextField)
     {
       out.write("/field", "foxglove.SceneUpdate", ns, fieldScene);
+      for(int team = 1; team <= 2; ++team)
+        out.write("/tf", "foxglove.FrameTransform", ns,
+                  foxglove::frameTransform(ns, "field", teamFrame(team), toGlobal(team, Pose2f())));
       nextField += 1.0;
     }
   }
@@ -213,7 +222,11 @@ void writeMatchMcap(const MatchResult& match, const StatisticsParameters& parame
         logs.push_back(entry.path());
     std::sort(logs.begin(), logs.end());
     for(const std::filesystem::path& log : logs)
-      exportLog(LogReader(log), out, "/" + log.stem().string(), jpegImage);
+    {
+      const LogReader reader(log);
+      const int team = reader.header().recordedWith.value("player", json::array({1, 0}))[0].get<int>();
+      exportLog(reader, out, {"/" + log.stem().string(), teamFrame(team)}, jpegImage);
+    }
   }
   writer.close();
 }

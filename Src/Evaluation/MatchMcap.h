@@ -9,7 +9,10 @@
 //   /ball                  foxglove.PoseInFrame
 //   /referee               foxglove.Log, one a referee event; /referee/events the events as JSON
 //   /team<T>-<N>/<Representation>  what each robot logged, if the match was logged (McapExport.h;
-//                          camera images as JPEG foxglove.CompressedImage)
+//                          camera images as JPEG foxglove.CompressedImage), its poses in the
+//                          frame "team<T>/field"
+//   /tf                    foxglove.FrameTransform: where team 1's and team 2's field frames are in
+//                          "field" (team 2's turned by pi), once a second
 #pragma once
 
 #include "Evaluation/Match.h"

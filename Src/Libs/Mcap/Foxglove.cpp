@@ -160,6 +160,16 @@ json poseInFrame(std::uint64_t ns, const std::string& frame, const Pose2f& p, fl
   return {{"timestamp", timestamp(ns)}, {"frame_id", frame}, {"pose", pose(p, z)}};
 }
 
+json frameTransform(std::uint64_t ns, const std::string& parent, const std::string& child, const Pose2f& p, float z)
+{
+  const json placed = pose(p, z);
+  return {{"timestamp", timestamp(ns)},
+          {"parent_frame_id", parent},
+          {"child_frame_id", child},
+          {"translation", placed["position"]},
+          {"rotation", placed["orientation"]}};
+}
+
 json rawImage(std::uint64_t ns, const std::string& frame, int width, int height, const std::string& encoding, int step,
               const std::vector<std::uint8_t>& data)
 {
@@ -246,6 +256,14 @@ const json& schema(const std::string& name)
     std::map<std::string, json> s;
     s["foxglove.PoseInFrame"] =
         object("foxglove.PoseInFrame", {{"timestamp", timeSchema()}, {"frame_id", string()}, {"pose", poseSchema()}});
+    s["foxglove.FrameTransform"] =
+        object("foxglove.FrameTransform",
+               {{"timestamp", timeSchema()},
+                {"parent_frame_id", string()},
+                {"child_frame_id", string()},
+                {"translation", vector3Schema("foxglove.Vector3")},
+                {"rotation",
+                 object("foxglove.Quaternion", {{"x", number()}, {"y", number()}, {"z", number()}, {"w", number()}})}});
     s["foxglove.RawImage"] =
         object("foxglove.RawImage", {{"timestamp", timeSchema()},
                                      {"frame_id", string()},

@@ -31,6 +31,9 @@ nlohmann::json colour(const Colour& c);
 nlohmann::json pose(const Pose2f& pose, float z = 0.f);
 
 nlohmann::json poseInFrame(std::uint64_t ns, const std::string& frame, const Pose2f& p, float z = 0.f);
+/** foxglove.FrameTransform: `child` is at `p` (and `z` above it) in `parent`. */
+nlohmann::json frameTransform(std::uint64_t ns, const std::string& parent, const std::string& child, const Pose2f& p,
+                              float z = 0.f);
 /** foxglove.RawImage; `encoding` as Foxglove names it, e.g. "yuyv"; `step` bytes a row. */
 nlohmann::json rawImage(std::uint64_t ns, const std::string& frame, int width, int height, const std::string& encoding,
                         int step, const std::vector<std::uint8_t>& data);
@@ -51,8 +54,8 @@ nlohmann::json text(const Eigen::Vector3f& at, const std::string& text, float si
 /** foxglove.SceneUpdate of `entities`, deleting nothing. */
 nlohmann::json sceneUpdate(const nlohmann::json& entities);
 
-/** The JSON schema of "foxglove.PoseInFrame", "foxglove.RawImage", "foxglove.CompressedImage", "foxglove.Log" or
- * "foxglove.SceneUpdate". */
+/** The JSON schema of "foxglove.PoseInFrame", "foxglove.FrameTransform", "foxglove.RawImage",
+ * "foxglove.CompressedImage", "foxglove.Log" or "foxglove.SceneUpdate". */
 const nlohmann::json& schema(const std::string& name);
 
 /** JSON channels on an McapWriter: a topic's channel (and its schema, shared by name) is added when first written. */

@@ -64,7 +64,7 @@ bool isYuyvImage(const json& value)
 }
 } // namespace
 
-std::uint64_t exportLog(const LogReader& log, foxglove::JsonMcap& out, const std::string& topicPrefix,
+std::uint64_t exportLog(const LogReader& log, foxglove::JsonMcap& out, const McapLogPlace& place,
                         const McapImageEncoder& encoder)
 {
   std::uint64_t written = 0;
@@ -78,7 +78,7 @@ std::uint64_t exportLog(const LogReader& log, foxglove::JsonMcap& out, const std
     const std::uint64_t ns = foxglove::nanoseconds(time);
     for(const auto& [name, value] : values.items())
     {
-      const std::string topic = topicPrefix + "/" + name;
+      const std::string topic = place.topicPrefix + "/" + name;
       if(isYuyvImage(value) && encoder)
       {
         out.write(topic, "foxglove.CompressedImage", ns, encoder(ns, value.get<Image>()));
@@ -101,7 +101,7 @@ std::uint64_t exportLog(const LogReader& log, foxglove::JsonMcap& out, const std
       if((name == "RobotPose" || name == "GroundTruthRobotPose") && value.contains("pose"))
       {
         out.write(topic + "/pose", "foxglove.PoseInFrame", ns,
-                  foxglove::poseInFrame(ns, "field", value["pose"].get<Pose2f>()));
+                  foxglove::poseInFrame(ns, place.fieldFrame, value["pose"].get<Pose2f>()));
         ++written;
       }
     }

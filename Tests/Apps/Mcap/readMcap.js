@@ -173,6 +173,11 @@ function checkMatch({ byTopic, schemaOf }, tracksFile) {
               `/${robot}/Image: ${size.width} x ${size.height}, CameraInfo says ${cameraInfo.value.width} x ${cameraInfo.value.height}`);
     }
   }
+  // The logged poses are in their team's field frame, which /tf places in "field" (team 2's turned by pi).
+  check(byTopic["/team2-1/RobotPose/pose"][0].value.frame_id === "team2/field", "team 2's logged poses in team2/field");
+  const transforms = Object.fromEntries(byTopic["/tf"].slice(0, 2).map((m) => [m.value.child_frame_id, m.value]));
+  near(yawOf(transforms["team1/field"].rotation), 0, 1e-6, "team1/field in field");
+  near(Math.abs(yawOf(transforms["team2/field"].rotation)), Math.PI, 1e-5, "team2/field turned by pi");
   check(byTopic["/scene"].length === tracks["team1-1"].length, "/scene: one update a frame");
   const ids = byTopic["/scene"][0].value.entities.map((e) => e.id).sort();
   check(JSON.stringify(ids) === JSON.stringify(["ball", "team1-1", "team2-1"]), `scene entities ${ids}`);
