@@ -126,20 +126,21 @@ json jpegImage(std::uint64_t ns, const Image& image)
 
 json stateOf(const RobotFrame& f, const StatisticsParameters& parameters)
 {
+  using foxglove::rounded;
   const bool flipped = f.estimateValid && isFlipped(f.estimate, f.truth, parameters.metresPerRadian);
-  return {{"time", f.time},
+  return {{"time", rounded(f.time)},
           {"phase", f.phase},
           {"penalized", f.penalized},
           {"upright", f.upright},
           {"estimateValid", f.estimateValid},
           {"flipped", flipped},
-          {"positionError", (f.estimate.translation - f.truth.translation).norm()},
-          {"orientationError", std::abs(normalizeAngle(f.estimate.rotation - f.truth.rotation))},
-          {"sideConfidence", f.sideConfidence},
+          {"positionError", rounded((f.estimate.translation - f.truth.translation).norm())},
+          {"orientationError", rounded(std::abs(normalizeAngle(f.estimate.rotation - f.truth.rotation)))},
+          {"sideConfidence", rounded(f.sideConfidence)},
           {"compassValid", f.compassValid},
           {"compassTiles", f.compassTiles},
-          {"compassPeak", f.compassPeak},
-          {"compassTrueMass", f.compassTrueMass}};
+          {"compassPeak", rounded(f.compassPeak)},
+          {"compassTrueMass", rounded(f.compassTrueMass)}};
 }
 } // namespace
 

@@ -99,12 +99,6 @@ json sceneUpdateSchema()
   return object("foxglove.SceneUpdate", {{"deletions", arrayOf(deletion)}, {"entities", arrayOf(entity)}});
 }
 
-/** Metres and quaternions to the micrometre: floats' noise digits would double the file. */
-double rounded(double value)
-{
-  return std::round(value * 1e6) / 1e6;
-}
-
 json point(const Eigen::Vector3f& p)
 {
   return {{"x", rounded(p.x())}, {"y", rounded(p.y())}, {"z", rounded(p.z())}};
@@ -115,6 +109,11 @@ json primitivePose(const Eigen::Vector3f& at)
   return {{"position", point(at)}, {"orientation", {{"x", 0.0}, {"y", 0.0}, {"z", 0.0}, {"w", 1.0}}}};
 }
 } // namespace
+
+double rounded(double value)
+{
+  return std::round(value * 1e6) / 1e6;
+}
 
 std::uint64_t nanoseconds(double seconds)
 {

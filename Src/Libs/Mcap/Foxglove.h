@@ -21,6 +21,8 @@ std::uint64_t nanoseconds(double seconds);
 /** {"sec", "nsec"} */
 nlohmann::json timestamp(std::uint64_t ns);
 std::string base64(const std::uint8_t* data, std::size_t size);
+/** To six decimals (metres to the micrometre): a float's noise digits would double a JSON file. */
+double rounded(double value);
 
 struct Colour
 {
