@@ -1,5 +1,6 @@
 #include "Evaluation/Match.h"
 
+#include "Evaluation/RobotRestart.h"
 #include "Framework/Cycle.h"
 #include "Platform/Log/Logger.h"
 #include "Platform/Sim/SimulatedRobot.h"
@@ -15,6 +16,7 @@
 #include <memory>
 #include <sys/resource.h>
 #include <thread>
+#include <unistd.h>
 
 namespace tessera
 {
@@ -22,7 +24,10 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 
-double seconds(Clock::time_point from) { return std::chrono::duration<double>(Clock::now() - from).count(); }
+double seconds(Clock::time_point from)
+{
+  return std::chrono::duration<double>(Clock::now() - from).count();
+}
 
 double cpuSeconds()
 {
@@ -56,6 +61,18 @@ struct Player
   double renderTime = 0.0, cycleTime = 0.0; // s, as the thread that ran them measured them
 };
 
+/** Adds `times` (a cycle's, in execution order) to `sum`. */
+void addModuleTimes(std::vector<Cycle::ModuleTime>& sum, const std::vector<Cycle::ModuleTime>& times)
+{
+  for(std::size_t m = 0; m < times.size(); ++m)
+  {
+    if(sum.size() <= m)
+      sum.push_back({times[m].module, 0.0, 0});
+    sum[m].seconds += times[m].seconds;
+    sum[m].runs += times[m].runs;
+  }
+}
+
 template <typename T> const T* find(const Blackboard& b)
 {
   return b.contains(representationName<T>()) ? &b.get<T>() : nullptr;
@@ -75,6 +92,20 @@ std::vector<Disturbance> disturbancesOf(const std::vector<RefereeEvent>& events,
       result.push_back({DisturbanceType::penalty, e.time, e.end});
     else if(e.type == RefereeEventType::placement)
       result.push_back({DisturbanceType::placement, e.time, e.time});
+    else if(e.type == RefereeEventType::mirrorKidnap)
+      result.push_back({DisturbanceType::mirrorKidnap, e.time, e.time});
+    else if(e.type == RefereeEventType::restart)
+      result.push_back({DisturbanceType::restart, e.time, e.time});
+    else if(e.type == RefereeEventType::turnedGetUp)
+    {
+      // The fall it stood up from, ending now, is this kind of disturbance.
+      for(auto d = result.rbegin(); d != result.rend(); ++d)
+        if(d->type == DisturbanceType::fall && std::abs(d->end - e.time) < 1e-9)
+        {
+          d->type = DisturbanceType::turnedGetUp;
+          break;
+        }
+    }
   }
   return result;
 }
@@ -88,6 +119,11 @@ MatchResult runMatch(const MatchSetup& setup)
     scene.match = *setup.rules;
   if(setup.duration)
     scene.match.duration = *setup.duration;
+  if(setup.ambiguity && !scene.match.ambiguity.enabled)
+  {
+    scene.match.ambiguity = AmbiguityRules();
+    scene.match.ambiguity.enabled = true;
+  }
   scene.match.validate(setup.scene.string() + " (with the command line's options)");
   keepPlayers(scene, setup.playersPerTeam);
   if(scene.robots.empty())
@@ -95,7 +131,8 @@ MatchResult runMatch(const MatchSetup& setup)
 
   const std::string location = setup.location.empty() ? scene.location : setup.location;
   for(const auto& [kind, name] : {std::pair<std::string, std::string>{"Robots", setup.robot},
-                                  {"Locations", location}, {"Scenarios", setup.scenario}})
+                                  {"Locations", location},
+                                  {"Scenarios", setup.scenario}})
     if(!std::filesystem::is_directory(setup.configRoot / kind / name))
       throw ConfigError((setup.configRoot / kind / name).string() +
                         ": no such configuration (available: " + folderNames(setup.configRoot / kind) + ")");
@@ -123,8 +160,8 @@ MatchResult runMatch(const MatchSetup& setup)
     p.cycle->measureModuleTimes(true);
     const Blackboard& b = p.cycle->blackboard();
     if(const FieldDimensions* f = find<FieldDimensions>(b))
-      if(std::abs(f->fieldLength - scene.field.fieldLength) > 1e-3f || std::abs(f->fieldWidth - scene.field.fieldWidth) > 1e-3f ||
-         f->goalColour != scene.field.goalColour)
+      if(std::abs(f->fieldLength - scene.field.fieldLength) > 1e-3f ||
+         std::abs(f->fieldWidth - scene.field.fieldWidth) > 1e-3f || f->goalColour != scene.field.goalColour)
         throw ConfigError("location '" + location + "' configures a " + std::to_string(f->fieldLength) + " x " +
                           std::to_string(f->fieldWidth) + " m field with " + f->goalColour + " goals, but " +
                           setup.scene.string() + " has " + std::to_string(scene.field.fieldLength) + " x " +
@@ -138,8 +175,11 @@ MatchResult runMatch(const MatchSetup& setup)
       std::filesystem::create_directories(setup.logDirectory);
       p.logger = std::make_unique<Logger>(
           config, setup.logDirectory / ("team" + std::to_string(nao.team) + "-" + std::to_string(nao.number) + ".log"),
-          nlohmann::json{{"app", "simmatch"}, {"scene", setup.scene.string()}, {"scenario", setup.scenario},
-                         {"seed", setup.seed}, {"player", {nao.team, nao.number}}});
+          nlohmann::json{{"app", "simmatch"},
+                         {"scene", setup.scene.string()},
+                         {"scenario", setup.scenario},
+                         {"seed", setup.seed},
+                         {"player", {nao.team, nao.number}}});
     }
     players.push_back(std::move(p));
     result.robots.push_back({nao.team, nao.number, {}});
@@ -167,6 +207,9 @@ MatchResult runMatch(const MatchSetup& setup)
     p.cycle->run();
     p.cycleTime += seconds(cycle);
   };
+  // The module times of cycles replaced by a restart, per player.
+  std::vector<std::vector<Cycle::ModuleTime>> restartedTimes(players.size());
+  std::size_t eventsSeen = 0;
   for(std::int64_t frame = 0; !referee.finished(); ++frame)
   {
     const double t = static_cast<double>(frame) / setup.frameRate;
@@ -180,6 +223,15 @@ MatchResult runMatch(const MatchSetup& setup)
     result.physicsTime += seconds(physics);
     if(referee.finished())
       break;
+    for(; eventsSeen < referee.events().size(); ++eventsSeen)
+      if(const RefereeEvent& e = referee.events()[eventsSeen]; e.type == RefereeEventType::restart)
+      {
+        Player& p = players[static_cast<std::size_t>(e.robot)];
+        addModuleTimes(restartedTimes[static_cast<std::size_t>(e.robot)], p.cycle->moduleTimes());
+        const std::string ring = "tessera-ring-" + std::to_string(getpid()) + "-" + std::to_string(e.robot) + ".json";
+        p.cycle = restartedCycle(*p.cycle, modules, std::filesystem::temp_directory_path() / ring);
+        p.cycle->measureModuleTimes(true);
+      }
     for(std::size_t i = 0; i < players.size(); ++i)
       players[i].cycle->blackboard().provide<GameState>() = referee.gameState(static_cast<int>(i));
     const auto robots = Clock::now();
@@ -227,8 +279,16 @@ MatchResult runMatch(const MatchSetup& setup)
         if(snapshotTaken || f.compassTiles > bestTiles)
         {
           bestTiles = f.compassTiles;
-          result.snapshot = {true, static_cast<int>(i), f.time, b.get<Image>(), b.get<BackgroundTiles>(),
-                             b.get<TileHistograms>(), b.get<BackgroundModel>(), *pdf, f.truth, f.estimate};
+          result.snapshot = {true,
+                             static_cast<int>(i),
+                             f.time,
+                             b.get<Image>(),
+                             b.get<BackgroundTiles>(),
+                             b.get<TileHistograms>(),
+                             b.get<BackgroundModel>(),
+                             *pdf,
+                             f.truth,
+                             f.estimate};
         }
       }
     }
@@ -240,18 +300,12 @@ MatchResult runMatch(const MatchSetup& setup)
   }
   result.wallTime = seconds(start);
   // Every robot runs the same graph, so the modules line up.
-  for(const Player& p : players)
+  for(std::size_t i = 0; i < players.size(); ++i)
   {
-    result.renderTime += p.renderTime;
-    result.cycleTime += p.cycleTime;
-    for(std::size_t m = 0; m < p.cycle->moduleTimes().size(); ++m)
-    {
-      const Cycle::ModuleTime& t = p.cycle->moduleTimes()[m];
-      if(result.moduleTimes.size() <= m)
-        result.moduleTimes.push_back({t.module, 0.0, 0});
-      result.moduleTimes[m].seconds += t.seconds;
-      result.moduleTimes[m].runs += t.runs;
-    }
+    result.renderTime += players[i].renderTime;
+    result.cycleTime += players[i].cycleTime;
+    addModuleTimes(result.moduleTimes, players[i].cycle->moduleTimes());
+    addModuleTimes(result.moduleTimes, restartedTimes[i]);
   }
   result.cpuTime = cpuSeconds() - cpuStart;
   result.simulatedTime = world.time();

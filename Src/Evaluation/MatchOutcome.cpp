@@ -71,7 +71,65 @@ MatchOutcome matchOutcome(const MatchResult& match, const StatisticsParameters& 
   o.all.disturbances = o.teams[0].disturbances + o.teams[1].disturbances;
   o.all.statistics = computeStatistics(all, parameters);
   o.events = match.events;
+  if(o.rules.ambiguity.enabled)
+  {
+    for(int t = 1; t <= 2; ++t)
+      o.ambiguity.teams.push_back(ambiguityStatistics(team[t - 1], o.teams[t - 1].statistics, parameters));
+    o.ambiguity.all = ambiguityStatistics(all, o.all.statistics, parameters);
+  }
   return o;
+}
+
+void to_json(nlohmann::json& j, const MatchOutcome& o)
+{
+  j = {{"seed", o.seed},
+       {"scene", o.scene},
+       {"scenario", o.scenario},
+       {"robotConfig", o.robotConfig},
+       {"location", o.location},
+       {"rules", o.rules},
+       {"simulatedTime", o.simulatedTime},
+       {"score", o.score},
+       {"ownGoals", o.ownGoals},
+       {"robots", o.robots},
+       {"teams", o.teams},
+       {"all", o.all},
+       {"events", o.events}};
+  j["rules"] = rulesJson(o.rules);
+  if(o.rules.ambiguity.enabled)
+    j["ambiguity"] = o.ambiguity;
+}
+
+nlohmann::json rulesJson(const MatchRules& rules)
+{
+  nlohmann::json j = rules;
+  if(!rules.ambiguity.enabled)
+    j.erase("ambiguity");
+  return j;
+}
+
+void from_json(const nlohmann::json& j, MatchOutcome& o)
+{
+  o = MatchOutcome();
+  auto read = [&](const char* key, auto& value)
+  {
+    if(j.contains(key))
+      j.at(key).get_to(value);
+  };
+  read("seed", o.seed);
+  read("scene", o.scene);
+  read("scenario", o.scenario);
+  read("robotConfig", o.robotConfig);
+  read("location", o.location);
+  read("rules", o.rules);
+  read("simulatedTime", o.simulatedTime);
+  read("score", o.score);
+  read("ownGoals", o.ownGoals);
+  read("robots", o.robots);
+  read("teams", o.teams);
+  read("all", o.all);
+  read("events", o.events);
+  read("ambiguity", o.ambiguity);
 }
 
 MatchOutcome readMatchOutcome(const std::filesystem::path& file)

@@ -5,6 +5,7 @@
 // they differ from run to run.
 #pragma once
 
+#include "Evaluation/AmbiguityStatistics.h"
 #include "Evaluation/Match.h"
 
 #include <array>
@@ -42,6 +43,14 @@ struct TeamOutcome : GroupOutcome
 };
 TESSERA_SERIALIZE(TeamOutcome, team, goals, ownGoals, ownGoalsWhileFlipped, conceded, disturbances, statistics)
 
+/** A match's figures per kind of disturbance (AmbiguityStatistics.h), of matches with ambiguity events on. */
+struct AmbiguityOutcome
+{
+  std::vector<AmbiguityStatistics> teams; // team 1, team 2
+  AmbiguityStatistics all;
+};
+TESSERA_SERIALIZE(AmbiguityOutcome, teams, all)
+
 struct MatchOutcome
 {
   std::uint32_t seed = 1;
@@ -54,9 +63,14 @@ struct MatchOutcome
   std::vector<TeamOutcome> teams; // team 1, team 2
   GroupOutcome all;
   std::vector<RefereeEvent> events;
+  AmbiguityOutcome ambiguity; // only if rules.ambiguity.enabled
 };
-TESSERA_SERIALIZE(MatchOutcome, seed, scene, scenario, robotConfig, location, rules, simulatedTime, score, ownGoals,
-                  robots, teams, all, events)
+/** Without ambiguity events, neither the rules' ambiguity section nor `ambiguity` is written: such
+ * a match's file is what it was before they existed. */
+void to_json(nlohmann::json& j, const MatchOutcome& outcome);
+/** The rules as JSON, without the ambiguity section if it is off. */
+nlohmann::json rulesJson(const MatchRules& rules);
+void from_json(const nlohmann::json& j, MatchOutcome& outcome);
 
 /** The outcome of a played match. */
 MatchOutcome matchOutcome(const MatchResult& match, const StatisticsParameters& parameters);

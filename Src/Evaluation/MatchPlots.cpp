@@ -29,6 +29,26 @@ cv::Scalar robotColour(int team, int number)
 
 const cv::Scalar flippedColour(255, 0, 255);
 
+/** The letter that marks where a disturbance happened on the field plot. */
+const char* disturbanceMark(DisturbanceType type)
+{
+  switch(type)
+  {
+  case DisturbanceType::fall:
+    return "x";
+  case DisturbanceType::penalty:
+    return "P";
+  case DisturbanceType::placement:
+    return "M";
+  case DisturbanceType::mirrorKidnap:
+    return "K";
+  case DisturbanceType::restart:
+    return "R";
+  default:
+    return "T";
+  }
+}
+
 Eigen::Vector2f toGlobal(int team, const Eigen::Vector2f& p)
 {
   return team == 2 ? Eigen::Vector2f(-p) : p;
@@ -109,7 +129,7 @@ void drawField(const MatchResult& match, const StatisticsParameters& parameters,
       if(at == frames.begin() || frames.empty())
         continue;
       const Eigen::Vector2f p = toGlobal(robot.team, std::prev(at)->truth.translation);
-      const char* mark = d.type == DisturbanceType::fall ? "x" : d.type == DisturbanceType::penalty ? "P" : "M";
+      const char* mark = disturbanceMark(d.type);
       cv::putText(img, mark, px(p) + cv::Point(-4, 4), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 3,
                   cv::LINE_AA);
       cv::putText(img, mark, px(p) + cv::Point(-4, 4), cv::FONT_HERSHEY_SIMPLEX, 0.45, colour, 1, cv::LINE_AA);
@@ -129,7 +149,10 @@ void drawField(const MatchResult& match, const StatisticsParameters& parameters,
   }
   y += legendRow;
   cv::circle(img, cv::Point(margin + 45, y - 4), 2, flippedColour, cv::FILLED);
-  cv::putText(img, "flipped estimate;  x fall, P penalty, M placement (where it happened); global frame",
+  cv::putText(img,
+              std::string("flipped estimate;  x fall, P penalty, M placement") +
+                  (match.scene.match.ambiguity.enabled ? ", K kidnap, R restart, T turned get-up" : "") +
+                  " (where it happened); global frame",
               cv::Point(margin + 60, y), cv::FONT_HERSHEY_SIMPLEX, 0.42, white, 1, cv::LINE_AA);
   cv::imwrite(file.string(), img);
 }
@@ -167,8 +190,11 @@ void drawTimeline(const MatchResult& match, const StatisticsParameters& paramete
                   "side confidence (line)",
               cv::Point(left, 20), cv::FONT_HERSHEY_SIMPLEX, 0.45, black, 1, cv::LINE_AA);
   cv::putText(img,
-              "shaded: grey not PLAYING, orange penalized, red fallen, blue backdrop change; green line goal, "
-              "purple placement",
+              std::string("shaded: grey not PLAYING, orange penalized, red fallen, blue backdrop change; green line "
+                          "goal, purple placement") +
+                  (match.scene.match.ambiguity.enabled
+                       ? "; ambiguity events: magenta mirror kidnap, black restart, brown turned get-up"
+                       : ""),
               cv::Point(left, 35), cv::FONT_HERSHEY_SIMPLEX, 0.4, black, 1, cv::LINE_AA);
   for(std::size_t r = 0; r < match.robots.size(); ++r)
   {
@@ -187,13 +213,22 @@ void drawTimeline(const MatchResult& match, const StatisticsParameters& paramete
     for(const BackdropChange& c : match.scene.backdrop.changes)
       shade(c.from, std::min<double>(c.to, duration), cv::Scalar(250, 225, 200));
     for(const Disturbance& d : robot.track.disturbances)
-      if(d.type != DisturbanceType::placement)
+      if(d.type == DisturbanceType::fall || d.type == DisturbanceType::penalty ||
+         d.type == DisturbanceType::turnedGetUp)
         shade(d.start, d.end < 0.0 ? duration : d.end,
               d.type == DisturbanceType::penalty ? cv::Scalar(170, 215, 255) : cv::Scalar(190, 190, 255));
     for(const Disturbance& d : robot.track.disturbances)
-      if(d.type == DisturbanceType::placement)
-        cv::line(img, cv::Point(tx(d.start), y0), cv::Point(tx(d.start), sideTop + sideHeight),
-                 cv::Scalar(200, 50, 150), 1);
+    {
+      // Instant events, and the moment a turned get-up turned the robot.
+      const double at = d.type == DisturbanceType::turnedGetUp ? d.end : d.start;
+      const cv::Scalar colour = d.type == DisturbanceType::placement      ? cv::Scalar(200, 50, 150)
+                                : d.type == DisturbanceType::mirrorKidnap ? cv::Scalar(255, 0, 255)
+                                : d.type == DisturbanceType::restart      ? cv::Scalar(0, 0, 0)
+                                                                          : cv::Scalar(30, 60, 140);
+      if(d.type != DisturbanceType::fall && d.type != DisturbanceType::penalty)
+        cv::line(img, cv::Point(tx(at), y0), cv::Point(tx(at), sideTop + sideHeight), colour,
+                 d.type == DisturbanceType::placement ? 1 : 2);
+    }
     for(const RefereeEvent& e : match.events)
       if(e.type == RefereeEventType::goal)
         cv::line(img, cv::Point(tx(e.time), y0), cv::Point(tx(e.time), sideTop + sideHeight), cv::Scalar(0, 160, 0), 2);

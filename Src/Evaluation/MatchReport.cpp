@@ -103,6 +103,54 @@ void to_json(nlohmann::json& j, const Report& report)
   j["statisticsParameters"] = report.statisticsParameters;
   j["matches"] = report.matches;
   j["summary"] = report.summary;
+  if(report.ambiguity)
+    j["ambiguitySummary"] = *report.ambiguity;
+}
+
+std::optional<AmbiguitySummary> ambiguitySummary(const std::vector<MatchOutcome>& matches)
+{
+  AmbiguitySummary a;
+  std::vector<RecoveryOutcome> recoveries;
+  std::vector<double> flips, flipped, ownGoals;
+  std::vector<std::vector<double>> within[3];
+  for(const MatchOutcome& m : matches)
+  {
+    if(!m.rules.ambiguity.enabled)
+      continue;
+    ++a.matches;
+    const std::vector<RecoveryOutcome>& r = m.all.statistics.recoveries;
+    recoveries.insert(recoveries.end(), r.begin(), r.end());
+    flips.push_back(m.ambiguity.all.wrongFlips);
+    flipped.push_back(m.ambiguity.all.flippedShare);
+    ownGoals.push_back(m.all.ownGoalsWhileFlipped);
+    for(std::size_t k = 0; k < m.ambiguity.all.kinds.size(); ++k)
+    {
+      const KindRecovery& kind = m.ambiguity.all.kinds[k];
+      const double shares[] = {kind.within5, kind.within10, kind.within30};
+      for(int t = 0; t < 3; ++t)
+      {
+        within[t].resize(std::max(within[t].size(), m.ambiguity.all.kinds.size()));
+        within[t][k].push_back(shares[t]);
+      }
+    }
+  }
+  if(a.matches == 0)
+    return std::nullopt;
+  const std::vector<DisturbanceType>& types = disturbanceTypes();
+  for(std::size_t k = 0; k < types.size(); ++k)
+  {
+    KindSummary kind;
+    kind.pooled = kindRecovery(recoveries, types[k]);
+    Spread* spreads[] = {&kind.within5, &kind.within10, &kind.within30};
+    for(int t = 0; t < 3; ++t)
+      if(k < within[t].size())
+        *spreads[t] = spread(within[t][k]);
+    a.kinds.push_back(kind);
+  }
+  a.wrongFlips = spread(flips);
+  a.flippedShare = spread(flipped);
+  a.ownGoalsWhileFlipped = spread(ownGoals);
+  return a;
 }
 
 Report makeReport(const ReportHeader& header, std::vector<MatchOutcome> matches, const StatisticsParameters& parameters)
@@ -112,6 +160,9 @@ Report makeReport(const ReportHeader& header, std::vector<MatchOutcome> matches,
   report.definitions = statisticsDefinitions(parameters);
   report.statisticsParameters = parameters;
   report.matches = std::move(matches);
+  report.ambiguity = ambiguitySummary(report.matches);
+  if(report.ambiguity)
+    report.definitions.merge(ambiguityDefinitions(parameters));
   for(const SummaryGroup& g : summaryGroups())
     for(const Headline& h : headlines())
     {
@@ -131,6 +182,9 @@ void to_json(nlohmann::json& j, const Comparison& comparison)
       for(std::size_t k = 0; k < comparison.scenarios.size(); ++k)
         table[g.key][h.key][comparison.scenarios[k]] = comparison.summaries[k].*g.spreads.*h.spread;
   j = {{"scenarios", comparison.scenarios}, {"seeds", comparison.seeds}, {"scene", comparison.scene}, {"table", table}};
+  for(std::size_t k = 0; k < comparison.scenarios.size() && k < comparison.ambiguity.size(); ++k)
+    if(comparison.ambiguity[k])
+      j["ambiguity"][comparison.scenarios[k]] = *comparison.ambiguity[k];
 }
 
 Comparison makeComparison(const std::vector<std::string>& scenarios, const std::vector<Report>& reports)
@@ -143,7 +197,10 @@ Comparison makeComparison(const std::vector<std::string>& scenarios, const std::
     c.scene = reports.front().header.scene;
   }
   for(const Report& r : reports)
+  {
     c.summaries.push_back(r.summary);
+    c.ambiguity.push_back(r.ambiguity);
+  }
   return c;
 }
 

@@ -12,6 +12,7 @@
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -79,6 +80,26 @@ struct SummaryGroup
 /** team 1, team 2, all robots. */
 const std::vector<SummaryGroup>& summaryGroups();
 
+/** A kind of disturbance over the matches: its recoveries pooled, and the shares' spread over the matches. */
+struct KindSummary
+{
+  KindRecovery pooled; // of all robots' events of all matches together
+  Spread within5, within10, within30;
+};
+TESSERA_SERIALIZE(KindSummary, pooled, within5, within10, within30)
+
+/** All robots' figures per kind of disturbance (AmbiguityStatistics.h) over the matches with ambiguity events on. */
+struct AmbiguitySummary
+{
+  int matches = 0;
+  std::vector<KindSummary> kinds; // every DisturbanceType, in its order
+  Spread wrongFlips, flippedShare, ownGoalsWhileFlipped;
+};
+TESSERA_SERIALIZE(AmbiguitySummary, matches, kinds, wrongFlips, flippedShare, ownGoalsWhileFlipped)
+
+/** Over those of `matches` that had ambiguity events on; none if no match had. */
+std::optional<AmbiguitySummary> ambiguitySummary(const std::vector<MatchOutcome>& matches);
+
 /** What the matches ran with. */
 struct ReportHeader
 {
@@ -97,8 +118,9 @@ struct Report
   StatisticsParameters statisticsParameters;
   std::vector<MatchOutcome> matches; // in seed order
   ReportSummary summary;
+  std::optional<AmbiguitySummary> ambiguity; // with ambiguity events only (then definitions have theirs too)
 };
-/** The header's fields, then definitions, statisticsParameters, matches and summary. */
+/** The header's fields, then definitions, statisticsParameters, matches, summary and (if any) ambiguitySummary. */
 void to_json(nlohmann::json& j, const Report& report);
 
 /** The report over `matches` (in seed order), with the summary over them. */
@@ -123,9 +145,10 @@ struct Comparison
   std::vector<std::string> scenarios;
   std::vector<std::uint32_t> seeds;
   std::string scene;
-  std::vector<ReportSummary> summaries; // one a scenario
+  std::vector<ReportSummary> summaries;                   // one a scenario
+  std::vector<std::optional<AmbiguitySummary>> ambiguity; // one a scenario
 };
-/** scenarios, seeds, scene and table[group][headline key][scenario]. */
+/** scenarios, seeds, scene and table[group][headline key][scenario]; ambiguity[scenario] if any has it. */
 void to_json(nlohmann::json& j, const Comparison& comparison);
 
 /** The comparison of `reports`, one a scenario, in the order of `scenarios`. */

@@ -70,6 +70,11 @@ float massNear(std::span<const float> density, float orientation)
   return mass;
 }
 
+bool inGame(const RobotFrame& f)
+{
+  return !f.penalized && (f.phase == GamePhase::ready || f.phase == GamePhase::set || f.phase == GamePhase::playing);
+}
+
 namespace
 {
 /** Each frame's weight: the time to the next one (the last frame: the time since the one before). */
@@ -83,11 +88,9 @@ std::vector<double> frameDurations(const std::vector<RobotFrame>& frames)
   return d;
 }
 
-bool isPlaying(const RobotFrame& f) { return f.phase == GamePhase::playing && !f.penalized; }
-
-bool inGame(const RobotFrame& f)
+bool isPlaying(const RobotFrame& f)
 {
-  return !f.penalized && (f.phase == GamePhase::ready || f.phase == GamePhase::set || f.phase == GamePhase::playing);
+  return f.phase == GamePhase::playing && !f.penalized;
 }
 
 RecoveryOutcome recovery(const RobotTrack& track, const std::vector<double>& durations, std::size_t index,
@@ -99,9 +102,8 @@ RecoveryOutcome recovery(const RobotTrack& track, const std::vector<double>& dur
   r.start = d.start;
   r.end = d.end;
   const std::vector<RobotFrame>& frames = track.frames;
-  auto correct = [&](const RobotFrame& f) {
-    return inGame(f) && f.estimateValid && !isFlipped(f.estimate, f.truth, p.metresPerRadian);
-  };
+  auto correct = [&](const RobotFrame& f)
+  { return inGame(f) && f.estimateValid && !isFlipped(f.estimate, f.truth, p.metresPerRadian); };
   for(const RobotFrame& f : frames)
     if(f.time < d.start)
       r.flippedBefore = !correct(f);
@@ -189,7 +191,7 @@ DirectionStatistics computeStatistics(std::span<const RobotTrack> tracks, const 
     for(std::size_t k = 0; k < track.disturbances.size(); ++k)
     {
       const Disturbance& d = track.disturbances[k];
-      s.falls += d.type == DisturbanceType::fall ? 1 : 0;
+      s.falls += d.type == DisturbanceType::fall || d.type == DisturbanceType::turnedGetUp ? 1 : 0;
       s.penalties += d.type == DisturbanceType::penalty ? 1 : 0;
       s.placements += d.type == DisturbanceType::placement ? 1 : 0;
       RecoveryOutcome r = recovery(track, durations, k, p);

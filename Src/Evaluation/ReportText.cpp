@@ -32,6 +32,62 @@ std::string verdict(bool known, bool met)
   return !known ? "–" : met ? "met" : "missed";
 }
 
+const char* kindName(DisturbanceType kind)
+{
+  switch(kind)
+  {
+  case DisturbanceType::fall:
+    return "falls";
+  case DisturbanceType::penalty:
+    return "penalties";
+  case DisturbanceType::placement:
+    return "placements";
+  case DisturbanceType::mirrorKidnap:
+    return "mirror kidnaps";
+  case DisturbanceType::restart:
+    return "restarts";
+  default:
+    return "turned get-ups";
+  }
+}
+
+/** The rows of a kind of disturbance that happened: events, recovered within 5/10/30 s (pooled, and the spread over
+ * matches of 10 s), median and p90 time to recovery. */
+std::vector<std::vector<std::string>> kindRows(const AmbiguitySummary& a)
+{
+  std::vector<std::vector<std::string>> rows;
+  for(const KindSummary& k : a.kinds)
+    if(k.pooled.events > 0)
+    {
+      const KindRecovery& p = k.pooled;
+      rows.push_back({kindName(p.kind), std::to_string(p.events) + " (" + std::to_string(p.judged) + " judged)",
+                      format(p.within5, Headline::share), format(p.within10, Headline::share),
+                      format(k.within10, Headline::share), format(p.within30, Headline::share),
+                      format(p.timeMedian, Headline::seconds), format(p.timeP90, Headline::seconds)});
+    }
+  return rows;
+}
+
+const std::vector<std::string> kindHead = {
+    "", "events", "within 5 s", "within 10 s", "10 s by match", "within 30 s", "median", "p90"};
+
+/** `title`: what the heading starts with. */
+std::string ambiguitySection(const AmbiguitySummary& a, const std::string& title)
+{
+  std::ostringstream md;
+  md << "## " << title << " (all robots, " << a.matches << " match" << (a.matches == 1 ? "" : "es")
+     << " with ambiguity events)\n\n"
+     << "Recovered to the correct side within 5, 10 and 30 s: shares of all matches' judged events together (10 s "
+        "by match: mean ± sd over the matches); median and p90 time to recovery of the recovered ones.\n\n"
+     << markdownTable(kindHead, kindRows(a)) << "\n"
+     << markdownTable({"", "mean ± sd over matches"},
+                      {{"wrong flips", format(a.wrongFlips, Headline::count, true)},
+                       {"flipped share of playing time", format(a.flippedShare, Headline::share, true)},
+                       {"own goals by flipped robots", format(a.ownGoalsWhileFlipped, Headline::count, true)}})
+     << "\n";
+  return md.str();
+}
+
 /** The project's targets, judged on the means over the matches of all robots. */
 std::string targets(const Report& report, const ReportTiming& timing)
 {
@@ -285,6 +341,8 @@ std::string reportMarkdown(const Report& report, const ReportTiming& timing)
   }
   md << markdownTable({"", "team 1", "team 2", "all robots"}, rows) << "\n";
   md << targets(report, timing);
+  if(report.ambiguity)
+    md << ambiguitySection(*report.ambiguity, "By kind of disturbance");
 
   md << "## Matches\n\n";
   for(const MatchOutcome& m : report.matches)
@@ -296,7 +354,7 @@ std::string reportMarkdown(const Report& report, const ReportTiming& timing)
     md << "- **" << key << "**: " << text << "\n";
   if(!report.matches.empty())
     md << "\nRules of the matches (scene's `match` section, after the command line): `"
-       << nlohmann::json(report.matches[0].rules).dump() << "`\n";
+       << rulesJson(report.matches[0].rules).dump() << "`\n";
   return md.str();
 }
 
@@ -364,6 +422,9 @@ std::string comparisonMarkdown(const Comparison& comparison)
     }
     md << markdownTable(head, rows) << "\n";
   }
+  for(std::size_t k = 0; k < comparison.scenarios.size() && k < comparison.ambiguity.size(); ++k)
+    if(comparison.ambiguity[k])
+      md << ambiguitySection(*comparison.ambiguity[k], comparison.scenarios[k] + ": by kind of disturbance");
   return md.str();
 }
 } // namespace tessera

@@ -8,10 +8,10 @@ namespace tessera
 {
 void MatchRules::validate(const std::string& origin) const
 {
-  auto fail = [&](const std::string& key, const std::string& message) {
-    throw ConfigError(origin + ": key 'match." + key + "': " + message);
-  };
-  auto nonNegative = [&](const std::string& key, float value) {
+  auto fail = [&](const std::string& key, const std::string& message)
+  { throw ConfigError(origin + ": key 'match." + key + "': " + message); };
+  auto nonNegative = [&](const std::string& key, float value)
+  {
     if(!(value >= 0.f) || !std::isfinite(value))
       fail(key, "must be a finite number >= 0, got " + std::to_string(value));
   };
@@ -27,6 +27,13 @@ void MatchRules::validate(const std::string& origin) const
   nonNegative("penalties.removalTime", penalties.removalTime);
   nonNegative("penalties.leavingMargin", penalties.leavingMargin);
   nonNegative("penalties.illegalRate", penalties.illegalRate);
+  nonNegative("ambiguity.kidnapRate", ambiguity.kidnapRate);
+  nonNegative("ambiguity.restartRate", ambiguity.restartRate);
+  nonNegative("ambiguity.turnedGetUpRate", ambiguity.turnedGetUpRate);
+  nonNegative("ambiguity.minInterval", ambiguity.minInterval);
+  nonNegative("ambiguity.minTurn", ambiguity.minTurn);
+  if(!(ambiguity.maxTurn >= ambiguity.minTurn && ambiguity.maxTurn <= 3.1415927f))
+    fail("ambiguity.maxTurn", "must lie in [minTurn, pi]");
   if(startPositions != "sideLines" && startPositions != "scene")
     fail("startPositions", "expected \"sideLines\" or \"scene\", got \"" + startPositions + "\"");
   if(kickOffTeam != 1 && kickOffTeam != 2)

@@ -13,16 +13,24 @@ const char* phaseName(GamePhase phase)
 {
   switch(phase)
   {
-  case GamePhase::initial: return "initial";
-  case GamePhase::ready: return "ready";
-  case GamePhase::set: return "set";
-  case GamePhase::playing: return "playing";
-  default: return "finished";
+  case GamePhase::initial:
+    return "initial";
+  case GamePhase::ready:
+    return "ready";
+  case GamePhase::set:
+    return "set";
+  case GamePhase::playing:
+    return "playing";
+  default:
+    return "finished";
   }
 }
 
 /** +1 if `team` attacks towards +x of the global frame, else -1. */
-float attackSign(int team) { return team == 1 ? 1.f : -1.f; }
+float attackSign(int team)
+{
+  return team == 1 ? 1.f : -1.f;
+}
 } // namespace
 
 Referee::Referee(World& world, std::uint32_t seed) : Referee(world, world.scene().match, seed) {}
@@ -122,9 +130,11 @@ void Referee::update()
       checkBallOut();
       callPenalties();
       stumble();
+      ambiguityEvents();
     }
     break;
-  default: break;
+  default:
+    break;
   }
 }
 
@@ -171,12 +181,14 @@ void Referee::trackFalls()
       if(r.openFall < 0)
       {
         r.openFall = static_cast<int>(events_.size());
-        events_.push_back({RefereeEventType::fall, now(), -1.0, static_cast<int>(i), robot.team, robot.number, "collision"});
+        events_.push_back(
+            {RefereeEventType::fall, now(), -1.0, static_cast<int>(i), robot.team, robot.number, "collision"});
       }
     }
     if(r.openFall >= 0 && robot.posture == NaoPosture::upright)
     {
       events_[static_cast<std::size_t>(r.openFall)].end = now();
+      getUp(i);
       r.openFall = -1;
     }
   }
@@ -268,8 +280,7 @@ void Referee::callPenalties()
     else if(p.illegalDefender && robot.number > 1 && x < -f.halfLength() + f.penaltyAreaLength &&
             std::abs(y) < 0.5f * f.penaltyAreaWidth)
       penalize(static_cast<int>(i), "illegal defender");
-    else if(p.illegalRate > 0.f &&
-            std::uniform_real_distribution<double>(0.0, 1.0)(random) < p.illegalRate / 60.0 * dt)
+    else if(p.illegalRate > 0.f && std::uniform_real_distribution<double>(0.0, 1.0)(random) < p.illegalRate / 60.0 * dt)
       penalize(static_cast<int>(i), "illegal (random)");
   }
 }
@@ -315,28 +326,34 @@ void Referee::stumble()
     return;
   for(std::size_t i = 0; i < robots.size(); ++i)
   {
-    SimulatedNao& robot = world.robots()[i];
-    RobotState& r = robots[i];
-    if(r.penalizedUntil >= 0.0 || robot.posture != NaoPosture::upright)
+    const SimulatedNao& robot = world.robots()[i];
+    if(robots[i].penalizedUntil >= 0.0 || robot.posture != NaoPosture::upright)
       continue;
     if(std::uniform_real_distribution<double>(0.0, 1.0)(random) >= rules_.randomFallRate / 60.0 * World::stepSize)
       continue;
-    // As World falls a robot: down for the fall model's times, with a heading change when
-    // it is up again. Forwards or backwards, as stumbling NAOs mostly do.
-    const bool forwards = std::uniform_int_distribution<int>(0, 1)(random) == 1;
-    robot.posture = NaoPosture::lying;
-    robot.postureTime = 0.0;
-    robot.kickTime = -1.0;
-    robot.walkedSpeed = Pose2f();
-    robot.fallPitch = forwards ? 0.5f * pi : -0.5f * pi;
-    robot.fallRoll = 0.f;
-    robot.falls++;
-    r.falls = robot.falls;
-    if(r.openFall < 0)
-    {
-      r.openFall = static_cast<int>(events_.size());
-      events_.push_back({RefereeEventType::fall, now(), -1.0, static_cast<int>(i), robot.team, robot.number, "stumble"});
-    }
+    knockDown(i, "stumble");
+  }
+}
+
+void Referee::knockDown(std::size_t index, const char* what)
+{
+  SimulatedNao& robot = world.robots()[index];
+  RobotState& r = robots[index];
+  // As World falls a robot: down for the fall model's times, with a heading change when
+  // it is up again. Forwards or backwards, as stumbling NAOs mostly do.
+  const bool forwards = std::uniform_int_distribution<int>(0, 1)(random) == 1;
+  robot.posture = NaoPosture::lying;
+  robot.postureTime = 0.0;
+  robot.kickTime = -1.0;
+  robot.walkedSpeed = Pose2f();
+  robot.fallPitch = forwards ? 0.5f * pi : -0.5f * pi;
+  robot.fallRoll = 0.f;
+  robot.falls++;
+  r.falls = robot.falls;
+  if(r.openFall < 0)
+  {
+    r.openFall = static_cast<int>(events_.size());
+    events_.push_back({RefereeEventType::fall, now(), -1.0, static_cast<int>(index), robot.team, robot.number, what});
   }
 }
 
@@ -434,7 +451,8 @@ Pose2f Referee::returnPose(int index) const
     bool free = true;
     for(std::size_t j = 0; j < world.robots().size(); ++j)
       if(static_cast<int>(j) != index && robots[j].penalizedUntil < 0.0 &&
-         (toTeam(robot.team, world.robots()[j].pose).translation - teamPose.translation).norm() < 2.5f * World::footprintRadius)
+         (toTeam(robot.team, world.robots()[j].pose).translation - teamPose.translation).norm() <
+             2.5f * World::footprintRadius)
         free = false;
     if(free)
       break;

@@ -36,6 +36,14 @@
 //   three quarters (odd numbers on the left), unless the rules keep the scene's poses.
 // - Robots may not walk in INITIAL, SET and FINISHED, nor while penalized: the referee
 //   holds them (a real robot would be penalized for it; here its walk is suppressed).
+// - Ambiguity events (rules.ambiguity, off by default), each a robot's at a rate per minute
+//   of PLAYING while it is upright and not penalized, at least minInterval s after its last:
+//   a mirror kidnap puts it at the mirror image of its pose through the field centre
+//   ((x, y, theta) -> (-x, -y, theta + pi)); a restart puts it at a pose drawn uniformly on
+//   the field (inside the lines) and tells the match to restart its software (the event);
+//   a turned get-up knocks it over, and when it is upright again turns its true pose by an
+//   angle of a size uniform in [minTurn, maxTurn], either way. Odometry knows of none of it.
+//   With the events off no random number is drawn for them.
 #pragma once
 
 #include "Representations/Infrastructure/GameState.h"
@@ -50,20 +58,27 @@ namespace tessera
 {
 enum class RefereeEventType
 {
-  phase,    // the game phase changed (what: its name)
-  goal,     // what: "goal" or "own goal"; credited: the team it counts for; robot: the last toucher, if any (touched,
-            // kicked: how)
-  ballOut,  // the ball was put back
-  penalty,  // robot penalized at time, returned at end; what: the reason
-  fall,     // robot fell at time, upright again at end; what: "collision" or "stumble"
-  placement // robot put at its placement position at SET
+  phase,     // the game phase changed (what: its name)
+  goal,      // what: "goal" or "own goal"; credited: the team it counts for; robot: the last toucher, if any (touched,
+             // kicked: how)
+  ballOut,   // the ball was put back
+  penalty,   // robot penalized at time, returned at end; what: the reason
+  fall,      // robot fell at time, upright again at end; what: "collision" or "stumble"
+  placement, // robot put at its placement position at SET
+  // Ambiguity events (MatchRules::ambiguity), all while PLAYING:
+  mirrorKidnap, // robot set down at the mirror image of its pose, its software told nothing
+  restart,      // robot's software restarted without a belief, the robot at a random pose (what: "crash")
+  turnedGetUp   // robot stood up from a fall ("pushed" or any other) turned; what: by how much
 };
 NLOHMANN_JSON_SERIALIZE_ENUM(RefereeEventType, {{RefereeEventType::phase, "phase"},
                                                 {RefereeEventType::goal, "goal"},
                                                 {RefereeEventType::ballOut, "ballOut"},
                                                 {RefereeEventType::penalty, "penalty"},
                                                 {RefereeEventType::fall, "fall"},
-                                                {RefereeEventType::placement, "placement"}})
+                                                {RefereeEventType::placement, "placement"},
+                                                {RefereeEventType::mirrorKidnap, "mirrorKidnap"},
+                                                {RefereeEventType::restart, "restart"},
+                                                {RefereeEventType::turnedGetUp, "turnedGetUp"}})
 
 struct RefereeEvent
 {
@@ -74,9 +89,9 @@ struct RefereeEvent
   int team = 0;      // the robot's team, or 0
   int number = 0;    // the robot's player number, or 0
   std::string what;
-  int credited = 0;  // goals: the team the goal counts for (of an own goal, not the robot's team); else 0
-  double touched = -1.0; // goals and balls out: s when the last toucher touched the ball last, negative: nobody
-  bool kicked = false;   // ... and whether by its kick (else by a contact of its body)
+  int credited = 0;       // goals: the team the goal counts for (of an own goal, not the robot's team); else 0
+  double touched = -1.0;  // goals and balls out: s when the last toucher touched the ball last, negative: nobody
+  bool kicked = false;    // ... and whether by its kick (else by a contact of its body)
   bool deflected = false; // goals: the last touch, a defender's contact, met a ball already on its way in
 };
 TESSERA_SERIALIZE(RefereeEvent, type, time, end, robot, team, number, what, credited, touched, kicked, deflected)
@@ -122,10 +137,12 @@ public:
 private:
   struct RobotState
   {
-    double penalizedUntil = -1.0; // s; negative: not penalized
-    double settledSince = -1.0;   // s; standing still at a legal position since then (READY)
-    int falls = 0;                // World's fall count last seen
+    double penalizedUntil = -1.0;        // s; negative: not penalized
+    double settledSince = -1.0;          // s; standing still at a legal position since then (READY)
+    int falls = 0;                       // World's fall count last seen
     int openFall = -1, openPenalty = -1; // events still running
+    double lastAmbiguity = -1e9;         // s, its last ambiguity event
+    int turnFall = -1;                   // the fall event after which it stands up turned
   };
 
   void setPhase(GamePhase phase);
@@ -136,6 +153,13 @@ private:
   void callPenalties();
   void returnPenalized();
   void stumble();
+  /** Falls robot `index` over as World falls a robot (forwards or backwards); `what` goes into the event. */
+  void knockDown(std::size_t index, const char* what);
+  void ambiguityEvents();
+  void mirrorKidnap(std::size_t index);
+  void restart(std::size_t index);
+  /** A fall of robot `index` is over: turned if it was a turned get-up's. */
+  void getUp(std::size_t index);
   bool allSettled();
   void placeForKickOff();
   void centreBall();

@@ -1,5 +1,6 @@
 #include "Simulator/World.h"
 
+#include "Libs/Math/Angle.h"
 #include "Simulator/OdeScene.h"
 #include "Tools/Geometry/CameraChain.h"
 
@@ -48,6 +49,18 @@ void World::placeRobot(int index, const Pose2f& pose)
   robot.stepPhase = 0.0;
   ode->bodies[static_cast<std::size_t>(index)].noise.envelope = 0.f;
   robot.kickTime = -1.0;
+  moveBody(index);
+}
+
+void World::turnRobot(int index, float angle)
+{
+  Pose2f& pose = robots_.at(static_cast<std::size_t>(index)).pose;
+  pose.rotation = normalizeAngle(pose.rotation + angle);
+  moveBody(index);
+}
+
+void World::moveBody(int index)
+{
   const Eigen::Isometry3f t = torsoPose(index);
   dBodyID body = ode->bodies[static_cast<std::size_t>(index)].body;
   dBodySetPosition(body, t.translation().x(), t.translation().y(), t.translation().z());

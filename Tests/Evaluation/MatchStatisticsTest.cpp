@@ -1,7 +1,10 @@
 // Match statistics on synthetic trajectories whose answers are known by construction:
 // flipped for exactly a quarter of the playing time, errors of known sizes, recoveries of
-// known lengths, compass frames with known peaks and masses.
+// known lengths, compass frames with known peaks and masses; per kind of disturbance: a mirror
+// kidnap recovered after exactly 3.0 s, a wrong flip with no event to explain it and a flip that
+// a kidnap explains; and that a match without ambiguity events writes none of it.
 #include "Evaluation/MatchStatistics.h"
+#include "Evaluation/AmbiguityStatistics.h"
 #include "Evaluation/MatchOutcome.h"
 
 #include "Libs/Math/Angle.h"
@@ -39,6 +42,11 @@ void flip(RobotTrack& track, double from, double to)
   for(RobotFrame& f : track.frames)
     if(f.time >= from - 1e-9 && f.time < to - 1e-9)
       f.estimate = f.truth.mirrored();
+}
+
+const KindRecovery& kind(const AmbiguityStatistics& a, DisturbanceType type)
+{
+  return a.kinds.at(static_cast<std::size_t>(type));
 }
 } // namespace
 
@@ -280,5 +288,93 @@ TEST(MatchStatistics, OwnGoalsWhileFlippedAreThoseOfARobotWithAFlippedEstimate)
   EXPECT_EQ(o.teams[1].ownGoalsWhileFlipped, 1);
   EXPECT_EQ(o.all.ownGoalsWhileFlipped, 2);
   EXPECT_EQ(o.all.ownGoals, 3);
+}
+TEST(AmbiguityStatistics, AKidnapRecoveredAfterExactlyThreeSeconds)
+{
+  // Kidnapped at 10 s: the estimate stays where it was, which is now the mirror image of the
+  // truth, until 13.0 s; then correct to the end (recoveryHold 2 s is met at 15 s).
+  RobotTrack track = still(40.0);
+  flip(track, 10.0, 13.0);
+  track.disturbances.push_back({DisturbanceType::mirrorKidnap, 10.0, 10.0});
+  const StatisticsParameters p;
+  const DirectionStatistics s = computeStatistics(std::span<const RobotTrack>(&track, 1), p);
+  const AmbiguityStatistics a = ambiguityStatistics(std::span<const RobotTrack>(&track, 1), s, p);
+  ASSERT_EQ(a.kinds.size(), disturbanceTypes().size());
+  const KindRecovery& k = kind(a, DisturbanceType::mirrorKidnap);
+  EXPECT_EQ(k.events, 1);
+  EXPECT_EQ(k.judged, 1);
+  EXPECT_DOUBLE_EQ(k.within5, 1.0);
+  EXPECT_DOUBLE_EQ(k.within10, 1.0);
+  EXPECT_DOUBLE_EQ(k.within30, 1.0);
+  EXPECT_NEAR(k.timeMedian, 3.0, 1e-9);
+  EXPECT_NEAR(k.timeP90, 3.0, 1e-9);
+  // Flipped 3 of 40 s; a kidnap explains the flip: no wrong flip.
+  EXPECT_NEAR(a.flippedShare, 3.0 / 40.0, 1e-9);
+  EXPECT_EQ(a.wrongFlips, 0);
+  EXPECT_EQ(kind(a, DisturbanceType::restart).events, 0);
+  EXPECT_TRUE(std::isnan(kind(a, DisturbanceType::restart).within5));
+}
+
+TEST(AmbiguityStatistics, WithinALimitCountsARecoveryOfExactlyThatLength)
+{
+  std::vector<RecoveryOutcome> r(4);
+  for(RecoveryOutcome& o : r)
+    o.type = DisturbanceType::turnedGetUp;
+  r[0].outcome = "recovered", r[0].recoveryTime = 3.0;
+  r[1].outcome = "recovered", r[1].recoveryTime = 5.0; // at the limit: within 5 s
+  r[2].outcome = "recovered", r[2].recoveryTime = 12.0;
+  r[3].outcome = "not recovered";
+  const KindRecovery k = kindRecovery(r, DisturbanceType::turnedGetUp);
+  EXPECT_EQ(k.events, 4);
+  EXPECT_EQ(k.judged, 4);
+  EXPECT_DOUBLE_EQ(k.within5, 0.5);
+  EXPECT_DOUBLE_EQ(k.within10, 0.5);
+  EXPECT_DOUBLE_EQ(k.within30, 0.75);
+  EXPECT_DOUBLE_EQ(k.timeMedian, 5.0);
+  EXPECT_NEAR(k.timeP90, 5.0 + 0.8 * 7.0, 1e-12); // position 0.9 * 2 = 1.8 between 5 and 12
+  // An interrupted event counts among the events, not among the judged.
+  r[3].outcome = "interrupted";
+  EXPECT_EQ(kindRecovery(r, DisturbanceType::turnedGetUp).judged, 3);
+  EXPECT_EQ(kindRecovery(r, DisturbanceType::fall).events, 0);
+}
+
+TEST(AmbiguityStatistics, AFlipNoEventExplainsIsAWrongFlip)
+{
+  // Correct for 10 s, then flipped from 10 s to 20 s with nothing happening: one wrong flip.
+  RobotTrack track = still(30.0);
+  flip(track, 10.0, 20.0);
+  const StatisticsParameters p;
+  EXPECT_EQ(wrongFlips(track, p), 1);
+  // A fall from 9 to 9.5 s (within the correct stretch before the flip) explains it.
+  RobotTrack fell = track;
+  fell.disturbances.push_back({DisturbanceType::fall, 9.0, 9.5});
+  EXPECT_EQ(wrongFlips(fell, p), 0);
+  // A disturbance before the correct stretch began does not.
+  RobotTrack earlier = track;
+  earlier.disturbances.push_back({DisturbanceType::fall, 0.0, 0.4});
+  EXPECT_EQ(wrongFlips(earlier, p), 0);    // the stretch starts at 0 s, while the fall ran
+  earlier.frames[5].estimateValid = false; // now it starts at 0.6 s, after the fall
+  EXPECT_EQ(wrongFlips(earlier, p), 1);
+  // Correct for less than recoveryHold before the flip: no wrong flip (it had not been right).
+  RobotTrack brief = still(30.0);
+  flip(brief, 0.0, 9.0);
+  flip(brief, 10.0, 20.0); // correct only from 9 to 10 s
+  EXPECT_EQ(wrongFlips(brief, p), 0);
+}
+
+TEST(AmbiguityStatistics, AMatchWithoutAmbiguityEventsWritesNoneOfIt)
+{
+  MatchOutcome o;
+  nlohmann::json j = o;
+  EXPECT_FALSE(j.contains("ambiguity"));
+  EXPECT_FALSE(j["rules"].contains("ambiguity"));
+  o.rules.ambiguity.enabled = true;
+  o.ambiguity.all.wrongFlips = 2;
+  j = o;
+  ASSERT_TRUE(j.contains("ambiguity"));
+  EXPECT_TRUE(j["rules"]["ambiguity"]["enabled"].get<bool>());
+  const MatchOutcome back = j.get<MatchOutcome>();
+  EXPECT_TRUE(back.rules.ambiguity.enabled);
+  EXPECT_EQ(back.ambiguity.all.wrongFlips, 2);
 }
 } // namespace tessera

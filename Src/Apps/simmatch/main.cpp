@@ -3,10 +3,10 @@
 // every robot's Cycle, a Renderer with its OSMesa context for each of its --threads), up to
 // --jobs at a time; the parent draws a progress bar on a terminal and writes the report over
 // all matches.
-#include "Framework/App.h"
-#include "Framework/Config.h"
 #include "Evaluation/MatchPool.h"
 #include "Evaluation/ReportText.h"
+#include "Framework/App.h"
+#include "Framework/Config.h"
 #include "Simulator/Scene.h"
 
 #include <iostream>
@@ -20,7 +20,7 @@ namespace
 const char* usage =
     "usage: simmatch [--scene SCENE.json] [--scenario NAME | --compare A,B,...] [--duration S] [--seed N]\n"
     "                [--matches K] [--jobs J] [--threads T] [--players N] [--out DIR] [--log] [--snapshot S]\n"
-    "                [--min-tiles N]\n"
+    "                [--min-tiles N] [--ambiguity]\n"
     "                [--config DIR] [--robot R] [--location L]\n"
     "Plays K matches of the scene (seeds N .. N+K-1) with each robot running the scenario's module\n"
     "graph, and writes report.json, report.md, timing.json and per match plots into DIR.\n"
@@ -36,6 +36,9 @@ const char* usage =
     "  --out        default Build/Reports/simmatch\n"
     "  --log        a log per robot (logger.json's selection) in DIR/match-<seed>/logs\n"
     "  --snapshot   time (s) of the camera figure (default mid-match); --min-tiles N for the compass statistics\n"
+    "  --ambiguity  ambiguity events (mirror kidnaps, restarts, turned get-ups; Simulator/Referee.h): the scene's\n"
+    "               match.ambiguity if it is enabled there, else the default mix of Simulator/MatchRules.h\n"
+    "               (per robot and minute of PLAYING 1 kidnap, 0.5 restarts, 1 turned get-up, 15 s apart)\n"
     "  --report-only  plays nothing: writes the reports again from DIR's match-*/match.json (same options)\n"
     "A progress bar (simulated time, real-time factor) is drawn when stderr is a terminal.\n";
 
@@ -52,6 +55,7 @@ struct Options
   int players = 0;
   std::filesystem::path out = "Build/Reports/simmatch";
   bool log = false;
+  bool ambiguity = false;
   bool reportOnly = false;
   double snapshot = -1.0;
   std::filesystem::path configRoot = "Config";
@@ -100,6 +104,7 @@ Options parse(std::vector<std::string> args)
   o.players = line.count("--players", 0, 1);
   o.out = line.value("--out", o.out.string());
   o.log = line.flag("--log");
+  o.ambiguity = line.flag("--ambiguity");
   o.reportOnly = line.flag("--report-only");
   o.snapshot = line.number("--snapshot", o.snapshot);
   o.statistics.minCompassTiles = line.count("--min-tiles", o.statistics.minCompassTiles, 1);
@@ -155,6 +160,7 @@ int simulate(CommandLine& line)
       setup.location = o.location;
       setup.scenario = scenario;
       setup.duration = o.duration;
+      setup.ambiguity = o.ambiguity;
       setup.seed = o.seed + static_cast<std::uint32_t>(k);
       setup.playersPerTeam = o.players;
       setup.threads = o.threads;

@@ -1,0 +1,65 @@
+// What matches with ambiguity events (MatchRules::ambiguity) say about each kind of
+// disturbance, from the recoveries MatchStatistics finds, and the flips no event explains.
+//
+// Definitions (also written into the reports, see ambiguityDefinitions()):
+// - Recovered within T s (T = 5, 10, 30): of the events of a kind that were judged
+//   (recovered or not recovered as MatchStatistics defines them; interrupted ones are left
+//   out), the share recovered with a recovery time <= T.
+// - Time to recovery: median and 90th percentile of the recovered events' recovery times.
+// - Wrong flip: a robot whose estimate had been correct (valid, not flipped, in game) for at
+//   least recoveryHold s without a break turns to a flipped estimate, and no disturbance of
+//   any kind (fall, penalty, placement, kidnap, restart, turned get-up) began or was running
+//   between the start of that correct stretch and the flipped frame: nothing but the robot's
+//   own estimation explains it.
+#pragma once
+
+#include "Evaluation/MatchStatistics.h"
+
+#include <array>
+#include <map>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace tessera
+{
+/** The T of "recovered within T s". */
+inline constexpr std::array<double, 3> recoveryLimits = {5.0, 10.0, 30.0};
+
+struct KindRecovery
+{
+  DisturbanceType kind = DisturbanceType::fall;
+  int events = 0;                                            // of this kind
+  int judged = 0;                                            // recovered + not recovered
+  double within5 = std::numeric_limits<double>::quiet_NaN(); // shares of judged, recoveryLimits
+  double within10 = std::numeric_limits<double>::quiet_NaN();
+  double within30 = std::numeric_limits<double>::quiet_NaN();
+  double timeMedian = std::numeric_limits<double>::quiet_NaN(); // s, of the recovered
+  double timeP90 = std::numeric_limits<double>::quiet_NaN();
+};
+TESSERA_SERIALIZE(KindRecovery, kind, events, judged, within5, within10, within30, timeMedian, timeP90)
+
+struct AmbiguityStatistics
+{
+  std::vector<KindRecovery> kinds; // every DisturbanceType, in its order
+  int wrongFlips = 0;
+  double flippedShare = std::numeric_limits<double>::quiet_NaN(); // of playing time, as DirectionStatistics
+};
+TESSERA_SERIALIZE(AmbiguityStatistics, kinds, wrongFlips, flippedShare)
+
+/** The DisturbanceTypes in order. */
+const std::vector<DisturbanceType>& disturbanceTypes();
+
+/** Recovery after the disturbances of `kind` among `recoveries`. */
+KindRecovery kindRecovery(std::span<const RecoveryOutcome> recoveries, DisturbanceType kind);
+
+/** The wrong flips of one robot. */
+int wrongFlips(const RobotTrack& track, const StatisticsParameters& parameters);
+
+/** Of `tracks` (pooled), whose statistics computeStatistics() gave as `statistics`. */
+AmbiguityStatistics ambiguityStatistics(std::span<const RobotTrack> tracks, const DirectionStatistics& statistics,
+                                        const StatisticsParameters& parameters);
+
+/** The definitions above as text, keyed by statistic, for the reports. */
+std::map<std::string, std::string> ambiguityDefinitions(const StatisticsParameters& parameters);
+} // namespace tessera
