@@ -50,8 +50,10 @@ TEST(AmbiguityMatch, WithTheCompassTheKidnappedRobotsRecoverAndTheSeedDecides)
   EXPECT_EQ(k.judged, 2);
   EXPECT_DOUBLE_EQ(k.within30, 1.0);
   for(const RecoveryOutcome& r : o.all.statistics.recoveries)
+  {
     if(r.type == DisturbanceType::mirrorKidnap)
       EXPECT_EQ(r.outcome, "recovered") << "kidnap at " << r.start << " s";
+  }
   const std::string report = reportJson(m);
   EXPECT_NE(report.find("\"mirrorKidnap\""), std::string::npos);
   EXPECT_NE(report.find("\"ambiguitySummary\""), std::string::npos);
