@@ -13,34 +13,87 @@ const std::vector<DisturbanceType>& disturbanceTypes()
   return types;
 }
 
-KindRecovery kindRecovery(std::span<const RecoveryOutcome> recoveries, DisturbanceType kind)
+namespace
+{
+/** The shares and times of `k` from its counts and the recovery times of its recovered events. */
+void complete(KindRecovery& k, const std::vector<double>& times)
+{
+  double* shares[] = {&k.within5, &k.within10, &k.within30};
+  for(std::size_t t = 0; t < recoveryLimits.size(); ++t)
+    if(k.judged[t] > 0)
+      *shares[t] = static_cast<double>(k.recovered[t]) / k.judged[t];
+  k.timeMedian = quantile(times, 0.5);
+  k.timeP90 = quantile(times, 0.9);
+}
+} // namespace
+
+KindRecovery kindRecovery(std::span<const RecoveryOutcome> recoveries, std::span<const double> watched,
+                          DisturbanceType kind, const StatisticsParameters& p)
 {
   KindRecovery k;
   k.kind = kind;
   std::vector<double> times;
-  for(const RecoveryOutcome& r : recoveries)
+  for(std::size_t i = 0; i < recoveries.size(); ++i)
   {
+    const RecoveryOutcome& r = recoveries[i];
     if(r.type != kind)
       continue;
     ++k.events;
-    if(r.outcome == "recovered")
+    const bool recovered = r.outcome == "recovered";
+    if(recovered)
       times.push_back(r.recoveryTime);
-    if(r.outcome == "recovered" || r.outcome == "not recovered")
-      ++k.judged;
-  }
-  if(k.judged > 0)
-  {
-    double* shares[] = {&k.within5, &k.within10, &k.within30};
     for(std::size_t t = 0; t < recoveryLimits.size(); ++t)
     {
-      const auto within =
-          std::count_if(times.begin(), times.end(), [&](double time) { return time <= recoveryLimits[t] + 1e-9; });
-      *shares[t] = static_cast<double>(within) / k.judged;
+      // A later recovery means none began in time; without one, it must have been watched long enough.
+      if(recovered || (i < watched.size() && watched[i] >= recoveryLimits[t] + p.recoveryHold - 1e-9))
+        ++k.judged[t];
+      k.recovered[t] += recovered && r.recoveryTime <= recoveryLimits[t] + 1e-9 ? 1 : 0;
     }
   }
-  k.timeMedian = quantile(times, 0.5);
-  k.timeP90 = quantile(times, 0.9);
+  complete(k, times);
   return k;
+}
+
+KindRecovery pooledRecovery(std::span<const KindRecovery> kinds, std::span<const RecoveryOutcome> recoveries)
+{
+  KindRecovery pooled;
+  if(!kinds.empty())
+    pooled.kind = kinds.front().kind;
+  for(const KindRecovery& k : kinds)
+  {
+    pooled.events += k.events;
+    for(std::size_t t = 0; t < recoveryLimits.size(); ++t)
+    {
+      pooled.judged[t] += k.judged[t];
+      pooled.recovered[t] += k.recovered[t];
+    }
+  }
+  std::vector<double> times;
+  for(const RecoveryOutcome& r : recoveries)
+    if(r.type == pooled.kind && r.outcome == "recovered")
+      times.push_back(r.recoveryTime);
+  complete(pooled, times);
+  return pooled;
+}
+
+std::vector<double> watchedTimes(std::span<const RobotTrack> tracks)
+{
+  std::vector<double> watched;
+  for(const RobotTrack& track : tracks)
+  {
+    const std::vector<RobotFrame>& f = track.frames;
+    // As MatchStatistics weighs frames: the last one lasts as long as the one before.
+    const double end = f.empty() ? 0.0 : f.size() < 2 ? f.back().time : 2.0 * f.back().time - f[f.size() - 2].time;
+    for(const Disturbance& d : track.disturbances)
+    {
+      double until = end;
+      for(const Disturbance& other : track.disturbances)
+        if(other.start > d.end)
+          until = std::min(until, other.start);
+      watched.push_back(d.end < 0.0 ? -1.0 : until - d.end);
+    }
+  }
+  return watched;
 }
 
 int wrongFlips(const RobotTrack& track, const StatisticsParameters& p)
@@ -77,8 +130,9 @@ AmbiguityStatistics ambiguityStatistics(std::span<const RobotTrack> tracks, cons
                                         const StatisticsParameters& parameters)
 {
   AmbiguityStatistics a;
+  const std::vector<double> watched = watchedTimes(tracks);
   for(DisturbanceType kind : disturbanceTypes())
-    a.kinds.push_back(kindRecovery(statistics.recoveries, kind));
+    a.kinds.push_back(kindRecovery(statistics.recoveries, watched, kind, parameters));
   for(const RobotTrack& track : tracks)
     a.wrongFlips += wrongFlips(track, parameters);
   a.flippedShare = statistics.flippedShare;
@@ -100,9 +154,10 @@ std::map<std::string, std::string> ambiguityDefinitions(const StatisticsParamete
       {"turnedGetUp", "an ambiguity event: while PLAYING the robot is pushed over, and when it is upright again its "
                       "true pose is turned by a random angle (the scene's turn range, either way); its odometry "
                       "knows nothing of it"},
-      {"recoveredWithin", "per kind of disturbance: of its events that were judged (recovered or not recovered, see "
-                          "recovery; interrupted ones left out), the share recovered with a recovery time <= 5, 10 "
-                          "and 30 s"},
+      {"recoveredWithin", "per kind of disturbance and T = 5, 10, 30 s: of its events judged for T, the share "
+                          "recovered (see recovery) with a recovery time <= T; judged for T: recovered, or watched "
+                          "for at least T + " +
+                              hold.str() + " s after its end before the next disturbance or the end of the match"},
       {"recoveryTimeByKind", "s, median and 90th percentile (linear interpolation between order statistics) of the "
                              "recovery times of a kind's recovered events"},
       {"wrongFlips", "times a robot whose estimate had been correct (valid, not flipped, READY/SET/PLAYING, not "

@@ -2,9 +2,11 @@
 // disturbance, from the recoveries MatchStatistics finds, and the flips no event explains.
 //
 // Definitions (also written into the reports, see ambiguityDefinitions()):
-// - Recovered within T s (T = 5, 10, 30): of the events of a kind that were judged
-//   (recovered or not recovered as MatchStatistics defines them; interrupted ones are left
-//   out), the share recovered with a recovery time <= T.
+// - Recovered within T s (T = 5, 10, 30): of the events of a kind judged for T, the share
+//   recovered (as MatchStatistics defines it) with a recovery time <= T. Judged for T: recovered,
+//   or watched for at least T + recoveryHold s after its end before the next disturbance or the
+//   end of the match (so an event that the next one interrupts still counts where it is known
+//   not to have recovered in time).
 // - Time to recovery: median and 90th percentile of the recovered events' recovery times.
 // - Wrong flip: a robot whose estimate had been correct (valid, not flipped, in game) for at
 //   least recoveryHold s without a break turns to a flipped estimate, and no disturbance of
@@ -30,14 +32,15 @@ struct KindRecovery
 {
   DisturbanceType kind = DisturbanceType::fall;
   int events = 0;                                            // of this kind
-  int judged = 0;                                            // recovered + not recovered
-  double within5 = std::numeric_limits<double>::quiet_NaN(); // shares of judged, recoveryLimits
+  std::array<int, 3> judged = {0, 0, 0};                     // for each of recoveryLimits, the events judged for it
+  std::array<int, 3> recovered = {0, 0, 0};                  // of those, recovered within it
+  double within5 = std::numeric_limits<double>::quiet_NaN(); // recovered / judged
   double within10 = std::numeric_limits<double>::quiet_NaN();
   double within30 = std::numeric_limits<double>::quiet_NaN();
   double timeMedian = std::numeric_limits<double>::quiet_NaN(); // s, of the recovered
   double timeP90 = std::numeric_limits<double>::quiet_NaN();
 };
-TESSERA_SERIALIZE(KindRecovery, kind, events, judged, within5, within10, within30, timeMedian, timeP90)
+TESSERA_SERIALIZE(KindRecovery, kind, events, judged, recovered, within5, within10, within30, timeMedian, timeP90)
 
 struct AmbiguityStatistics
 {
@@ -50,8 +53,16 @@ TESSERA_SERIALIZE(AmbiguityStatistics, kinds, wrongFlips, flippedShare)
 /** The DisturbanceTypes in order. */
 const std::vector<DisturbanceType>& disturbanceTypes();
 
-/** Recovery after the disturbances of `kind` among `recoveries`. */
-KindRecovery kindRecovery(std::span<const RecoveryOutcome> recoveries, DisturbanceType kind);
+/**
+ * Recovery after the disturbances of `kind` among `recoveries`; `watched[i]`: s from the end of
+ * recoveries[i]'s disturbance to the next one or the end of the match (negative: never over).
+ */
+KindRecovery kindRecovery(std::span<const RecoveryOutcome> recoveries, std::span<const double> watched,
+                          DisturbanceType kind, const StatisticsParameters& parameters);
+/** Several matches' figures of one kind together: counts summed, times of all recovered events among `recoveries`. */
+KindRecovery pooledRecovery(std::span<const KindRecovery> kinds, std::span<const RecoveryOutcome> recoveries);
+/** watched (see kindRecovery) for the disturbances of `tracks`, in the order of computeStatistics()'s recoveries. */
+std::vector<double> watchedTimes(std::span<const RobotTrack> tracks);
 
 /** The wrong flips of one robot. */
 int wrongFlips(const RobotTrack& track, const StatisticsParameters& parameters);

@@ -111,6 +111,7 @@ std::optional<AmbiguitySummary> ambiguitySummary(const std::vector<MatchOutcome>
 {
   AmbiguitySummary a;
   std::vector<RecoveryOutcome> recoveries;
+  std::vector<std::vector<KindRecovery>> byKind(disturbanceTypes().size());
   std::vector<double> flips, flipped, ownGoals;
   std::vector<std::vector<double>> within[3];
   for(const MatchOutcome& m : matches)
@@ -126,6 +127,8 @@ std::optional<AmbiguitySummary> ambiguitySummary(const std::vector<MatchOutcome>
     for(std::size_t k = 0; k < m.ambiguity.all.kinds.size(); ++k)
     {
       const KindRecovery& kind = m.ambiguity.all.kinds[k];
+      if(k < byKind.size())
+        byKind[k].push_back(kind);
       const double shares[] = {kind.within5, kind.within10, kind.within30};
       for(int t = 0; t < 3; ++t)
       {
@@ -140,7 +143,8 @@ std::optional<AmbiguitySummary> ambiguitySummary(const std::vector<MatchOutcome>
   for(std::size_t k = 0; k < types.size(); ++k)
   {
     KindSummary kind;
-    kind.pooled = kindRecovery(recoveries, types[k]);
+    kind.pooled = pooledRecovery(byKind[k], recoveries);
+    kind.pooled.kind = types[k];
     Spread* spreads[] = {&kind.within5, &kind.within10, &kind.within30};
     for(int t = 0; t < 3; ++t)
       if(k < within[t].size())

@@ -60,7 +60,7 @@ std::vector<std::vector<std::string>> kindRows(const AmbiguitySummary& a)
     if(k.pooled.events > 0)
     {
       const KindRecovery& p = k.pooled;
-      rows.push_back({kindName(p.kind), std::to_string(p.events) + " (" + std::to_string(p.judged) + " judged)",
+      rows.push_back({kindName(p.kind), std::to_string(p.events) + " (" + std::to_string(p.judged[1]) + " judged)",
                       format(p.within5, Headline::share), format(p.within10, Headline::share),
                       format(k.within10, Headline::share), format(p.within30, Headline::share),
                       format(p.timeMedian, Headline::seconds), format(p.timeP90, Headline::seconds)});
@@ -77,8 +77,9 @@ std::string ambiguitySection(const AmbiguitySummary& a, const std::string& title
   std::ostringstream md;
   md << "## " << title << " (all robots, " << a.matches << " match" << (a.matches == 1 ? "" : "es")
      << " with ambiguity events)\n\n"
-     << "Recovered to the correct side within 5, 10 and 30 s: shares of all matches' judged events together (10 s "
-        "by match: mean ± sd over the matches); median and p90 time to recovery of the recovered ones.\n\n"
+     << "Recovered to the correct side within 5, 10 and 30 s: shares of all matches' events judged for that time "
+        "together (10 s by match: mean ± sd over the matches; judged: those judged for 10 s); median and p90 time "
+        "to recovery of the recovered ones.\n\n"
      << markdownTable(kindHead, kindRows(a)) << "\n"
      << markdownTable({"", "mean ± sd over matches"},
                       {{"wrong flips", format(a.wrongFlips, Headline::count, true)},

@@ -47,7 +47,7 @@ TEST(AmbiguityMatch, WithTheCompassTheKidnappedRobotsRecoverAndTheSeedDecides)
   const MatchOutcome o = matchOutcome(m, {});
   const KindRecovery& k = o.ambiguity.all.kinds.at(static_cast<std::size_t>(DisturbanceType::mirrorKidnap));
   EXPECT_EQ(k.events, 2);
-  EXPECT_EQ(k.judged, 2);
+  EXPECT_EQ(k.judged[2], 2);
   EXPECT_DOUBLE_EQ(k.within30, 1.0);
   for(const RecoveryOutcome& r : o.all.statistics.recoveries)
   {

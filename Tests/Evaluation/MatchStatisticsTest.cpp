@@ -303,7 +303,9 @@ TEST(AmbiguityStatistics, AKidnapRecoveredAfterExactlyThreeSeconds)
   ASSERT_EQ(a.kinds.size(), disturbanceTypes().size());
   const KindRecovery& k = kind(a, DisturbanceType::mirrorKidnap);
   EXPECT_EQ(k.events, 1);
-  EXPECT_EQ(k.judged, 1);
+  EXPECT_EQ(k.judged, (std::array<int, 3>{1, 1, 1}));
+  // Watched from its end (10 s) to the end of the last frame (39.9 + 0.1 s).
+  EXPECT_NEAR(watchedTimes(std::span<const RobotTrack>(&track, 1)).at(0), 30.0, 1e-9);
   EXPECT_DOUBLE_EQ(k.within5, 1.0);
   EXPECT_DOUBLE_EQ(k.within10, 1.0);
   EXPECT_DOUBLE_EQ(k.within30, 1.0);
@@ -325,18 +327,36 @@ TEST(AmbiguityStatistics, WithinALimitCountsARecoveryOfExactlyThatLength)
   r[1].outcome = "recovered", r[1].recoveryTime = 5.0; // at the limit: within 5 s
   r[2].outcome = "recovered", r[2].recoveryTime = 12.0;
   r[3].outcome = "not recovered";
-  const KindRecovery k = kindRecovery(r, DisturbanceType::turnedGetUp);
+  const std::vector<double> watched = {40.0, 40.0, 40.0, 40.0};
+  const StatisticsParameters p; // recoveryHold 2 s
+  const KindRecovery k = kindRecovery(r, watched, DisturbanceType::turnedGetUp, p);
   EXPECT_EQ(k.events, 4);
-  EXPECT_EQ(k.judged, 4);
+  EXPECT_EQ(k.judged, (std::array<int, 3>{4, 4, 4}));
+  EXPECT_EQ(k.recovered, (std::array<int, 3>{2, 2, 3}));
   EXPECT_DOUBLE_EQ(k.within5, 0.5);
   EXPECT_DOUBLE_EQ(k.within10, 0.5);
   EXPECT_DOUBLE_EQ(k.within30, 0.75);
   EXPECT_DOUBLE_EQ(k.timeMedian, 5.0);
   EXPECT_NEAR(k.timeP90, 5.0 + 0.8 * 7.0, 1e-12); // position 0.9 * 2 = 1.8 between 5 and 12
-  // An interrupted event counts among the events, not among the judged.
+  // Not recovered, interrupted 8 s after its end: known not to have recovered within 5 s (8 >= 5 + 2),
+  // not known for 10 s.
   r[3].outcome = "interrupted";
-  EXPECT_EQ(kindRecovery(r, DisturbanceType::turnedGetUp).judged, 3);
-  EXPECT_EQ(kindRecovery(r, DisturbanceType::fall).events, 0);
+  const std::vector<double> interrupted = {40.0, 40.0, 40.0, 8.0};
+  const KindRecovery cut = kindRecovery(r, interrupted, DisturbanceType::turnedGetUp, p);
+  EXPECT_EQ(cut.judged, (std::array<int, 3>{4, 3, 3}));
+  EXPECT_DOUBLE_EQ(cut.within5, 0.5);
+  EXPECT_DOUBLE_EQ(cut.within10, 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(cut.within30, 1.0);
+  EXPECT_EQ(kindRecovery(r, watched, DisturbanceType::fall, p).events, 0);
+  // Two matches' figures pooled: counts summed, times of all recovered events.
+  const std::vector<KindRecovery> both = {k, cut};
+  std::vector<RecoveryOutcome> all = r;
+  all.insert(all.end(), r.begin(), r.end());
+  const KindRecovery pooled = pooledRecovery(both, all);
+  EXPECT_EQ(pooled.events, 8);
+  EXPECT_EQ(pooled.judged, (std::array<int, 3>{8, 7, 7}));
+  EXPECT_DOUBLE_EQ(pooled.within10, 4.0 / 7.0);
+  EXPECT_DOUBLE_EQ(pooled.timeMedian, 5.0);
 }
 
 TEST(AmbiguityStatistics, AFlipNoEventExplainsIsAWrongFlip)
