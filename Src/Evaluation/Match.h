@@ -5,6 +5,7 @@
 // with a Renderer of its own (RendererPool); then, in robot order, their requests go to the
 // bodies and the frame is recorded. Every robot sees the world as the physics left it, so
 // the results are the same for any number of threads.
+// A referee's restart event restarts that robot's software (RobotRestart.h) before its next frame.
 // Records what the statistics need each frame (MatchStatistics.h) and, on request, a log
 // per robot and the moment for the camera figure. A match owns everything it uses, so
 // matches can run side by side in separate processes.
@@ -38,6 +39,7 @@ struct MatchSetup
   std::string scenario = "Default";           // Config/Scenarios/<scenario>
   std::optional<MatchRules> rules;            // instead of the scene's match section
   std::optional<float> duration;              // s, instead of the (scene's or given) rules' duration
+  bool ambiguity = false;                     // ambiguity events: the rules' own if they are on, else the default mix
   std::uint32_t seed = 1;                     // replaces the scene's seed (world and referee)
   int playersPerTeam = 0;                     // > 0: only the first that many robots of each team in the scene
   double frameRate = 30.0;                    // Hz of the upper camera, one cycle a frame

@@ -70,6 +70,11 @@ float massNear(std::span<const float> density, float orientation)
   return mass;
 }
 
+bool inGame(const RobotFrame& f)
+{
+  return !f.penalized && (f.phase == GamePhase::ready || f.phase == GamePhase::set || f.phase == GamePhase::playing);
+}
+
 namespace
 {
 /** Each frame's weight: the time to the next one (the last frame: the time since the one before). */
@@ -84,11 +89,6 @@ std::vector<double> frameDurations(const std::vector<RobotFrame>& frames)
 }
 
 bool isPlaying(const RobotFrame& f) { return f.phase == GamePhase::playing && !f.penalized; }
-
-bool inGame(const RobotFrame& f)
-{
-  return !f.penalized && (f.phase == GamePhase::ready || f.phase == GamePhase::set || f.phase == GamePhase::playing);
-}
 
 RecoveryOutcome recovery(const RobotTrack& track, const std::vector<double>& durations, std::size_t index,
                          const StatisticsParameters& p)
@@ -189,7 +189,7 @@ DirectionStatistics computeStatistics(std::span<const RobotTrack> tracks, const 
     for(std::size_t k = 0; k < track.disturbances.size(); ++k)
     {
       const Disturbance& d = track.disturbances[k];
-      s.falls += d.type == DisturbanceType::fall ? 1 : 0;
+      s.falls += d.type == DisturbanceType::fall || d.type == DisturbanceType::turnedGetUp ? 1 : 0;
       s.penalties += d.type == DisturbanceType::penalty ? 1 : 0;
       s.placements += d.type == DisturbanceType::placement ? 1 : 0;
       RecoveryOutcome r = recovery(track, durations, k, p);

@@ -67,11 +67,17 @@ enum class DisturbanceType
 {
   fall,
   penalty,
-  placement
+  placement,
+  mirrorKidnap, // the ambiguity events (Referee.h); a turned get-up's fall is one, not a fall
+  restart,
+  turnedGetUp
 };
 NLOHMANN_JSON_SERIALIZE_ENUM(DisturbanceType, {{DisturbanceType::fall, "fall"},
                                                {DisturbanceType::penalty, "penalty"},
-                                               {DisturbanceType::placement, "placement"}})
+                                               {DisturbanceType::placement, "placement"},
+                                               {DisturbanceType::mirrorKidnap, "mirrorKidnap"},
+                                               {DisturbanceType::restart, "restart"},
+                                               {DisturbanceType::turnedGetUp, "turnedGetUp"}})
 
 /** Something that knocks a robot's localization: from `start` until `end` (s; end < 0: never over). */
 struct Disturbance
@@ -127,7 +133,7 @@ struct DirectionStatistics
   double compassFrameShare = std::numeric_limits<double>::quiet_NaN(); // of all playing frames
   Quantiles compassPeakError; // rad
   double compassRejectsMirror = std::numeric_limits<double>::quiet_NaN(); // share of compassFrames
-  int falls = 0, penalties = 0, placements = 0;
+  int falls = 0, penalties = 0, placements = 0; // falls: turned get-ups' too
   int recovered = 0, notRecovered = 0, interrupted = 0;
   double recoveryRate = std::numeric_limits<double>::quiet_NaN(); // recovered / (recovered + notRecovered)
   Quantiles recoveryTime; // s
@@ -137,6 +143,9 @@ TESSERA_SERIALIZE(DirectionStatistics, playingTime, correctShare, flippedShare, 
                   orientationError, sideConfidence, compassFrames, compassFrameShare, compassPeakError,
                   compassRejectsMirror, falls, penalties, placements, recovered, notRecovered, interrupted,
                   recoveryRate, recoveryTime, recoveries)
+
+/** Whether a frame is in READY, SET or PLAYING while the robot is not penalized. */
+bool inGame(const RobotFrame& frame);
 
 /** d(e, t) of the definition. */
 float poseDistance(const Pose2f& a, const Pose2f& b, float metresPerRadian);

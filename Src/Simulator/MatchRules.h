@@ -1,7 +1,8 @@
 // The rules a simulated match is refereed by (the `match` section of Scenes/*.json): how
 // long the game phases last, who kicks off, where the referee places robots, which SPL
-// penalties are called and how often robots stumble. Times in seconds, rates per robot
-// and minute of PLAYING. Defaults follow the SPL rules of 2012 where they say something.
+// penalties are called, how often robots stumble and which ambiguity events happen. Times in
+// seconds, rates per robot and minute of PLAYING. Defaults follow the SPL rules of 2012 where
+// they say something.
 #pragma once
 
 #include "Framework/Representation.h"
@@ -21,6 +22,22 @@ struct PenaltyRules
   float illegalRate = 0.f;       // random further penalties ("pushing", "ball holding": the referee's judgement) per minute
 };
 TESSERA_SERIALIZE(PenaltyRules, removalTime, leavingTheField, leavingMargin, illegalDefender, illegalRate)
+
+// Events that make the symmetric field ambiguous to a robot, as real matches do (the
+// uniform-goal problem; definitions in Referee.h). Off unless `enabled`; these defaults are the
+// default mix that simmatch --ambiguity switches on. Rates per robot and minute of PLAYING
+// while the robot is upright, not penalized and its last such event at least minInterval s ago.
+struct AmbiguityRules
+{
+  bool enabled = false;
+  float kidnapRate = 1.f;      // mirror kidnaps: set down at the mirror image of its pose, its software told nothing
+  float restartRate = 0.5f;    // restarts: the software restarts without a belief, the robot at a random pose
+  float turnedGetUpRate = 1.f; // pushed over, it stands up turned by a random angle, its odometry unaware
+  float minInterval = 15.f;    // s from one of a robot's events to its next
+  float minTurn = 0.f;         // rad, a turned get-up's turn: its size uniform in [minTurn, maxTurn], either way
+  float maxTurn = 3.1415927f;
+};
+TESSERA_SERIALIZE(AmbiguityRules, enabled, kidnapRate, restartRate, turnedGetUpRate, minInterval, minTurn, maxTurn)
 
 struct MatchRules
 {
@@ -44,10 +61,11 @@ struct MatchRules
   float ballOutInset = 0.2f; // m inside the side line where it is put back
   float randomFallRate = 0.f; // falls per minute of PLAYING on top of those from collisions (a stumble)
   PenaltyRules penalties;
+  AmbiguityRules ambiguity;
 
   /** Checks ranges and sizes; throws ConfigError naming `origin` and the key. */
   void validate(const std::string& origin) const;
 };
 TESSERA_SERIALIZE(MatchRules, duration, initialTime, readyTime, settledTime, setTime, startPositions, kickOffTeam, manualPlacement,
-                  kickOffPlacement, defendingPlacement, ballOutBack, ballOutInset, randomFallRate, penalties)
+                  kickOffPlacement, defendingPlacement, ballOutBack, ballOutInset, randomFallRate, penalties, ambiguity)
 } // namespace tessera

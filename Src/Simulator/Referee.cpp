@@ -122,6 +122,7 @@ void Referee::update()
       checkBallOut();
       callPenalties();
       stumble();
+      ambiguityEvents();
     }
     break;
   default: break;
@@ -177,6 +178,7 @@ void Referee::trackFalls()
     if(r.openFall >= 0 && robot.posture == NaoPosture::upright)
     {
       events_[static_cast<std::size_t>(r.openFall)].end = now();
+      getUp(i);
       r.openFall = -1;
     }
   }
@@ -315,28 +317,34 @@ void Referee::stumble()
     return;
   for(std::size_t i = 0; i < robots.size(); ++i)
   {
-    SimulatedNao& robot = world.robots()[i];
-    RobotState& r = robots[i];
-    if(r.penalizedUntil >= 0.0 || robot.posture != NaoPosture::upright)
+    const SimulatedNao& robot = world.robots()[i];
+    if(robots[i].penalizedUntil >= 0.0 || robot.posture != NaoPosture::upright)
       continue;
     if(std::uniform_real_distribution<double>(0.0, 1.0)(random) >= rules_.randomFallRate / 60.0 * World::stepSize)
       continue;
-    // As World falls a robot: down for the fall model's times, with a heading change when
-    // it is up again. Forwards or backwards, as stumbling NAOs mostly do.
-    const bool forwards = std::uniform_int_distribution<int>(0, 1)(random) == 1;
-    robot.posture = NaoPosture::lying;
-    robot.postureTime = 0.0;
-    robot.kickTime = -1.0;
-    robot.walkedSpeed = Pose2f();
-    robot.fallPitch = forwards ? 0.5f * pi : -0.5f * pi;
-    robot.fallRoll = 0.f;
-    robot.falls++;
-    r.falls = robot.falls;
-    if(r.openFall < 0)
-    {
-      r.openFall = static_cast<int>(events_.size());
-      events_.push_back({RefereeEventType::fall, now(), -1.0, static_cast<int>(i), robot.team, robot.number, "stumble"});
-    }
+    knockDown(i, "stumble");
+  }
+}
+
+void Referee::knockDown(std::size_t index, const char* what)
+{
+  SimulatedNao& robot = world.robots()[index];
+  RobotState& r = robots[index];
+  // As World falls a robot: down for the fall model's times, with a heading change when
+  // it is up again. Forwards or backwards, as stumbling NAOs mostly do.
+  const bool forwards = std::uniform_int_distribution<int>(0, 1)(random) == 1;
+  robot.posture = NaoPosture::lying;
+  robot.postureTime = 0.0;
+  robot.kickTime = -1.0;
+  robot.walkedSpeed = Pose2f();
+  robot.fallPitch = forwards ? 0.5f * pi : -0.5f * pi;
+  robot.fallRoll = 0.f;
+  robot.falls++;
+  r.falls = robot.falls;
+  if(r.openFall < 0)
+  {
+    r.openFall = static_cast<int>(events_.size());
+    events_.push_back({RefereeEventType::fall, now(), -1.0, static_cast<int>(index), robot.team, robot.number, what});
   }
 }
 

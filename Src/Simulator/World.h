@@ -115,6 +115,8 @@ public:
   int findRobot(int team, int number) const;
   /** Puts a robot at a pose, upright and standing still (placement by a referee or a test). */
   void placeRobot(int index, const Pose2f& pose);
+  /** Turns a robot's true pose by `angle` (rad) where it stands; odometry, posture and motion know nothing of it. */
+  void turnRobot(int index, float angle);
 
   BallState ball() const;
   void setBall(const Eigen::Vector2f& position, const Eigen::Vector2f& velocity = Eigen::Vector2f::Zero());
@@ -141,6 +143,8 @@ public:
   std::mt19937& random() { return random_; }
 
 private:
+  /** Puts robot `index`'s ODE body where its pose says, at rest. */
+  void moveBody(int index);
   void stepRobot(SimulatedNao& robot, std::size_t index);
   void resolveCollisions(std::vector<Pose2f>& previous);
   void fall(SimulatedNao& robot, const Eigen::Vector2f& pushDirection);
