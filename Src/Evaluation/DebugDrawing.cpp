@@ -45,8 +45,10 @@ cv::Mat imageToBgr(const Image& image)
 void drawTiles(cv::Mat& bgr, const BackgroundTiles& tiles, int scale)
 {
   // Sub-pixel outlines: coordinates carry 4 fractional bits.
-  const auto point = [&](const Eigen::Vector2f& p) {
-    return cv::Point(static_cast<int>(std::lround(p.x() * scale * 16.f)), static_cast<int>(std::lround(p.y() * scale * 16.f)));
+  const auto point = [&](const Eigen::Vector2f& p)
+  {
+    return cv::Point(static_cast<int>(std::lround(p.x() * scale * 16.f)),
+                     static_cast<int>(std::lround(p.y() * scale * 16.f)));
   };
   for(const VisibleTile& t : tiles.tiles)
   {

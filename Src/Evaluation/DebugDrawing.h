@@ -3,9 +3,9 @@
 // the colours their bins stand for. Shared by simmatch's camera figure and tiledebug.
 #pragma once
 
+#include "Libs/Colour/ColourHistogram.h"
 #include "Representations/Infrastructure/Image.h"
 #include "Representations/Perception/BackgroundTiles.h"
-#include "Libs/Colour/ColourHistogram.h"
 
 #include <opencv2/core.hpp>
 

@@ -24,7 +24,10 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 
-double seconds(Clock::time_point from) { return std::chrono::duration<double>(Clock::now() - from).count(); }
+double seconds(Clock::time_point from)
+{
+  return std::chrono::duration<double>(Clock::now() - from).count();
+}
 
 double cpuSeconds()
 {
@@ -128,7 +131,8 @@ MatchResult runMatch(const MatchSetup& setup)
 
   const std::string location = setup.location.empty() ? scene.location : setup.location;
   for(const auto& [kind, name] : {std::pair<std::string, std::string>{"Robots", setup.robot},
-                                  {"Locations", location}, {"Scenarios", setup.scenario}})
+                                  {"Locations", location},
+                                  {"Scenarios", setup.scenario}})
     if(!std::filesystem::is_directory(setup.configRoot / kind / name))
       throw ConfigError((setup.configRoot / kind / name).string() +
                         ": no such configuration (available: " + folderNames(setup.configRoot / kind) + ")");
@@ -156,8 +160,8 @@ MatchResult runMatch(const MatchSetup& setup)
     p.cycle->measureModuleTimes(true);
     const Blackboard& b = p.cycle->blackboard();
     if(const FieldDimensions* f = find<FieldDimensions>(b))
-      if(std::abs(f->fieldLength - scene.field.fieldLength) > 1e-3f || std::abs(f->fieldWidth - scene.field.fieldWidth) > 1e-3f ||
-         f->goalColour != scene.field.goalColour)
+      if(std::abs(f->fieldLength - scene.field.fieldLength) > 1e-3f ||
+         std::abs(f->fieldWidth - scene.field.fieldWidth) > 1e-3f || f->goalColour != scene.field.goalColour)
         throw ConfigError("location '" + location + "' configures a " + std::to_string(f->fieldLength) + " x " +
                           std::to_string(f->fieldWidth) + " m field with " + f->goalColour + " goals, but " +
                           setup.scene.string() + " has " + std::to_string(scene.field.fieldLength) + " x " +
@@ -171,8 +175,11 @@ MatchResult runMatch(const MatchSetup& setup)
       std::filesystem::create_directories(setup.logDirectory);
       p.logger = std::make_unique<Logger>(
           config, setup.logDirectory / ("team" + std::to_string(nao.team) + "-" + std::to_string(nao.number) + ".log"),
-          nlohmann::json{{"app", "simmatch"}, {"scene", setup.scene.string()}, {"scenario", setup.scenario},
-                         {"seed", setup.seed}, {"player", {nao.team, nao.number}}});
+          nlohmann::json{{"app", "simmatch"},
+                         {"scene", setup.scene.string()},
+                         {"scenario", setup.scenario},
+                         {"seed", setup.seed},
+                         {"player", {nao.team, nao.number}}});
     }
     players.push_back(std::move(p));
     result.robots.push_back({nao.team, nao.number, {}});
@@ -272,8 +279,16 @@ MatchResult runMatch(const MatchSetup& setup)
         if(snapshotTaken || f.compassTiles > bestTiles)
         {
           bestTiles = f.compassTiles;
-          result.snapshot = {true, static_cast<int>(i), f.time, b.get<Image>(), b.get<BackgroundTiles>(),
-                             b.get<TileHistograms>(), b.get<BackgroundModel>(), *pdf, f.truth, f.estimate};
+          result.snapshot = {true,
+                             static_cast<int>(i),
+                             f.time,
+                             b.get<Image>(),
+                             b.get<BackgroundTiles>(),
+                             b.get<TileHistograms>(),
+                             b.get<BackgroundModel>(),
+                             *pdf,
+                             f.truth,
+                             f.estimate};
         }
       }
     }

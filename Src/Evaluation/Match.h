@@ -11,8 +11,8 @@
 // matches can run side by side in separate processes.
 #pragma once
 
-#include "Framework/Cycle.h"
 #include "Evaluation/MatchStatistics.h"
+#include "Framework/Cycle.h"
 #include "Representations/Infrastructure/Image.h"
 #include "Representations/Modeling/BackgroundModel.h"
 #include "Representations/Modeling/OrientationPDF.h"
@@ -32,21 +32,21 @@ namespace tessera
 {
 struct MatchSetup
 {
-  std::filesystem::path scene;                // Scenes/*.json
+  std::filesystem::path scene; // Scenes/*.json
   std::filesystem::path configRoot = "Config";
-  std::string robot = "Default";              // Config/Robots/<robot>
-  std::string location;                       // "": the one the scene names
-  std::string scenario = "Default";           // Config/Scenarios/<scenario>
-  std::optional<MatchRules> rules;            // instead of the scene's match section
-  std::optional<float> duration;              // s, instead of the (scene's or given) rules' duration
-  bool ambiguity = false;                     // ambiguity events: the rules' own if they are on, else the default mix
-  std::uint32_t seed = 1;                     // replaces the scene's seed (world and referee)
-  int playersPerTeam = 0;                     // > 0: only the first that many robots of each team in the scene
-  double frameRate = 30.0;                    // Hz of the upper camera, one cycle a frame
-  int threads = 0;                            // robots run side by side on this many threads; 0: one a core
-  std::filesystem::path logDirectory;         // not empty: a log per robot (Logger, logger.json's selection)
+  std::string robot = "Default";      // Config/Robots/<robot>
+  std::string location;               // "": the one the scene names
+  std::string scenario = "Default";   // Config/Scenarios/<scenario>
+  std::optional<MatchRules> rules;    // instead of the scene's match section
+  std::optional<float> duration;      // s, instead of the (scene's or given) rules' duration
+  bool ambiguity = false;             // ambiguity events: the rules' own if they are on, else the default mix
+  std::uint32_t seed = 1;             // replaces the scene's seed (world and referee)
+  int playersPerTeam = 0;             // > 0: only the first that many robots of each team in the scene
+  double frameRate = 30.0;            // Hz of the upper camera, one cycle a frame
+  int threads = 0;                    // robots run side by side on this many threads; 0: one a core
+  std::filesystem::path logDirectory; // not empty: a log per robot (Logger, logger.json's selection)
   StatisticsParameters statistics;
-  double snapshotTime = -1.0;                 // s, camera figure from the first good frame after it; < 0: mid-match
+  double snapshotTime = -1.0; // s, camera figure from the first good frame after it; < 0: mid-match
   std::function<void(double simulated, double duration)> progress; // called now and then
 };
 
@@ -73,7 +73,7 @@ struct MatchRobot
 
 struct MatchResult
 {
-  Scene scene;          // as played (seed, duration, players applied)
+  Scene scene; // as played (seed, duration, players applied)
   std::string scenario, robotConfig, location;
   std::uint32_t seed = 1;
   std::vector<MatchRobot> robots;
@@ -88,7 +88,7 @@ struct MatchResult
   // thread that ran it (with several threads they add up to more than robotsTime, the wall time
   // of the robots' parts of the frames); physicsTime is physics and referee, on one thread.
   double renderTime = 0.0, cycleTime = 0.0, robotsTime = 0.0, physicsTime = 0.0;
-  std::int64_t frames = 0;    // robot cycles run
+  std::int64_t frames = 0;                    // robot cycles run
   std::vector<Cycle::ModuleTime> moduleTimes; // each module's wall time in its thread, summed over all robots' cycles
   CameraSnapshot snapshot;
 };

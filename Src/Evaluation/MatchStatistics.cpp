@@ -88,7 +88,10 @@ std::vector<double> frameDurations(const std::vector<RobotFrame>& frames)
   return d;
 }
 
-bool isPlaying(const RobotFrame& f) { return f.phase == GamePhase::playing && !f.penalized; }
+bool isPlaying(const RobotFrame& f)
+{
+  return f.phase == GamePhase::playing && !f.penalized;
+}
 
 RecoveryOutcome recovery(const RobotTrack& track, const std::vector<double>& durations, std::size_t index,
                          const StatisticsParameters& p)
@@ -99,9 +102,8 @@ RecoveryOutcome recovery(const RobotTrack& track, const std::vector<double>& dur
   r.start = d.start;
   r.end = d.end;
   const std::vector<RobotFrame>& frames = track.frames;
-  auto correct = [&](const RobotFrame& f) {
-    return inGame(f) && f.estimateValid && !isFlipped(f.estimate, f.truth, p.metresPerRadian);
-  };
+  auto correct = [&](const RobotFrame& f)
+  { return inGame(f) && f.estimateValid && !isFlipped(f.estimate, f.truth, p.metresPerRadian); };
   for(const RobotFrame& f : frames)
     if(f.time < d.start)
       r.flippedBefore = !correct(f);

@@ -25,8 +25,8 @@
 #pragma once
 
 #include "Framework/Representation.h"
-#include "Representations/Infrastructure/GameState.h"
 #include "Libs/Math/Pose2f.h"
+#include "Representations/Infrastructure/GameState.h"
 
 #include <limits>
 #include <map>
@@ -38,9 +38,9 @@ namespace tessera
 {
 struct StatisticsParameters
 {
-  float metresPerRadian = 1.f; // weight of an orientation difference against a position difference in the flip test
-  int minCompassTiles = 4;     // frames with fewer observed tiles say nothing about the compass
-  float recoveryHold = 2.f;    // s of correct direction without a break that count as recovered
+  float metresPerRadian = 1.f;  // weight of an orientation difference against a position difference in the flip test
+  int minCompassTiles = 4;      // frames with fewer observed tiles say nothing about the compass
+  float recoveryHold = 2.f;     // s of correct direction without a break that count as recovered
   float maxRecoveryTime = 30.f; // s after a disturbance within which that stretch must begin
 };
 TESSERA_SERIALIZE(StatisticsParameters, metresPerRadian, minCompassTiles, recoveryHold, maxRecoveryTime)
@@ -56,10 +56,10 @@ struct RobotFrame
   Pose2f estimate;
   bool estimateValid = false;
   float sideConfidence = 0.5f;
-  bool compassValid = false;   // OrientationPDF::isValid
-  int compassTiles = 0;        // OrientationPDF::tilesUsed
-  float compassPeak = 0.f;     // rad
-  float compassTrueMass = 0.5f; // density mass within 90 degrees of the true orientation
+  bool compassValid = false;                      // OrientationPDF::isValid
+  int compassTiles = 0;                           // OrientationPDF::tilesUsed
+  float compassPeak = 0.f;                        // rad
+  float compassTrueMass = 0.5f;                   // density mass within 90 degrees of the true orientation
   Eigen::Vector2f ball = Eigen::Vector2f::Zero(); // where the ball truly is (field frame of the robot's team)
 };
 
@@ -112,11 +112,11 @@ struct RecoveryOutcome
 {
   DisturbanceType type = DisturbanceType::fall;
   double start = 0.0;
-  double end = 0.0;                // when the disturbance was over
-  bool flippedBefore = false;      // the last frame before it was flipped
-  std::string outcome;             // "recovered", "not recovered", "interrupted"
-  double recoveryTime = -1.0;      // s, if recovered
-  bool flippedAtEnd = false;       // interrupted while flipped (or unknown)
+  double end = 0.0;           // when the disturbance was over
+  bool flippedBefore = false; // the last frame before it was flipped
+  std::string outcome;        // "recovered", "not recovered", "interrupted"
+  double recoveryTime = -1.0; // s, if recovered
+  bool flippedAtEnd = false;  // interrupted while flipped (or unknown)
 };
 TESSERA_SERIALIZE(RecoveryOutcome, type, start, end, flippedBefore, outcome, recoveryTime, flippedAtEnd)
 
@@ -126,17 +126,17 @@ struct DirectionStatistics
   double correctShare = std::numeric_limits<double>::quiet_NaN();
   double flippedShare = std::numeric_limits<double>::quiet_NaN();
   double unknownShare = std::numeric_limits<double>::quiet_NaN();
-  Quantiles positionError;    // m
-  Quantiles orientationError; // rad
-  Quantiles sideConfidence;   // over playing frames
-  int compassFrames = 0;      // playing frames the compass is judged on
-  double compassFrameShare = std::numeric_limits<double>::quiet_NaN(); // of all playing frames
-  Quantiles compassPeakError; // rad
+  Quantiles positionError;                                                // m
+  Quantiles orientationError;                                             // rad
+  Quantiles sideConfidence;                                               // over playing frames
+  int compassFrames = 0;                                                  // playing frames the compass is judged on
+  double compassFrameShare = std::numeric_limits<double>::quiet_NaN();    // of all playing frames
+  Quantiles compassPeakError;                                             // rad
   double compassRejectsMirror = std::numeric_limits<double>::quiet_NaN(); // share of compassFrames
-  int falls = 0, penalties = 0, placements = 0; // falls: turned get-ups' too
+  int falls = 0, penalties = 0, placements = 0;                           // falls: turned get-ups' too
   int recovered = 0, notRecovered = 0, interrupted = 0;
   double recoveryRate = std::numeric_limits<double>::quiet_NaN(); // recovered / (recovered + notRecovered)
-  Quantiles recoveryTime; // s
+  Quantiles recoveryTime;                                         // s
   std::vector<RecoveryOutcome> recoveries;
 };
 TESSERA_SERIALIZE(DirectionStatistics, playingTime, correctShare, flippedShare, unknownShare, positionError,

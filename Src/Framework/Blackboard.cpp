@@ -22,7 +22,8 @@ const AnyRepresentation& Blackboard::entry(const std::string& name) const
 {
   const auto it = entries.find(name);
   if(it == entries.end())
-    throw std::out_of_range("Blackboard: no representation '" + name + "' (no module requires it and the platform "
+    throw std::out_of_range("Blackboard: no representation '" + name +
+                            "' (no module requires it and the platform "
                             "has not provided it)");
   return *it->second;
 }

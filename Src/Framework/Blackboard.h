@@ -44,9 +44,8 @@ struct RepresentationType
 template <typename T> RepresentationType representationType()
 {
   static_assert(IsRepresentation<T>, "declare the struct with TESSERA_REPRESENTATION");
-  return {representationName<T>(), typeid(T), []() -> std::unique_ptr<AnyRepresentation> {
-            return std::make_unique<RepresentationHolder<T>>();
-          }};
+  return {representationName<T>(), typeid(T),
+          []() -> std::unique_ptr<AnyRepresentation> { return std::make_unique<RepresentationHolder<T>>(); }};
 }
 
 class Blackboard

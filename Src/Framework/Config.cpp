@@ -118,7 +118,8 @@ nlohmann::json parseJson(const std::string& text, const std::string& origin)
   // (e.g. two providers for one representation), so they are an error.
   std::vector<std::set<std::string>> keysOfOpenObjects;
   std::string duplicate;
-  auto noteKeys = [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+  auto noteKeys = [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed)
+  {
     using Event = nlohmann::json::parse_event_t;
     if(event == Event::object_start)
       keysOfOpenObjects.emplace_back();
@@ -138,7 +139,8 @@ nlohmann::json parseJson(const std::string& text, const std::string& origin)
   {
     std::string what = e.what();
     // nlohmann's message repeats the position; keep only its description.
-    if(const std::size_t colon = what.find(": "); colon != std::string::npos && what.find("parse error") != std::string::npos)
+    if(const std::size_t colon = what.find(": ");
+       colon != std::string::npos && what.find("parse error") != std::string::npos)
       what = what.substr(colon + 2);
     throw ConfigError(origin + ":" + lineAndColumn(text, e.byte) + ": malformed JSON: " + what);
   }
@@ -210,11 +212,13 @@ Config Config::fromRoot(const std::filesystem::path& root, const ConfigSelection
   Config config;
   config.root_ = root;
   config.selection_ = selection;
-  const std::vector<std::filesystem::path> candidates = {
-      root / "Robots" / selection.robot,       root / "Locations" / selection.location,
-      root / "Scenarios" / selection.scenario, root / "Robots" / "Default",
-      root / "Locations" / "Default",          root / "Scenarios" / "Default",
-      root};
+  const std::vector<std::filesystem::path> candidates = {root / "Robots" / selection.robot,
+                                                         root / "Locations" / selection.location,
+                                                         root / "Scenarios" / selection.scenario,
+                                                         root / "Robots" / "Default",
+                                                         root / "Locations" / "Default",
+                                                         root / "Scenarios" / "Default",
+                                                         root};
   for(const auto& dir : candidates)
     if(std::find(config.searchPath_.begin(), config.searchPath_.end(), dir) == config.searchPath_.end())
       config.searchPath_.push_back(dir);
@@ -302,7 +306,10 @@ std::optional<std::filesystem::path> Config::find(const std::string& fileName) c
   return std::nullopt;
 }
 
-void Config::setOverride(const std::string& baseName, nlohmann::json value) { overrides[baseName] = std::move(value); }
+void Config::setOverride(const std::string& baseName, nlohmann::json value)
+{
+  overrides[baseName] = std::move(value);
+}
 
 nlohmann::json Config::load(const std::string& baseName, const nlohmann::json& defaults, std::string* source) const
 {

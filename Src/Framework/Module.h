@@ -156,9 +156,9 @@ private:
 } // namespace tessera
 
 /** Registers a module type under its class name; use in the module's source, inside namespace tessera. */
-#define MAKE_MODULE(Type)                                                                       \
-  namespace                                                                                     \
-  {                                                                                             \
-  [[maybe_unused]] const bool registered##Type = ::tessera::ModuleRegistry::instance().add(     \
-      #Type, []() -> std::unique_ptr<::tessera::Module> { return std::make_unique<Type>(); });  \
+#define MAKE_MODULE(Type)                                                                                              \
+  namespace                                                                                                            \
+  {                                                                                                                    \
+  [[maybe_unused]] const bool registered##Type = ::tessera::ModuleRegistry::instance().add(                            \
+      #Type, []() -> std::unique_ptr<::tessera::Module> { return std::make_unique<Type>(); });                         \
   }

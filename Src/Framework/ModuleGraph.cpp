@@ -102,7 +102,8 @@ ModuleGraph ModuleGraph::build(const ModulesConfig& modules, const ModuleRegistr
     Node& node = graph.nodes_[it->second];
     const std::vector<std::string> provided = namesOf(*node.module, DependencyKind::provides);
     if(std::find(provided.begin(), provided.end(), representation) == provided.end())
-      errors.push_back(moduleName + " is named as provider of " + representation + " but does not provide it (it provides " +
+      errors.push_back(moduleName + " is named as provider of " + representation +
+                       " but does not provide it (it provides " +
                        (provided.empty() ? std::string("nothing") : join(provided, ", ")) + ")");
     else
       node.provides.push_back(representation);

@@ -14,21 +14,27 @@ namespace tessera
 template <typename T> struct RepresentationName;
 
 template <typename T>
-concept IsRepresentation = requires { RepresentationName<T>::value; };
+concept IsRepresentation = requires
+{
+  RepresentationName<T>::value;
+};
 
-template <typename T> constexpr const char* representationName() { return RepresentationName<T>::value; }
+template <typename T> constexpr const char* representationName()
+{
+  return RepresentationName<T>::value;
+}
 } // namespace tessera
 
 /** Names a representation whose to_json/from_json are written by hand (e.g. Image). */
-#define TESSERA_REPRESENTATION_NAME(Type)                                                       \
-  template <> struct RepresentationName<Type>                                                   \
-  {                                                                                             \
-    static constexpr const char* value = #Type;                                                 \
+#define TESSERA_REPRESENTATION_NAME(Type)                                                                              \
+  template <> struct RepresentationName<Type>                                                                          \
+  {                                                                                                                    \
+    static constexpr const char* value = #Type;                                                                        \
   };
 
 /** Must be used at namespace scope, in namespace tessera, right after the struct. */
-#define TESSERA_REPRESENTATION(Type, ...)                                                       \
-  NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Type, __VA_ARGS__)                            \
+#define TESSERA_REPRESENTATION(Type, ...)                                                                              \
+  NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Type, __VA_ARGS__)                                                   \
   TESSERA_REPRESENTATION_NAME(Type)
 
 /** A parameter struct (or a nested piece of a representation): JSON with defaults, no name. */

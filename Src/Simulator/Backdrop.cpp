@@ -48,7 +48,8 @@ cv::Mat loadRgb(const std::filesystem::path& file)
 {
   cv::Mat bgr = cv::imread(file.string(), cv::IMREAD_COLOR);
   if(bgr.empty())
-    throw ConfigError(file.string() + ": cannot read the backdrop photo; run Make/setup.sh to fetch and convert it again");
+    throw ConfigError(file.string() +
+                      ": cannot read the backdrop photo; run Make/setup.sh to fetch and convert it again");
   cv::Mat rgb;
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
   return rgb;
@@ -110,7 +111,8 @@ cv::Mat Backdrop::compose(std::uint64_t active) const
   cv::Mat result = base.clone();
   const int w = base.cols, h = base.rows;
   // Inverse of the column mapping in the header, as a real-valued column.
-  auto columnOf = [&](float azimuth) {
+  auto columnOf = [&](float azimuth)
+  {
     const float u = 0.5f * (1.f - normalizeAngle(azimuth - spec_.rotation) / pi);
     return u * static_cast<float>(w) - 0.5f;
   };

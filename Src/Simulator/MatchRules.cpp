@@ -8,10 +8,10 @@ namespace tessera
 {
 void MatchRules::validate(const std::string& origin) const
 {
-  auto fail = [&](const std::string& key, const std::string& message) {
-    throw ConfigError(origin + ": key 'match." + key + "': " + message);
-  };
-  auto nonNegative = [&](const std::string& key, float value) {
+  auto fail = [&](const std::string& key, const std::string& message)
+  { throw ConfigError(origin + ": key 'match." + key + "': " + message); };
+  auto nonNegative = [&](const std::string& key, float value)
+  {
     if(!(value >= 0.f) || !std::isfinite(value))
       fail(key, "must be a finite number >= 0, got " + std::to_string(value));
   };

@@ -15,11 +15,12 @@ namespace tessera
 {
 struct PenaltyRules
 {
-  float removalTime = 30.f;      // s a penalized robot stays off the field (the SPL's standard removal penalty)
-  bool leavingTheField = true;   // penalize a robot whose ground point is further than leavingMargin beyond the field lines
-  float leavingMargin = 0.15f;   // m beyond the outer edge of a side or goal line
-  bool illegalDefender = true;   // penalize a field player (number > 1) standing in its own penalty area while PLAYING
-  float illegalRate = 0.f;       // random further penalties ("pushing", "ball holding": the referee's judgement) per minute
+  float removalTime = 30.f; // s a penalized robot stays off the field (the SPL's standard removal penalty)
+  bool leavingTheField =
+      true; // penalize a robot whose ground point is further than leavingMargin beyond the field lines
+  float leavingMargin = 0.15f; // m beyond the outer edge of a side or goal line
+  bool illegalDefender = true; // penalize a field player (number > 1) standing in its own penalty area while PLAYING
+  float illegalRate = 0.f; // random further penalties ("pushing", "ball holding": the referee's judgement) per minute
 };
 TESSERA_SERIALIZE(PenaltyRules, removalTime, leavingTheField, leavingMargin, illegalDefender, illegalRate)
 
@@ -41,24 +42,25 @@ TESSERA_SERIALIZE(AmbiguityRules, enabled, kidnapRate, restartRate, turnedGetUpR
 
 struct MatchRules
 {
-  float duration = 600.f;    // s of simulated time from the start (INITIAL) to FINISHED (one SPL half)
-  float initialTime = 3.f;   // s in INITIAL before the first READY
-  float readyTime = 45.f;    // s at most in READY (SPL); it ends earlier once every robot stands at a legal position
-  float settledTime = 1.f;   // s a robot must stand still at a legal position to count as placed in READY
-  float setTime = 5.f;       // s in SET
+  float duration = 600.f;  // s of simulated time from the start (INITIAL) to FINISHED (one SPL half)
+  float initialTime = 3.f; // s in INITIAL before the first READY
+  float readyTime = 45.f;  // s at most in READY (SPL); it ends earlier once every robot stands at a legal position
+  float settledTime = 1.f; // s a robot must stand still at a legal position to count as placed in READY
+  float setTime = 5.f;     // s in SET
   // Where robots stand in INITIAL: "sideLines" (the SPL's: on the side lines of the own half,
   // facing the field, two by two by number) or "scene" (the scene's robot poses).
   std::string startPositions = "sideLines";
-  int kickOffTeam = 1;       // kicks off first; after a goal the team that conceded it
+  int kickOffTeam = 1;         // kicks off first; after a goal the team that conceded it
   bool manualPlacement = true; // at SET the referee places robots standing at illegal positions
   // Where manual placement puts a robot, by player number (1 is the keeper): [x, y, rotation]
   // in its team's field frame, x and y as fractions of the field's half length and half width.
-  std::vector<std::array<float, 3>> kickOffPlacement = {{-0.9f, 0.f, 0.f},  {-0.12f, 0.f, 0.f}, {-0.5f, 0.4f, 0.f},
+  std::vector<std::array<float, 3>> kickOffPlacement = {{-0.9f, 0.f, 0.f},   {-0.12f, 0.f, 0.f}, {-0.5f, 0.4f, 0.f},
                                                         {-0.5f, -0.4f, 0.f}, {-0.3f, 0.7f, 0.f}, {-0.3f, -0.7f, 0.f}};
-  std::vector<std::array<float, 3>> defendingPlacement = {{-0.9f, 0.f, 0.f},  {-0.4f, 0.f, 0.f},  {-0.6f, 0.4f, 0.f},
+  std::vector<std::array<float, 3>> defendingPlacement = {{-0.9f, 0.f, 0.f},   {-0.4f, 0.f, 0.f},  {-0.6f, 0.4f, 0.f},
                                                           {-0.6f, -0.4f, 0.f}, {-0.4f, 0.7f, 0.f}, {-0.4f, -0.7f, 0.f}};
-  float ballOutBack = 1.f;   // m: a ball out of the field is put back this far towards the goal of the team that touched it last
-  float ballOutInset = 0.2f; // m inside the side line where it is put back
+  float ballOutBack =
+      1.f; // m: a ball out of the field is put back this far towards the goal of the team that touched it last
+  float ballOutInset = 0.2f;  // m inside the side line where it is put back
   float randomFallRate = 0.f; // falls per minute of PLAYING on top of those from collisions (a stumble)
   PenaltyRules penalties;
   AmbiguityRules ambiguity;
@@ -66,6 +68,7 @@ struct MatchRules
   /** Checks ranges and sizes; throws ConfigError naming `origin` and the key. */
   void validate(const std::string& origin) const;
 };
-TESSERA_SERIALIZE(MatchRules, duration, initialTime, readyTime, settledTime, setTime, startPositions, kickOffTeam, manualPlacement,
-                  kickOffPlacement, defendingPlacement, ballOutBack, ballOutInset, randomFallRate, penalties, ambiguity)
+TESSERA_SERIALIZE(MatchRules, duration, initialTime, readyTime, settledTime, setTime, startPositions, kickOffTeam,
+                  manualPlacement, kickOffPlacement, defendingPlacement, ballOutBack, ballOutInset, randomFallRate,
+                  penalties, ambiguity)
 } // namespace tessera

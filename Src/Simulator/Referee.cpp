@@ -13,16 +13,24 @@ const char* phaseName(GamePhase phase)
 {
   switch(phase)
   {
-  case GamePhase::initial: return "initial";
-  case GamePhase::ready: return "ready";
-  case GamePhase::set: return "set";
-  case GamePhase::playing: return "playing";
-  default: return "finished";
+  case GamePhase::initial:
+    return "initial";
+  case GamePhase::ready:
+    return "ready";
+  case GamePhase::set:
+    return "set";
+  case GamePhase::playing:
+    return "playing";
+  default:
+    return "finished";
   }
 }
 
 /** +1 if `team` attacks towards +x of the global frame, else -1. */
-float attackSign(int team) { return team == 1 ? 1.f : -1.f; }
+float attackSign(int team)
+{
+  return team == 1 ? 1.f : -1.f;
+}
 } // namespace
 
 Referee::Referee(World& world, std::uint32_t seed) : Referee(world, world.scene().match, seed) {}
@@ -125,7 +133,8 @@ void Referee::update()
       ambiguityEvents();
     }
     break;
-  default: break;
+  default:
+    break;
   }
 }
 
@@ -172,7 +181,8 @@ void Referee::trackFalls()
       if(r.openFall < 0)
       {
         r.openFall = static_cast<int>(events_.size());
-        events_.push_back({RefereeEventType::fall, now(), -1.0, static_cast<int>(i), robot.team, robot.number, "collision"});
+        events_.push_back(
+            {RefereeEventType::fall, now(), -1.0, static_cast<int>(i), robot.team, robot.number, "collision"});
       }
     }
     if(r.openFall >= 0 && robot.posture == NaoPosture::upright)
@@ -270,8 +280,7 @@ void Referee::callPenalties()
     else if(p.illegalDefender && robot.number > 1 && x < -f.halfLength() + f.penaltyAreaLength &&
             std::abs(y) < 0.5f * f.penaltyAreaWidth)
       penalize(static_cast<int>(i), "illegal defender");
-    else if(p.illegalRate > 0.f &&
-            std::uniform_real_distribution<double>(0.0, 1.0)(random) < p.illegalRate / 60.0 * dt)
+    else if(p.illegalRate > 0.f && std::uniform_real_distribution<double>(0.0, 1.0)(random) < p.illegalRate / 60.0 * dt)
       penalize(static_cast<int>(i), "illegal (random)");
   }
 }
@@ -442,7 +451,8 @@ Pose2f Referee::returnPose(int index) const
     bool free = true;
     for(std::size_t j = 0; j < world.robots().size(); ++j)
       if(static_cast<int>(j) != index && robots[j].penalizedUntil < 0.0 &&
-         (toTeam(robot.team, world.robots()[j].pose).translation - teamPose.translation).norm() < 2.5f * World::footprintRadius)
+         (toTeam(robot.team, world.robots()[j].pose).translation - teamPose.translation).norm() <
+             2.5f * World::footprintRadius)
         free = false;
     if(free)
       break;

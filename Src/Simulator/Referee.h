@@ -58,12 +58,12 @@ namespace tessera
 {
 enum class RefereeEventType
 {
-  phase,    // the game phase changed (what: its name)
-  goal,     // what: "goal" or "own goal"; credited: the team it counts for; robot: the last toucher, if any (touched,
-            // kicked: how)
-  ballOut,  // the ball was put back
-  penalty,  // robot penalized at time, returned at end; what: the reason
-  fall,     // robot fell at time, upright again at end; what: "collision", "stumble" or "pushed"
+  phase,     // the game phase changed (what: its name)
+  goal,      // what: "goal" or "own goal"; credited: the team it counts for; robot: the last toucher, if any (touched,
+             // kicked: how)
+  ballOut,   // the ball was put back
+  penalty,   // robot penalized at time, returned at end; what: the reason
+  fall,      // robot fell at time, upright again at end; what: "collision", "stumble" or "pushed"
   placement, // robot put at its placement position at SET
   // Ambiguity events (MatchRules::ambiguity), all while PLAYING:
   mirrorKidnap, // robot set down at the mirror image of its pose, its software told nothing
@@ -89,9 +89,9 @@ struct RefereeEvent
   int team = 0;      // the robot's team, or 0
   int number = 0;    // the robot's player number, or 0
   std::string what;
-  int credited = 0;  // goals: the team the goal counts for (of an own goal, not the robot's team); else 0
-  double touched = -1.0; // goals and balls out: s when the last toucher touched the ball last, negative: nobody
-  bool kicked = false;   // ... and whether by its kick (else by a contact of its body)
+  int credited = 0;       // goals: the team the goal counts for (of an own goal, not the robot's team); else 0
+  double touched = -1.0;  // goals and balls out: s when the last toucher touched the ball last, negative: nobody
+  bool kicked = false;    // ... and whether by its kick (else by a contact of its body)
   bool deflected = false; // goals: the last touch, a defender's contact, met a ball already on its way in
 };
 TESSERA_SERIALIZE(RefereeEvent, type, time, end, robot, team, number, what, credited, touched, kicked, deflected)
@@ -137,9 +137,9 @@ public:
 private:
   struct RobotState
   {
-    double penalizedUntil = -1.0; // s; negative: not penalized
-    double settledSince = -1.0;   // s; standing still at a legal position since then (READY)
-    int falls = 0;                // World's fall count last seen
+    double penalizedUntil = -1.0;        // s; negative: not penalized
+    double settledSince = -1.0;          // s; standing still at a legal position since then (READY)
+    int falls = 0;                       // World's fall count last seen
     int openFall = -1, openPenalty = -1; // events still running
     double lastAmbiguity = -1e9;         // s, its last ambiguity event
     int turnFall = -1;                   // the fall event after which it stands up turned

@@ -54,8 +54,8 @@ public:
    * sees. `ownRobot` (an index into state.robots, or -1) is the robot carrying the camera:
    * its head is not drawn, since the camera sits inside it.
    */
-  void renderCamera(const Eigen::Isometry3f& cameraPose, const CameraInfo& info, const RenderState& state,
-                    int ownRobot, Image& image);
+  void renderCamera(const Eigen::Isometry3f& cameraPose, const CameraInfo& info, const RenderState& state, int ownRobot,
+                    Image& image);
   /** The same, as 8-bit RGB rows top to bottom (for PNGs and tests). */
   void renderCameraRgb(const Eigen::Isometry3f& cameraPose, const CameraInfo& info, const RenderState& state,
                        int ownRobot, std::vector<std::uint8_t>& rgb);

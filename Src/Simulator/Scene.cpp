@@ -7,8 +7,8 @@
 
 namespace tessera
 {
-TESSERA_SERIALIZE(WalkModel, maxForward, maxBackward, maxSideways, maxTurn, acceleration, turnAcceleration,
-                  speedNoise, noiseTime, odometryNoise, standHipHeight)
+TESSERA_SERIALIZE(WalkModel, maxForward, maxBackward, maxSideways, maxTurn, acceleration, turnAcceleration, speedNoise,
+                  noiseTime, odometryNoise, standHipHeight)
 TESSERA_SERIALIZE(FallModel, fallSpeed, fallProbability, lyingTime, standUpTime, headingNoise)
 TESSERA_SERIALIZE(KickModel, speed, directionNoise, speedNoise, reach, duration)
 
@@ -18,7 +18,8 @@ namespace
 class Reader
 {
 public:
-  Reader(const nlohmann::json& j, std::string file, std::string path) : j(j), file(std::move(file)), path(std::move(path))
+  Reader(const nlohmann::json& j, std::string file, std::string path)
+      : j(j), file(std::move(file)), path(std::move(path))
   {
     if(!j.is_object())
       fail("", "expected an object");
@@ -28,8 +29,15 @@ public:
   {
     throw ConfigError(file + ": key '" + keyPath(key) + "': " + message);
   }
-  std::string keyPath(const std::string& key) const { return path.empty() ? key : key.empty() ? path : path + "." + key; }
-  bool has(const std::string& key) { known.insert(key); return j.contains(key); }
+  std::string keyPath(const std::string& key) const
+  {
+    return path.empty() ? key : key.empty() ? path : path + "." + key;
+  }
+  bool has(const std::string& key)
+  {
+    known.insert(key);
+    return j.contains(key);
+  }
 
   template <typename T> T get(const std::string& key, T fallback)
   {
@@ -290,7 +298,8 @@ Scene loadScene(const std::filesystem::path& file, const std::filesystem::path& 
         rr.fail("number", "expected 1..6");
       for(const SceneRobot& other : scene.robots)
         if(other.team == robot.team && other.number == robot.number)
-          rr.fail("number", "team " + std::to_string(robot.team) + " already has a robot number " + std::to_string(robot.number));
+          rr.fail("number",
+                  "team " + std::to_string(robot.team) + " already has a robot number " + std::to_string(robot.number));
       robot.pose.translation = vector2(rr, "position", robot.pose.translation);
       robot.pose.rotation = normalizeAngle(rr.get<float>("rotation", 0.f));
       robot.headYaw = rr.get<float>("headYaw", 0.f);

@@ -6,10 +6,10 @@
 // Global frame = team 1's field frame (team 1 plays towards +x).
 #pragma once
 
+#include "Libs/Math/Pose2f.h"
 #include "Representations/Configuration/FieldDimensions.h"
 #include "Simulator/MatchRules.h"
 #include "Simulator/NoiseModel.h"
-#include "Libs/Math/Pose2f.h"
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -22,7 +22,10 @@ namespace tessera
 {
 
 /** x of the goal posts' centres: their field-side faces flush with the goal line's field-side edge. */
-inline float goalPostX(const FieldDimensions& f) { return f.halfLength() - f.lineWidth + f.goalPostRadius; }
+inline float goalPostX(const FieldDimensions& f)
+{
+  return f.halfLength() - f.lineWidth + f.goalPostRadius;
+}
 
 enum class BackdropShape
 {
@@ -42,12 +45,12 @@ struct RoomWalls
 /** A region of the panorama covered by a crop of another photo from time `from` to `to` (s). */
 struct BackdropChange
 {
-  std::string photo;      // name in the backdrop directory, without ".png"
-  float from = 0.f;       // seconds since the start
+  std::string photo; // name in the backdrop directory, without ".png"
+  float from = 0.f;  // seconds since the start
   float to = 0.f;
-  float azimuth = 0.f;    // centre of the region, global frame, radians (0: +x, pi/2: +y)
-  float width = 0.5f;     // azimuth extent, radians
-  float elevationLow = -0.2f;  // radians above the horizon of the panorama's centre
+  float azimuth = 0.f;        // centre of the region, global frame, radians (0: +x, pi/2: +y)
+  float width = 0.5f;         // azimuth extent, radians
+  float elevationLow = -0.2f; // radians above the horizon of the panorama's centre
   float elevationHigh = 0.3f;
   float sourceAzimuth = 0.f; // where the crop is taken from in `photo`
 };
@@ -83,15 +86,15 @@ struct SceneRobot
 
 struct WalkModel
 {
-  float maxForward = 0.25f;  // m/s
-  float maxBackward = 0.1f;  // m/s
-  float maxSideways = 0.15f; // m/s
-  float maxTurn = 1.0f;      // rad/s
-  float acceleration = 0.5f; // m/s^2, towards the requested speed
-  float turnAcceleration = 3.f; // rad/s^2
-  float speedNoise = 0.05f;  // relative std dev of the true speed around the walked one (slowly varying)
-  float noiseTime = 1.0f;    // s, correlation time of that deviation
-  float odometryNoise = 0.02f; // relative std dev per step of the reported motion
+  float maxForward = 0.25f;      // m/s
+  float maxBackward = 0.1f;      // m/s
+  float maxSideways = 0.15f;     // m/s
+  float maxTurn = 1.0f;          // rad/s
+  float acceleration = 0.5f;     // m/s^2, towards the requested speed
+  float turnAcceleration = 3.f;  // rad/s^2
+  float speedNoise = 0.05f;      // relative std dev of the true speed around the walked one (slowly varying)
+  float noiseTime = 1.0f;        // s, correlation time of that deviation
+  float odometryNoise = 0.02f;   // relative std dev per step of the reported motion
   float standHipHeight = 0.235f; // m, hip centre above the ground while walking
 };
 
@@ -106,11 +109,11 @@ struct FallModel
 
 struct KickModel
 {
-  float speed = 2.5f;       // m/s given to the ball
+  float speed = 2.5f;           // m/s given to the ball
   float directionNoise = 0.08f; // rad
-  float speedNoise = 0.1f;  // relative
-  float reach = 0.28f;      // m from the hip centre forward within which the ball is hit
-  float duration = 0.8f;    // s the kick takes; the ball is hit half-way
+  float speedNoise = 0.1f;      // relative
+  float reach = 0.28f;          // m from the hip centre forward within which the ball is hit
+  float duration = 0.8f;        // s the kick takes; the ball is hit half-way
 };
 
 struct Scene
@@ -124,7 +127,7 @@ struct Scene
   LightSpec light;
   std::vector<SceneRobot> robots;
   Eigen::Vector2f ball = Eigen::Vector2f::Zero();
-  float ballMass = 0.055f; // kg
+  float ballMass = 0.055f;       // kg
   float ballDeceleration = 0.7f; // m/s^2 of a ball rolling freely on the carpet (rolling friction)
   WalkModel walk;
   FallModel fall;

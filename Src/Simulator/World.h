@@ -10,11 +10,11 @@
 // generator and each robot's noise generators (NoiseModel.h), all seeded by the scene.
 #pragma once
 
+#include "Libs/Math/Pose2f.h"
 #include "Representations/Configuration/CameraCalibration.h"
 #include "Representations/Configuration/RobotDimensions.h"
 #include "Simulator/Renderer.h"
 #include "Simulator/Scene.h"
-#include "Libs/Math/Pose2f.h"
 
 #include <Eigen/Geometry>
 #include <memory>
@@ -28,11 +28,11 @@ struct OdeScene;
 /** What a robot is asked to do; applied from the next step on. */
 struct NaoCommand
 {
-  Pose2f walkSpeed;       // rotation: rad/s; translation: m/s, robot frame (x forward, y left)
-  bool kick = false;      // starts a kick if none is running and the robot is up
-  float headYaw = 0.f;    // rad, targets, clipped to the NAO's limits
-  float headPitch = 0.f;  // positive: down
-  float headSpeed = 4.f;  // rad/s, at most the NAO's joint speeds
+  Pose2f walkSpeed;      // rotation: rad/s; translation: m/s, robot frame (x forward, y left)
+  bool kick = false;     // starts a kick if none is running and the robot is up
+  float headYaw = 0.f;   // rad, targets, clipped to the NAO's limits
+  float headPitch = 0.f; // positive: down
+  float headSpeed = 4.f; // rad/s, at most the NAO's joint speeds
 };
 
 enum class NaoPosture
@@ -50,25 +50,25 @@ struct SimulatedNao
   NaoCommand command;
 
   // Ground truth
-  Pose2f pose;                 // global frame, the ground point below the hip centre
-  Pose2f walkedSpeed;          // what the walk engine currently executes (after limits and acceleration)
+  Pose2f pose;        // global frame, the ground point below the hip centre
+  Pose2f walkedSpeed; // what the walk engine currently executes (after limits and acceleration)
   float headYaw = 0.f, headPitch = 0.f;
   NaoPosture posture = NaoPosture::upright;
-  float fallPitch = 0.f;       // rad the torso is tipped about its y axis (+pi/2: face down)
-  float fallRoll = 0.f;        // rad about its x axis
-  float swayRoll = 0.f;        // rad the torso rocks about its x axis while walking (after the fall's tip)
-  float swayPitch = 0.f;       // rad about its y axis, positive: forward
-  double stepPhase = 0.0;      // steps since the walk started; its fraction says where in the step
-  double postureTime = 0.0;    // s in the current fall phase
-  double kickTime = -1.0;      // s since the kick started, negative: not kicking
+  float fallPitch = 0.f;    // rad the torso is tipped about its y axis (+pi/2: face down)
+  float fallRoll = 0.f;     // rad about its x axis
+  float swayRoll = 0.f;     // rad the torso rocks about its x axis while walking (after the fall's tip)
+  float swayPitch = 0.f;    // rad about its y axis, positive: forward
+  double stepPhase = 0.0;   // steps since the walk started; its fraction says where in the step
+  double postureTime = 0.0; // s in the current fall phase
+  double kickTime = -1.0;   // s since the kick started, negative: not kicking
   int falls = 0;
-  CameraCalibration mount;     // how its cameras really sit off the nominal mount (unknown to the robot)
+  CameraCalibration mount; // how its cameras really sit off the nominal mount (unknown to the robot)
 
   // Sensors
-  Pose2f odometry;             // accumulated odometry (noisy), in the odometry's own frame
-  float inertialRoll = 0.f;    // rad, the torso's tilt against gravity as the inertial unit reports it
+  Pose2f odometry;          // accumulated odometry (noisy), in the odometry's own frame
+  float inertialRoll = 0.f; // rad, the torso's tilt against gravity as the inertial unit reports it
   float inertialPitch = 0.f;
-  float headYawNoise = 0.f;    // rad the head joints' sensors read off the true angles this step
+  float headYawNoise = 0.f; // rad the head joints' sensors read off the true angles this step
   float headPitchNoise = 0.f;
 
   /** Torso frame (origin: hip centre) -> global. */
@@ -93,7 +93,7 @@ struct NaoHeadLimits
 class World
 {
 public:
-  static constexpr double stepSize = 0.01; // s
+  static constexpr double stepSize = 0.01;        // s
   static constexpr float footprintRadius = 0.11f; // m, a NAO's extent on the ground when blocked
 
   explicit World(const Scene& scene, const RobotDimensions& dimensions = {});

@@ -10,12 +10,16 @@ using namespace fullRangeYuv;
 
 namespace
 {
-inline std::uint8_t clampByte(int value) { return static_cast<std::uint8_t>(std::clamp(value, 0, 255)); }
+inline std::uint8_t clampByte(int value)
+{
+  return static_cast<std::uint8_t>(std::clamp(value, 0, 255));
+}
 } // namespace
 
 void rgbaToYuyv(const std::uint8_t* rgba, int width, int height, int stride, bool bottomUp, Image& image)
 {
-  if(image.width != width || image.height != height || image.yuyv.size() != static_cast<std::size_t>(width) * height * 2)
+  if(image.width != width || image.height != height ||
+     image.yuyv.size() != static_cast<std::size_t>(width) * height * 2)
     image.resize(width, height);
   for(int row = 0; row < height; ++row)
   {

@@ -146,8 +146,8 @@ TEST_F(Apps, OutputsThatDifferFromTheExpectationsExitOne)
   std::ofstream(file) << changed.dump();
   for(const std::string& app : {"replay " + log, "tessera --replay " + log})
   {
-    const Result result =
-        run(app.substr(0, app.find(' ')), app.substr(app.find(' ') + 1) + " --scenario Replay --expect " + file.string());
+    const Result result = run(app.substr(0, app.find(' ')),
+                              app.substr(app.find(' ') + 1) + " --scenario Replay --expect " + file.string());
     EXPECT_EQ(result.status, 1) << app << ": " << result.err;
     EXPECT_NE(result.out.find("FAILED"), std::string::npos) << app;
   }

@@ -20,7 +20,8 @@ namespace fs = std::filesystem;
 const std::map<std::string, std::set<std::string>>& allowedIncludes()
 {
   static const std::set<std::string> robotCode{"Framework", "Libs", "Representations", "Tools"};
-  static const std::map<std::string, std::set<std::string>> rules = [] {
+  static const std::map<std::string, std::set<std::string>> rules = []
+  {
     std::map<std::string, std::set<std::string>> r;
     r["Framework"] = {"Framework"};
     r["Libs"] = {"Framework", "Libs"};
@@ -36,8 +37,8 @@ const std::map<std::string, std::set<std::string>>& allowedIncludes()
     r["Platform/Nao"].insert("Platform/Nao");
     r["Platform/Sim"] = r["Simulator"];
     r["Platform/Sim"].insert("Platform/Sim");
-    r["Evaluation"] = {"Framework",    "Libs",         "Representations", "Tools",     "Modules",
-                       "Simulator",    "Platform/Log", "Platform/Nao",    "Platform/Sim", "Evaluation"};
+    r["Evaluation"] = {"Framework", "Libs",         "Representations", "Tools",        "Modules",
+                       "Simulator", "Platform/Log", "Platform/Nao",    "Platform/Sim", "Evaluation"};
     r["Apps"] = r["Evaluation"];
     r["Apps"].insert("Apps");
     return r;

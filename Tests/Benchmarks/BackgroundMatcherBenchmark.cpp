@@ -36,9 +36,18 @@ void matcher(benchmark::State& state, int rows, bool hierarchical)
   state.counters["tiles"] = static_cast<double>(view.tiles.tiles.size());
 }
 
-void BM_BackgroundMatcher(benchmark::State& state) { matcher(state, 1, false); }
-void BM_BackgroundMatcherHierarchical(benchmark::State& state) { matcher(state, 1, true); }
-void BM_BackgroundMatcherTwoRows(benchmark::State& state) { matcher(state, 2, false); }
+void BM_BackgroundMatcher(benchmark::State& state)
+{
+  matcher(state, 1, false);
+}
+void BM_BackgroundMatcherHierarchical(benchmark::State& state)
+{
+  matcher(state, 1, true);
+}
+void BM_BackgroundMatcherTwoRows(benchmark::State& state)
+{
+  matcher(state, 2, false);
+}
 
 void BM_BackgroundMatcherModule(benchmark::State& state)
 {
@@ -50,9 +59,10 @@ void BM_BackgroundMatcherModule(benchmark::State& state)
   saveBackgroundModel(learnedModel(wall, background), file);
   Config config = Config::fromRoot(TESSERA_SOURCE_DIR "/Config");
   config.setOverride("backgroundMatcher", {{"modelFile", file.string()}});
-  Cycle cycle(config, ModulesConfig{{"TileHistograms", "BackgroundTiles", "BackgroundWall", "FrameInfo", "RobotPose",
-                                     "SideConfidence"},
-                                    {{"OrientationPDF", "BackgroundMatcher"}, {"BackgroundModel", "BackgroundMatcher"}}});
+  Cycle cycle(
+      config,
+      ModulesConfig{{"TileHistograms", "BackgroundTiles", "BackgroundWall", "FrameInfo", "RobotPose", "SideConfidence"},
+                    {{"OrientationPDF", "BackgroundMatcher"}, {"BackgroundModel", "BackgroundMatcher"}}});
   Blackboard& b = cycle.blackboard();
   b.provide<BackgroundWall>() = wall;
   const View view = sixteenColumns(wall, background);

@@ -8,6 +8,8 @@
 // baseline's histograms are from ours (L1; they differ only in which edge pixels the
 // masks take).
 #include "Framework/Cycle.h"
+#include "Libs/Colour/ColourClassifier.h"
+#include "Libs/Colour/HistogramDistance.h"
 #include "Representations/Configuration/BackgroundWall.h"
 #include "Representations/Infrastructure/Image.h"
 #include "Representations/Infrastructure/JointAngles.h"
@@ -15,8 +17,6 @@
 #include "Representations/Perception/BackgroundTiles.h"
 #include "Representations/Perception/TileHistograms.h"
 #include "Representations/Perception/TorsoMatrix.h"
-#include "Libs/Colour/ColourClassifier.h"
-#include "Libs/Colour/HistogramDistance.h"
 
 #include "Simulator/Renderer.h"
 #include "Simulator/Scene.h"

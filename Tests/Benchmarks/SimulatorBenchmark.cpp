@@ -46,9 +46,18 @@ void renderCamera(benchmark::State& state, bool upper, const char* sceneName = "
   state.SetLabel(renderer.glRenderer());
 }
 
-void BM_SimulatorUpperCamera(benchmark::State& state) { renderCamera(state, true); }
-void BM_SimulatorLowerCamera(benchmark::State& state) { renderCamera(state, false); }
-void BM_SimulatorUpperCameraBoxRoom(benchmark::State& state) { renderCamera(state, true, "LabRoom2012"); }
+void BM_SimulatorUpperCamera(benchmark::State& state)
+{
+  renderCamera(state, true);
+}
+void BM_SimulatorLowerCamera(benchmark::State& state)
+{
+  renderCamera(state, false);
+}
+void BM_SimulatorUpperCameraBoxRoom(benchmark::State& state)
+{
+  renderCamera(state, true, "LabRoom2012");
+}
 
 void BM_SimulatorRgbaToYuyv(benchmark::State& state)
 {
@@ -109,7 +118,9 @@ void BM_SimulatorPhysics10Robots(benchmark::State& state)
   scene.robots.clear();
   for(int team = 1; team <= 2; ++team)
     for(int number = 1; number <= 5; ++number)
-      scene.robots.push_back({team, number, Pose2f(team == 1 ? 0.f : pi, (team == 1 ? -0.5f : 0.5f) * number, 0.6f * (number - 3)), 0.f, 0.f});
+      scene.robots.push_back({team, number,
+                              Pose2f(team == 1 ? 0.f : pi, (team == 1 ? -0.5f : 0.5f) * number, 0.6f * (number - 3)),
+                              0.f, 0.f});
   World world(scene);
   for(std::size_t i = 0; i < world.robots().size(); ++i)
     world.robots()[i].command.walkSpeed = Pose2f(0.3f, 0.2f, 0.f);

@@ -3,8 +3,8 @@
 // known lengths, compass frames with known peaks and masses; per kind of disturbance: a mirror
 // kidnap recovered after exactly 3.0 s, a wrong flip with no event to explain it and a flip that
 // a kidnap explains; and that a match without ambiguity events writes none of it.
-#include "Evaluation/AmbiguityStatistics.h"
 #include "Evaluation/MatchStatistics.h"
+#include "Evaluation/AmbiguityStatistics.h"
 #include "Evaluation/MatchOutcome.h"
 
 #include "Libs/Math/Angle.h"

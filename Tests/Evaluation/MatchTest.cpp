@@ -3,9 +3,9 @@
 // frequent stumbles and random penalties so that the seed matters. The same seed twice
 // gives the same report byte for byte; another seed another one; what the statistics say
 // agrees with the referee's events; the plots are written.
-#include "Framework/Config.h"
 #include "Evaluation/MatchPlots.h"
 #include "Evaluation/ReportText.h"
+#include "Framework/Config.h"
 
 #include <gtest/gtest.h>
 

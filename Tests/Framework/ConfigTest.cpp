@@ -37,9 +37,12 @@ TEST(Config, SearchPathOrder)
   TempConfig dir;
   const Config config = Config::fromRoot(dir.root, {"Nao1", "Lab", "Compass"});
   const std::filesystem::path& c = dir.root;
-  const std::vector<std::filesystem::path> expected = {c / "Robots/Nao1",       c / "Locations/Lab",
-                                                       c / "Scenarios/Compass", c / "Robots/Default",
-                                                       c / "Locations/Default", c / "Scenarios/Default",
+  const std::vector<std::filesystem::path> expected = {c / "Robots/Nao1",
+                                                       c / "Locations/Lab",
+                                                       c / "Scenarios/Compass",
+                                                       c / "Robots/Default",
+                                                       c / "Locations/Default",
+                                                       c / "Scenarios/Default",
                                                        c};
   EXPECT_EQ(config.searchPath(), expected);
   // With everything Default, each folder appears once.
@@ -229,7 +232,10 @@ TEST(Config, BadModuleParametersFailTheCycleWithFileAndKey)
 {
   TempConfig dir;
   const auto file = dir.write("testEstimator.json", R"({"gain": true})");
-  EXPECT_THAT(errorOf([&] { Cycle(Config::fromRoot(dir.root), {{"SensorData"}, {{"Estimate", "TestEstimator"}}}); }),
+  EXPECT_THAT(errorOf(
+                  [&] {
+                    Cycle(Config::fromRoot(dir.root), {{"SensorData"}, {{"Estimate", "TestEstimator"}}});
+                  }),
               HasSubstr(file.string() + ": key 'gain' must be a number, not a boolean"));
 }
 

@@ -1,5 +1,5 @@
-#include "Framework/Cycle.h"
 #include "Framework/ModuleGraph.h"
+#include "Framework/Cycle.h"
 #include "TempConfig.h"
 #include "TestModules.h"
 
@@ -100,13 +100,16 @@ TEST(ModuleGraph, TwoProvidersInOneFileIsAnError)
 TEST(ModuleGraph, UnknownModuleSuggestsTheClosestName)
 {
   const std::string error = buildError({{"SensorData"}, {{"Estimate", "TestEstimatr"}}});
-  EXPECT_THAT(error, HasSubstr("unknown module TestEstimatr (named as provider of Estimate); did you mean TestEstimator?"));
+  EXPECT_THAT(error,
+              HasSubstr("unknown module TestEstimatr (named as provider of Estimate); did you mean TestEstimator?"));
 }
 
 TEST(ModuleGraph, ProviderThatDoesNotProvide)
 {
   const std::string error = buildError({{"SensorData"}, {{"Feedback", "TestEstimator"}}});
-  EXPECT_THAT(error, HasSubstr("TestEstimator is named as provider of Feedback but does not provide it (it provides Estimate)"));
+  EXPECT_THAT(
+      error,
+      HasSubstr("TestEstimator is named as provider of Feedback but does not provide it (it provides Estimate)"));
 }
 
 TEST(ModuleGraph, CycleIsReportedInOrder)

@@ -15,8 +15,9 @@ extern "C" int LLVMFuzzerInitialize(int*, char***)
     header.representations = {"FrameInfo", "Image"};
     LogWriter writer(seed, header);
     for(int f = 0; f < 3; ++f)
-      writer.write({f, {{"FrameInfo", {{"time", 0.1 * f}, {"frame", f}}},
-                        {"Image", {{"width", 2}, {"height", 1}, {"yuyv", nlohmann::json::binary({1, 2, 3, 4})}}}}});
+      writer.write({f,
+                    {{"FrameInfo", {{"time", 0.1 * f}, {"frame", f}}},
+                     {"Image", {{"width", 2}, {"height", 1}, {"yuyv", nlohmann::json::binary({1, 2, 3, 4})}}}}});
   }
   return 0;
 }

@@ -14,9 +14,15 @@ using namespace tessera;
 
 namespace
 {
-float sum(const OrientationBins& bins) { return std::accumulate(bins.begin(), bins.end(), 0.f); }
+float sum(const OrientationBins& bins)
+{
+  return std::accumulate(bins.begin(), bins.end(), 0.f);
+}
 
-Eigen::Vector2f unit(float angleDeg) { return {std::cos(degToRad(angleDeg)), std::sin(degToRad(angleDeg))}; }
+Eigen::Vector2f unit(float angleDeg)
+{
+  return {std::cos(degToRad(angleDeg)), std::sin(degToRad(angleDeg))};
+}
 } // namespace
 
 TEST(OrientationDensity, BinsAreCentredOnWholeDegrees)
@@ -47,9 +53,10 @@ TEST(OrientationDensity, ImpliedOrientationIsTileDirectionMinusBearing)
   const std::vector<float> orientations = impliedOrientations(directions, 8, ringIndices, bearings);
   ASSERT_EQ(orientations.size(), 8u);
   for(int d = 0; d < 8; ++d)
-    EXPECT_NEAR(angleDistance(orientations[static_cast<std::size_t>(d)], degToRad(45.f * static_cast<float>(d) + 32.5f)),
-                0.f, 1e-5f)
-      << "offset " << d;
+    EXPECT_NEAR(
+        angleDistance(orientations[static_cast<std::size_t>(d)], degToRad(45.f * static_cast<float>(d) + 32.5f)), 0.f,
+        1e-5f)
+        << "offset " << d;
 }
 
 TEST(OrientationDensity, ImpliedOrientationFollowsTheMatchedColumns)

@@ -16,7 +16,10 @@ namespace
 constexpr int columns = 72; // 5 degrees a column
 constexpr float columnDeg = 360.f / columns;
 
-float degreesBetween(float a, float b) { return radToDeg(angleDistance(a, b)); }
+float degreesBetween(float a, float b)
+{
+  return radToDeg(angleDistance(a, b));
+}
 
 struct BackgroundMatching : ::testing::Test
 {
@@ -70,7 +73,8 @@ TEST_F(BackgroundMatching, PeakIsAtTheTrueOrientationOffTheCentre)
     const float distance = (hit - position).norm();
     const float incidence = std::acos(u.dot(hit.normalized()));
     const float apparentDeg = columnDeg * 5.f / distance * std::cos(incidence);
-    EXPECT_LE(degreesBetween(pdf.peak, truth), 0.5f * apparentDeg + 1.f) << "column looks " << apparentDeg << " deg wide";
+    EXPECT_LE(degreesBetween(pdf.peak, truth), 0.5f * apparentDeg + 1.f)
+        << "column looks " << apparentDeg << " deg wide";
   }
 }
 

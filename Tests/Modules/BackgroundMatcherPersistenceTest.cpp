@@ -42,16 +42,19 @@ std::string contents(const std::filesystem::path& file)
   return text.str();
 }
 
-void write(const std::filesystem::path& file, const std::string& text) { std::ofstream(file, std::ios::binary) << text; }
+void write(const std::filesystem::path& file, const std::string& text)
+{
+  std::ofstream(file, std::ios::binary) << text;
+}
 
 /** A robot with a BackgroundMatcher that saves, at location "Lab" below `root`. */
 struct Robot
 {
   Robot(const std::filesystem::path& root, const BackgroundWall& wall, nlohmann::json parameters)
       : cycle(makeConfig(root, std::move(parameters)),
-              ModulesConfig{{"TileHistograms", "BackgroundTiles", "BackgroundWall", "FrameInfo", "RobotPose",
-                             "SideConfidence"},
-                            {{"OrientationPDF", "BackgroundMatcher"}, {"BackgroundModel", "BackgroundMatcher"}}})
+              ModulesConfig{
+                  {"TileHistograms", "BackgroundTiles", "BackgroundWall", "FrameInfo", "RobotPose", "SideConfidence"},
+                  {{"OrientationPDF", "BackgroundMatcher"}, {"BackgroundModel", "BackgroundMatcher"}}})
   {
     cycle.blackboard().provide<BackgroundWall>() = wall;
   }
@@ -183,7 +186,7 @@ TEST(BackgroundPersistence, CorruptFileIsReportedWithItsPathAndLeftAlone)
     ::testing::internal::CaptureStderr();
     {
       Robot robot(config.root, wall, {{"saveInterval", 0.5}});
-      robot.turn(background, 60); // learns, and would save every 0.5 s
+      robot.turn(background, 60);                 // learns, and would save every 0.5 s
       EXPECT_GT(robot.model().learnedCount(), 0); // it learns on in memory, from scratch
     }
     const std::string reported = ::testing::internal::GetCapturedStderr();

@@ -4,13 +4,13 @@
 // the circle, independently of the matcher's own geometry.
 #pragma once
 
+#include "Libs/Math/Angle.h"
+#include "Libs/Math/Pose2f.h"
 #include "Modules/Modeling/BackgroundMatcher/BackgroundModelFile.h"
 #include "Representations/Configuration/BackgroundWall.h"
 #include "Representations/Modeling/BackgroundModel.h"
 #include "Representations/Perception/BackgroundTiles.h"
 #include "Representations/Perception/TileHistograms.h"
-#include "Libs/Math/Angle.h"
-#include "Libs/Math/Pose2f.h"
 
 #include <algorithm>
 #include <cmath>
@@ -131,7 +131,8 @@ inline View see(const BackgroundWall& wall, const std::vector<ColourHistogram>& 
     float angle = std::atan2(hit.y(), hit.x());
     if(angle < 0.f)
       angle += 2.f * pi;
-    const int column = std::min(wall.columns - 1, static_cast<int>(angle / (2.f * pi / static_cast<float>(wall.columns))));
+    const int column =
+        std::min(wall.columns - 1, static_cast<int>(angle / (2.f * pi / static_cast<float>(wall.columns))));
     view.histograms.histograms.push_back(background[static_cast<std::size_t>(visible.row * wall.columns + column)]);
   }
   return view;

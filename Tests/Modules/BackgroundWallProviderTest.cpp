@@ -195,10 +195,10 @@ TEST(BackgroundWallProvider, EveryShippedLocationsWallStandsOutsideItsCarpet)
       continue;
     ++locations;
     SCOPED_TRACE(entry.path().string());
-    Cycle cycle(Config::fromRoot(TESSERA_SOURCE_DIR "/Config", {"Default", entry.path().filename().string(), "Default"}),
-                ModulesConfig{{},
-                              {{"FieldDimensions", "ConfigurationDataProvider"},
-                               {"BackgroundWall", "BackgroundWallProvider"}}});
+    Cycle cycle(
+        Config::fromRoot(TESSERA_SOURCE_DIR "/Config", {"Default", entry.path().filename().string(), "Default"}),
+        ModulesConfig{
+            {}, {{"FieldDimensions", "ConfigurationDataProvider"}, {"BackgroundWall", "BackgroundWallProvider"}}});
     cycle.run();
     const FieldDimensions& field = cycle.blackboard().get<FieldDimensions>();
     const BackgroundWall& wall = cycle.blackboard().get<BackgroundWall>();

@@ -26,7 +26,8 @@ void disc(Painter& paint, const Eigen::Vector2f& centre, float radius, Yuv colou
 
 PerceptionCycle ballCycle(const std::map<std::string, nlohmann::json>& overrides = {})
 {
-  return PerceptionCycle(Providers{{"FieldBoundary", "FieldBoundaryProvider"}, {"BallPercept", "BallPerceptor"}}, overrides);
+  return PerceptionCycle(Providers{{"FieldBoundary", "FieldBoundaryProvider"}, {"BallPercept", "BallPerceptor"}},
+                         overrides);
 }
 
 const Eigen::Vector2f ballPixel(320.f - 500.f * 0.2f / 1.5f, 240.f + 500.f * 0.4675f / 1.5f);

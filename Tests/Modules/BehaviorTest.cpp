@@ -10,8 +10,8 @@
 // towards the goal line (a plain push model), a defender walking into a ball towards its own
 // goal slows down, the keeper steps into the path of a ball rolling at its goal, and a
 // clearing kick whose line could enter the own goal is not made.
-#include "Framework/Cycle.h"
 #include "Modules/BehaviorControl/Behavior/Behavior.h"
+#include "Framework/Cycle.h"
 
 #include <gtest/gtest.h>
 
@@ -296,7 +296,8 @@ TEST_F(BehaviorTest, FieldPlayersStayOnTheFieldAndOutOfTheirOwnPenaltyArea)
     pose = walk(pose, run(pose, ball), frame);
     const Eigen::Vector2f& t = status().target.translation;
     ASSERT_FALSE(t.x() < -2.2f - 1e-5f && std::abs(t.y()) < 1.3f - 1e-5f) << "target " << t.transpose();
-    ASSERT_FALSE(pose.translation.x() < -2.4f && std::abs(pose.translation.y()) < 1.1f) << "at " << pose.translation.transpose();
+    ASSERT_FALSE(pose.translation.x() < -2.4f && std::abs(pose.translation.y()) < 1.1f)
+        << "at " << pose.translation.transpose();
   }
   // The keeper goes for it.
   game().number = 1;

@@ -58,7 +58,8 @@ TEST(ColourTableProvider, SectorsMayWrapThroughOneHundredEightyDegrees)
   definitions["yellow"]["maxHue"] = -170.f;
   const ColourTable table = tableFrom({{"colourTableProvider", definitions}});
   // (Cb, Cr) - 128 = 40 * (cos h, sin h) for h = 175, -175 and 165 degrees.
-  auto at = [&](float degrees) {
+  auto at = [&](float degrees)
+  {
     const float h = degToRad(degrees);
     return table.classify(150, 128 + static_cast<int>(std::lround(40.f * std::cos(h))),
                           128 + static_cast<int>(std::lround(40.f * std::sin(h))));

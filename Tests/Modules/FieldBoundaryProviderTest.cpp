@@ -68,7 +68,7 @@ TEST(FieldBoundaryProvider, CarpetEndsWhereTheGreenEndsAndLinesAreBridged)
 
 TEST(FieldBoundaryProvider, NothingAboveTheHorizonIsCarpet)
 {
-  Painter paint(green); // green everywhere, above the horizon too
+  Painter paint(green);               // green everywhere, above the horizon too
   paint.rect(200, 0, 263, 479, grey); // and a column band with no carpet at all
   PerceptionCycle cycle(Providers{{"FieldBoundary", "FieldBoundaryProvider"}});
   cycle.run(paint.image);

@@ -6,8 +6,8 @@
 // camera chain the CameraMatrixProvider uses (an independent computation of the same
 // geometry); a near ball clips the pitch to the NAO's limit; a lost ball ends the pause, the
 // head looks at its estimate for a while, then sweeps.
-#include "Framework/Cycle.h"
 #include "Modules/BehaviorControl/HeadControl/HeadControl.h"
+#include "Framework/Cycle.h"
 #include "Tools/Geometry/CameraChain.h"
 
 #include <gtest/gtest.h>
@@ -20,9 +20,8 @@ class HeadControlTest : public ::testing::Test
 {
 protected:
   HeadControlTest()
-      : cycle(config(),
-              ModulesConfig{{"BallModel", "FrameInfo", "TorsoMatrix", "RobotDimensions", "FieldDimensions"},
-                            {{"HeadMotionRequest", "HeadControl"}}})
+      : cycle(config(), ModulesConfig{{"BallModel", "FrameInfo", "TorsoMatrix", "RobotDimensions", "FieldDimensions"},
+                                      {{"HeadMotionRequest", "HeadControl"}}})
   {
     cycle.blackboard().provide<TorsoMatrix>().pose = Eigen::Translation3f(0.f, 0.f, hipHeight);
   }
@@ -76,7 +75,9 @@ TEST_F(HeadControlTest, WithoutABallTheHeadSweepsATriangleWave)
     const float t = f / 30.f;
     // 0 at t = 0, +1.5 at 1 s, 0 at 2 s, -1.5 at 3 s, 0 at 4 s, period 4 s.
     const float phase = std::fmod(t, 4.f);
-    const float expected = phase < 1.f ? 1.5f * phase : phase < 3.f ? 1.5f - 1.5f * (phase - 1.f) : -1.5f + 1.5f * (phase - 3.f);
+    const float expected = phase < 1.f   ? 1.5f * phase
+                           : phase < 3.f ? 1.5f - 1.5f * (phase - 1.f)
+                                         : -1.5f + 1.5f * (phase - 3.f);
     ASSERT_NEAR(head.yaw, expected, 1e-4f) << "t = " << t;
     // Passes from one end to the other: [0, 1) s, [1, 3) s, [3, 5) s, ...; every other one,
     // from the first turn on, low, to find a ball near the feet.
@@ -130,10 +131,10 @@ TEST_F(HeadControlTest, TheSweepPausesOnAKnownBallAndTheCameraLooksAtIt)
 TEST_F(HeadControlTest, LookAtMatchesTheCameraChainForNearAndFarTargets)
 {
   for(const Eigen::Vector3f& target : {Eigen::Vector3f(3.f, -1.f, 0.03f), Eigen::Vector3f(0.8f, 0.2f, 0.f),
-                                      Eigen::Vector3f(1.f, 1.f, 0.8f), Eigen::Vector3f(6.f, 0.f, 0.1f)})
+                                       Eigen::Vector3f(1.f, 1.f, 0.8f), Eigen::Vector3f(6.f, 0.f, 0.1f)})
   {
-    const Eigen::Vector2f angles = HeadControl::lookAt(
-        target, Eigen::Isometry3f(Eigen::Translation3f(0.f, 0.f, hipHeight)), RobotDimensions{});
+    const Eigen::Vector2f angles =
+        HeadControl::lookAt(target, Eigen::Isometry3f(Eigen::Translation3f(0.f, 0.f, hipHeight)), RobotDimensions{});
     HeadMotionRequest head;
     head.yaw = angles.x();
     head.pitch = angles.y();

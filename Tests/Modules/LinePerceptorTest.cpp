@@ -79,9 +79,8 @@ TEST(LinePerceptor, CentreCircleWhereItWasPainted)
   const Eigen::Vector2f centre(1.8f, 0.3f);
   const float radius = 0.6f, halfWidth = 0.025f; // the 2012 field's circle
   Painter paint;
-  paint.ground([&](const Eigen::Vector2f& g) {
-    return std::abs((g - centre).norm() - radius) <= halfWidth ? white : green;
-  });
+  paint.ground([&](const Eigen::Vector2f& g)
+               { return std::abs((g - centre).norm() - radius) <= halfWidth ? white : green; });
   PerceptionCycle cycle = lineCycle();
   cycle.run(paint.image);
   const LinePercept& percept = cycle.get<LinePercept>();
@@ -96,11 +95,13 @@ TEST(LinePerceptor, CentreCircleWhereItWasPainted)
 TEST(LinePerceptor, SameImageSameSegments)
 {
   Painter paint;
-  paint.ground([&](const Eigen::Vector2f& g) {
-    const bool line = std::abs(g.x() - 2.f) <= 0.025f || std::abs(g.y() - 0.5f) <= 0.025f ||
-                      std::abs(g.norm() - 1.2f) <= 0.025f;
-    return line ? white : green;
-  });
+  paint.ground(
+      [&](const Eigen::Vector2f& g)
+      {
+        const bool line =
+            std::abs(g.x() - 2.f) <= 0.025f || std::abs(g.y() - 0.5f) <= 0.025f || std::abs(g.norm() - 1.2f) <= 0.025f;
+        return line ? white : green;
+      });
   PerceptionCycle one = lineCycle(), two = lineCycle();
   one.run(paint.image);
   two.run(paint.image);

@@ -45,7 +45,10 @@ inline CameraMatrix cameraMatrix()
 }
 
 /** The ground distance ahead that image row y's pixel centres see (below the horizon at 240). */
-inline float groundDistance(float y) { return cameraHeight * focalLength / (y + 0.5f - 240.f); }
+inline float groundDistance(float y)
+{
+  return cameraHeight * focalLength / (y + 0.5f - 240.f);
+}
 
 struct Painter
 {
@@ -83,8 +86,7 @@ using Providers = std::map<std::string, std::string>; // representation -> modul
 /** A cycle with the perception modules named in `providers` (plus the colour table and the 2012 field). */
 struct PerceptionCycle
 {
-  explicit PerceptionCycle(Providers providers,
-                           const std::map<std::string, nlohmann::json>& overrides = {})
+  explicit PerceptionCycle(Providers providers, const std::map<std::string, nlohmann::json>& overrides = {})
       : cycle(config(overrides), modules(std::move(providers)))
   {
   }

@@ -7,12 +7,12 @@
 
 #include "BackgroundMatcherScene.h"
 #include "Framework/Cycle.h"
+#include "Libs/Math/Angle.h"
 #include "Modules/Modeling/BackgroundMatcher/BackgroundMatcher.h"
 #include "Modules/Modeling/SelfLocator/SelfLocator.h"
 #include "Representations/Infrastructure/GroundTruthBall.h"
 #include "Representations/Infrastructure/GroundTruthRobotPose.h"
 #include "Representations/Perception/CameraMatrix.h"
-#include "Libs/Math/Angle.h"
 
 #include <functional>
 #include <random>

@@ -4,12 +4,12 @@
 // of the configured deviation; head joint readings too; each robot's camera mount error is
 // within its bounds, its own, and the same for the same seed; image noise has the
 // configured deviation, uncorrelated between neighbours. Switched off, all of it is gone.
+#include "Libs/Math/Angle.h"
 #include "Representations/Infrastructure/Image.h"
 #include "Simulator/ImageNoise.h"
 #include "Simulator/Scene.h"
 #include "Simulator/World.h"
 #include "Tools/Geometry/CameraChain.h"
-#include "Libs/Math/Angle.h"
 
 #include <gtest/gtest.h>
 

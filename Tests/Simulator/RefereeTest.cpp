@@ -248,7 +248,7 @@ TEST(Referee, OwnGoalByAKeeperDeflectingAShotThatWouldHaveMissed)
   EXPECT_EQ(deflected.goals[0].robot, deflected.keeper);
   EXPECT_EQ(deflected.goals[0].team, 2);
   EXPECT_EQ(deflected.goals[0].credited, 1);
-  EXPECT_FALSE(deflected.goals[0].kicked); // by contact
+  EXPECT_FALSE(deflected.goals[0].kicked);    // by contact
   EXPECT_FALSE(deflected.goals[0].deflected); // the shot was going out: the keeper put it in
   EXPECT_NEAR(deflected.goals[0].time - deflected.goals[0].touched, 0.35, 0.1);
   EXPECT_EQ(deflected.ownGoals, 1);
@@ -591,9 +591,11 @@ TEST(Referee, MatchSectionOfASceneIsCheckedAndLoaded)
   std::filesystem::create_directories(dir / "Scenes");
   std::filesystem::create_directories(dir / "Assets");
   std::error_code exists;
-  std::filesystem::create_directory_symlink(TESSERA_SOURCE_DIR "/Assets/Backdrops", dir / "Assets" / "Backdrops", exists);
+  std::filesystem::create_directory_symlink(TESSERA_SOURCE_DIR "/Assets/Backdrops", dir / "Assets" / "Backdrops",
+                                            exists);
   std::filesystem::create_directory_symlink(TESSERA_SOURCE_DIR "/Config", dir / "Config", exists);
-  auto write = [&](const std::string& match) {
+  auto write = [&](const std::string& match)
+  {
     std::ofstream(dir / "Scenes" / "s.json") << R"({"backdrop": {"photo": "lab"}, "match": )" << match << "}";
     return dir / "Scenes" / "s.json";
   };
@@ -602,7 +604,8 @@ TEST(Referee, MatchSectionOfASceneIsCheckedAndLoaded)
   EXPECT_FLOAT_EQ(good.match.penalties.illegalRate, 0.5f);
   EXPECT_FLOAT_EQ(good.match.penalties.removalTime, 30.f); // default kept
   EXPECT_FLOAT_EQ(good.match.randomFallRate, 1.f);
-  auto message = [&](const std::string& match) {
+  auto message = [&](const std::string& match)
+  {
     try
     {
       loadScene(write(match));
@@ -618,9 +621,11 @@ TEST(Referee, MatchSectionOfASceneIsCheckedAndLoaded)
   EXPECT_NE(message(R"({"kickOffTeam": 3})").find("match.kickOffTeam"), std::string::npos);
   EXPECT_NE(message(R"({"startPositions": "bench"})").find("match.startPositions"), std::string::npos);
   EXPECT_NE(message(R"({"penalties": {"removalTime": "long"}})").find("removalTime"), std::string::npos);
-  EXPECT_NE(message(R"({"defendingPlacement": [[0.5, 0, 0], [-0.5, 0, 0], [-0.5, 0, 0], [-0.5, 0, 0], [-0.5, 0, 0], [-0.5, 0, 0]]})")
-                .find("defendingPlacement[0]"),
-            std::string::npos);
+  EXPECT_NE(
+      message(
+          R"({"defendingPlacement": [[0.5, 0, 0], [-0.5, 0, 0], [-0.5, 0, 0], [-0.5, 0, 0], [-0.5, 0, 0], [-0.5, 0, 0]]})")
+          .find("defendingPlacement[0]"),
+      std::string::npos);
   std::filesystem::remove_all(dir);
 }
 } // namespace tessera

@@ -4,9 +4,9 @@
 // goal post's base and the ball must appear where that model says, within 2 px; so must a
 // marker of a box room's wall photo. Also: the same state gives a bit-identical image, whatever
 // the renderer drew before (even where nothing is drawn), and a scheduled backdrop change shows up.
+#include "Simulator/Renderer.h"
 #include "Representations/Infrastructure/Image.h"
 #include "Simulator/Backdrop.h"
-#include "Simulator/Renderer.h"
 #include "Simulator/Scene.h"
 #include "Simulator/World.h"
 
@@ -45,7 +45,8 @@ struct Pinhole
     // Optical axis pitched down by a = p + tilt: x_cam = (cos a, 0, -sin a), z_cam = (sin a, 0, cos a).
     const float a = pitch + m.tilt;
     const float depth = dx * std::cos(a) - dz * std::sin(a), up = dx * std::sin(a) + dz * std::cos(a);
-    return {0.5f * info.width - info.focalLength() * dy / depth, 0.5f * info.height - info.focalLengthHeight() * up / depth};
+    return {0.5f * info.width - info.focalLength() * dy / depth,
+            0.5f * info.height - info.focalLengthHeight() * up / depth};
   }
 };
 
@@ -62,8 +63,14 @@ Rgb at(const std::vector<std::uint8_t>& rgb, int width, int x, int y)
   const std::size_t i = (static_cast<std::size_t>(y) * width + x) * 3;
   return {rgb[i], rgb[i + 1], rgb[i + 2]};
 }
-bool isYellow(const Rgb& c) { return c.r > 80 && c.g > 0.7 * c.r && c.b < 0.4 * c.r; }
-bool isOrange(const Rgb& c) { return c.r > 80 && c.g < 0.6 * c.r && c.g > 0.15 * c.r && c.b < 0.3 * c.r; }
+bool isYellow(const Rgb& c)
+{
+  return c.r > 80 && c.g > 0.7 * c.r && c.b < 0.4 * c.r;
+}
+bool isOrange(const Rgb& c)
+{
+  return c.r > 80 && c.g < 0.6 * c.r && c.g > 0.15 * c.r && c.b < 0.3 * c.r;
+}
 } // namespace
 
 TEST(Renderer, GoalPostBaseAndBallWhereThePinholeModelSays)
@@ -279,12 +286,12 @@ TEST(Backdrop, ChangeCoversItsRegionOnlyWhileActive)
   const cv::Mat off = backdrop.compose(0), on = backdrop.compose(1);
   auto isBlue = [](const cv::Mat& m, int row, int column) { return m.at<cv::Vec3b>(row, column)[2] == 255; };
   EXPECT_FALSE(isBlue(off, 80, 90));
-  EXPECT_TRUE(isBlue(on, 80, 90));   // inside
-  EXPECT_TRUE(isBlue(on, 62, 46));   // near a corner
-  EXPECT_FALSE(isBlue(on, 80, 40));  // left of it
-  EXPECT_FALSE(isBlue(on, 80, 140)); // right of it
-  EXPECT_FALSE(isBlue(on, 55, 90));  // above
-  EXPECT_FALSE(isBlue(on, 95, 90));  // below the horizon
+  EXPECT_TRUE(isBlue(on, 80, 90));                                                  // inside
+  EXPECT_TRUE(isBlue(on, 62, 46));                                                  // near a corner
+  EXPECT_FALSE(isBlue(on, 80, 40));                                                 // left of it
+  EXPECT_FALSE(isBlue(on, 80, 140));                                                // right of it
+  EXPECT_FALSE(isBlue(on, 55, 90));                                                 // above
+  EXPECT_FALSE(isBlue(on, 95, 90));                                                 // below the horizon
   EXPECT_TRUE(isBlue(off, 80, 90) == false && off.at<cv::Vec3b>(80, 90)[0] == 255); // red in RGB order
   std::filesystem::remove_all(dir);
 }

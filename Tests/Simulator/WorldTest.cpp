@@ -3,8 +3,8 @@
 // a hard collision makes a robot fall and get up; a room's walls stop ball and robots; kicks
 // push the ball; the ball's touches (contacts, kicks) name the robots; head limits; same
 // scene and seed -> bit-identical state.
-#include "Simulator/Scene.h"
 #include "Simulator/World.h"
+#include "Simulator/Scene.h"
 
 #include <gtest/gtest.h>
 
@@ -117,7 +117,7 @@ TEST(World, WalksRequestedSpeedAndOdometryAgrees)
   // 0.2 m/s for 5 s less the start-up at 0.5 m/s^2: 1 - 0.2^2 / (2 * 0.5) = 0.96 m.
   const float ideal = 0.96f;
   const float walked = robot.pose.translation.x() + 2.f;
-  EXPECT_NEAR(walked, ideal, 0.12f); // truth: speed error with std dev 5 %
+  EXPECT_NEAR(walked, ideal, 0.12f);                         // truth: speed error with std dev 5 %
   EXPECT_NEAR(robot.odometry.translation.x(), ideal, 0.02f); // odometry: white noise, 2 % per step
   EXPECT_NEAR(robot.odometry.translation.x(), walked, 0.12f);
   EXPECT_NEAR(robot.pose.translation.y(), 0.f, 1e-4f);

@@ -3,10 +3,10 @@
 // every robot's Cycle, a Renderer with its OSMesa context for each of its --threads), up to
 // --jobs at a time; the parent draws a progress bar on a terminal and writes the report over
 // all matches.
-#include "Framework/App.h"
-#include "Framework/Config.h"
 #include "Evaluation/MatchPool.h"
 #include "Evaluation/ReportText.h"
+#include "Framework/App.h"
+#include "Framework/Config.h"
 #include "Simulator/Scene.h"
 
 #include <iostream>

@@ -8,10 +8,16 @@ using namespace fullRangeYuv;
 
 namespace
 {
-inline std::uint8_t clampByte(int value) { return static_cast<std::uint8_t>(std::clamp(value, 0, 255)); }
+inline std::uint8_t clampByte(int value)
+{
+  return static_cast<std::uint8_t>(std::clamp(value, 0, 255));
+}
 
 /** (value + 1/2) / 2^16 rounded down: the nearest whole number of a scaled sum. */
-inline int unscale(int value) { return (value + 32768) >> 16; }
+inline int unscale(int value)
+{
+  return (value + 32768) >> 16;
+}
 } // namespace
 
 Yuv rgbToYuv(std::uint8_t r, std::uint8_t g, std::uint8_t b)

@@ -18,7 +18,10 @@ int orientationBin(float orientation)
   return bin < 0 ? bin + orientationBins : bin;
 }
 
-float binOrientation(int bin) { return normalizeAngle(degToRad(static_cast<float>(bin))); }
+float binOrientation(int bin)
+{
+  return normalizeAngle(degToRad(static_cast<float>(bin)));
+}
 
 namespace
 {
@@ -115,8 +118,8 @@ void interpolateAroundCircle(std::span<const float> orientations, std::span<cons
     const float endValue = forwards ? values[k] : values[i];
     // A little slack, so that rounding never leaves a bin between two arcs uncovered.
     constexpr float slackDeg = 1e-3f;
-    for(int b = static_cast<int>(std::ceil(startDeg - slackDeg)); static_cast<float>(b) <= startDeg + lengthDeg + slackDeg;
-        ++b)
+    for(int b = static_cast<int>(std::ceil(startDeg - slackDeg));
+        static_cast<float>(b) <= startDeg + lengthDeg + slackDeg; ++b)
     {
       const float t = lengthDeg > 0.f ? std::clamp((static_cast<float>(b) - startDeg) / lengthDeg, 0.f, 1.f) : 0.f;
       const int wrapped = b < 0 ? b + orientationBins : b >= orientationBins ? b - orientationBins : b;
@@ -136,8 +139,8 @@ OrientationBins orientationDensity(std::span<const float> offsetCosts, float tem
                                    std::span<const float> orientationsAtMirror, float estimatedOrientation)
 {
   if(offsetCosts.empty() || !(temperature > 0.f))
-    throw std::invalid_argument("orientationDensity: " + std::to_string(offsetCosts.size()) +
-                                " offsets, temperature " + std::to_string(temperature) + " (must be > 0)");
+    throw std::invalid_argument("orientationDensity: " + std::to_string(offsetCosts.size()) + " offsets, temperature " +
+                                std::to_string(temperature) + " (must be > 0)");
   const float least = *std::min_element(offsetCosts.begin(), offsetCosts.end());
   std::vector<float> likelihoods(offsetCosts.size());
   for(std::size_t d = 0; d < offsetCosts.size(); ++d)

@@ -27,9 +27,8 @@ void addAlignmentCosts(const ObservedRun& run, int columns, const AlignmentPenal
   if(columns <= 0 || static_cast<int>(offsetCosts.size()) != columns ||
      run.costs.size() != static_cast<std::size_t>(m) * static_cast<std::size_t>(columns))
     throw std::invalid_argument("addAlignmentCosts: " + std::to_string(m) + " tiles, " +
-                                std::to_string(run.costs.size()) + " costs, " +
-                                std::to_string(offsetCosts.size()) + " offsets for " +
-                                std::to_string(columns) + " columns");
+                                std::to_string(run.costs.size()) + " costs, " + std::to_string(offsetCosts.size()) +
+                                " offsets for " + std::to_string(columns) + " columns");
   const bool backtrack = !matchedColumns.empty();
   if(backtrack && matchedColumns.size() != static_cast<std::size_t>(m) * static_cast<std::size_t>(columns))
     throw std::invalid_argument("addAlignmentCosts: room for " + std::to_string(matchedColumns.size()) +
@@ -60,7 +59,8 @@ void addAlignmentCosts(const ObservedRun& run, int columns, const AlignmentPenal
   std::vector<float> drift(static_cast<std::size_t>(shifts * shifts));
   for(int s = 0; s < shifts; ++s)
     for(int previous = 0; previous < shifts; ++previous)
-      drift[static_cast<std::size_t>(s * shifts + previous)] = penalties.ringSkip * static_cast<float>(std::abs(s - previous));
+      drift[static_cast<std::size_t>(s * shifts + previous)] =
+          penalties.ringSkip * static_cast<float>(std::abs(s - previous));
 
   // cost[s]: the cheapest alignment of the tiles so far whose last match drifted by s
   // (or, before any match, s = 0): the state of a stereo DP over disparities.
@@ -113,7 +113,8 @@ void addAlignmentCosts(const ObservedRun& run, int columns, const AlignmentPenal
       for(int j = m - 1; j >= 0; --j)
       {
         const signed char move = moves[static_cast<std::size_t>(j * shifts + state)];
-        int& matched = matchedColumns[static_cast<std::size_t>(d) * static_cast<std::size_t>(m) + static_cast<std::size_t>(j)];
+        int& matched =
+            matchedColumns[static_cast<std::size_t>(d) * static_cast<std::size_t>(m) + static_cast<std::size_t>(j)];
         matched = move == occludedMove ? -1 : columnAt(firstColumn[j] + d + state);
         if(move != occludedMove)
           state = move;

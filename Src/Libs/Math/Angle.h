@@ -8,8 +8,14 @@ namespace tessera
 {
 constexpr float pi = std::numbers::pi_v<float>;
 
-constexpr float degToRad(float degrees) { return degrees * pi / 180.f; }
-constexpr float radToDeg(float radians) { return radians * 180.f / pi; }
+constexpr float degToRad(float degrees)
+{
+  return degrees * pi / 180.f;
+}
+constexpr float radToDeg(float radians)
+{
+  return radians * 180.f / pi;
+}
 
 /** Maps any angle to (-pi, pi]. */
 inline float normalizeAngle(float angle)
@@ -19,5 +25,8 @@ inline float normalizeAngle(float angle)
 }
 
 /** Smallest absolute difference between two angles, in [0, pi]. */
-inline float angleDistance(float a, float b) { return std::abs(normalizeAngle(a - b)); }
+inline float angleDistance(float a, float b)
+{
+  return std::abs(normalizeAngle(a - b));
+}
 } // namespace tessera

@@ -26,8 +26,8 @@ Logger::Logger(const Config& config, const std::filesystem::path& file, const nl
   writer_ = std::make_unique<LogWriter>(file, headerFor(selected, config, recordedWith));
 }
 
-Logger::Logger(const std::vector<std::string>& representations, const Config& config,
-               const std::filesystem::path& file, const nlohmann::json& recordedWith)
+Logger::Logger(const std::vector<std::string>& representations, const Config& config, const std::filesystem::path& file,
+               const nlohmann::json& recordedWith)
     : selected(representations),
       writer_(std::make_unique<LogWriter>(file, headerFor(representations, config, recordedWith)))
 {

@@ -9,11 +9,11 @@
 #pragma once
 
 #include "Framework/Blackboard.h"
+#include "Libs/Math/Pose2f.h"
 #include "Representations/Infrastructure/CameraInfo.h"
 #include "Simulator/ImageNoise.h"
 #include "Simulator/Renderer.h"
 #include "Simulator/World.h"
-#include "Libs/Math/Pose2f.h"
 
 #include <cstdint>
 
@@ -38,7 +38,10 @@ public:
   int team() const { return world.robots()[static_cast<std::size_t>(index)].team; }
   /** Global frame -> this robot's team frame. */
   Pose2f toTeamFrame(const Pose2f& global) const { return team() == 2 ? global.mirrored() : global; }
-  Eigen::Vector2f toTeamFrame(const Eigen::Vector2f& global) const { return team() == 2 ? Eigen::Vector2f(-global) : global; }
+  Eigen::Vector2f toTeamFrame(const Eigen::Vector2f& global) const
+  {
+    return team() == 2 ? Eigen::Vector2f(-global) : global;
+  }
 
 private:
   World& world;

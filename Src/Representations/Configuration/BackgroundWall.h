@@ -29,7 +29,7 @@ TESSERA_SERIALIZE(WallTile, index, row, column, corners, centre)
 struct BackgroundWall
 {
   int rows = 0;
-  int columns = 0; // even: the wall is point-symmetric
+  int columns = 0;             // even: the wall is point-symmetric
   std::vector<WallTile> tiles; // tiles[index]
 
   int size() const { return static_cast<int>(tiles.size()); }

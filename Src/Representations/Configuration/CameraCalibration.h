@@ -8,9 +8,9 @@ namespace tessera
 {
 struct CameraCorrection
 {
-  float roll = 0.f;  // about the optical axis
-  float tilt = 0.f;  // about the camera's y axis; positive looks further down
-  float pan = 0.f;   // about the camera's z axis; positive looks further left
+  float roll = 0.f; // about the optical axis
+  float tilt = 0.f; // about the camera's y axis; positive looks further down
+  float pan = 0.f;  // about the camera's z axis; positive looks further left
 };
 TESSERA_SERIALIZE(CameraCorrection, roll, tilt, pan)
 

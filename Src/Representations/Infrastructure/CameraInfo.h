@@ -30,7 +30,10 @@ struct CameraInfo
   /** Focal length in pixels along the image's y axis, from the vertical opening angle. */
   float focalLengthHeight() const { return 0.5f * static_cast<float>(height) / std::tan(0.5f * openingAngleHeight); }
   /** The principal point: the image centre, in pixel coordinates (x right, y down). */
-  Eigen::Vector2f opticalCenter() const { return {0.5f * static_cast<float>(width), 0.5f * static_cast<float>(height)}; }
+  Eigen::Vector2f opticalCenter() const
+  {
+    return {0.5f * static_cast<float>(width), 0.5f * static_cast<float>(height)};
+  }
 };
 TESSERA_REPRESENTATION(CameraInfo, camera, width, height, openingAngleWidth, openingAngleHeight)
 

@@ -23,8 +23,8 @@ NLOHMANN_JSON_SERIALIZE_ENUM(GamePhase, {{GamePhase::initial, "initial"},
 struct GameState
 {
   GamePhase phase = GamePhase::initial;
-  int team = 1;          // this robot's team (1 or 2)
-  int number = 1;        // this robot's player number; 1 is the keeper
+  int team = 1;   // this robot's team (1 or 2)
+  int number = 1; // this robot's player number; 1 is the keeper
   bool ownKickOff = false;
   bool penalized = false;
   double secondsRemaining = 0.0;

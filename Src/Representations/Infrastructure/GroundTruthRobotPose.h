@@ -9,8 +9,8 @@ namespace tessera
 {
 struct GroundTruthRobotPose
 {
-  Pose2f pose;          // own team's field frame (x towards the opponent goal)
-  bool upright = true;  // false while fallen or getting up
+  Pose2f pose;         // own team's field frame (x towards the opponent goal)
+  bool upright = true; // false while fallen or getting up
   double timestamp = 0.0;
 };
 TESSERA_REPRESENTATION(GroundTruthRobotPose, pose, upright, timestamp)

@@ -7,8 +7,8 @@ namespace tessera
 {
 struct JointAngles
 {
-  float headYaw = 0.f;   // positive turns the head to the left
-  float headPitch = 0.f; // positive tilts the head down (NAO convention)
+  float headYaw = 0.f;    // positive turns the head to the left
+  float headPitch = 0.f;  // positive tilts the head down (NAO convention)
   double timestamp = 0.0; // seconds
 };
 TESSERA_REPRESENTATION(JointAngles, headYaw, headPitch, timestamp)

@@ -14,11 +14,11 @@ struct OrientationPDF
   // density[k]: probability that the orientation lies within half a degree of k degrees.
   // Sums to 1; flat when there is no evidence.
   OrientationBins density = flat();
-  float peak = 0.f;                // most probable orientation (rad); says nothing if informativeness is 0
+  float peak = 0.f;                 // most probable orientation (rad); says nothing if informativeness is 0
   float mirroredProbability = 0.5f; // that the pose estimate is the mirror image of the truth
-  float informativeness = 0.f;     // 0: flat (nothing learned, too few tiles) .. 1: one bin
-  int tilesUsed = 0;               // observed tiles matched this frame
-  bool isValid = false;            // computed this frame from valid tiles; else flat
+  float informativeness = 0.f;      // 0: flat (nothing learned, too few tiles) .. 1: one bin
+  int tilesUsed = 0;                // observed tiles matched this frame
+  bool isValid = false;             // computed this frame from valid tiles; else flat
 
   float at(float orientation) const { return density[static_cast<std::size_t>(orientationBin(orientation))]; }
 

@@ -4,8 +4,8 @@
 #pragma once
 
 #include "Framework/Representation.h"
-#include "Representations/Infrastructure/CameraInfo.h"
 #include "Libs/Math/Pose2f.h"
+#include "Representations/Infrastructure/CameraInfo.h"
 
 #include <Eigen/Core>
 #include <array>
@@ -19,10 +19,11 @@ struct VisibleTile
   int row = 0;
   int column = 0;
   // Eigen leaves its vectors uninitialized unless told, so the zeros are explicit.
-  std::array<Eigen::Vector2f, 4> quad{Eigen::Vector2f::Zero(), Eigen::Vector2f::Zero(), Eigen::Vector2f::Zero(),
-                                      Eigen::Vector2f::Zero()}; // image corners (pixels), in the wall tile's corner order
-  float bearing = 0.f;  // of the tile centre in the robot frame (rad, left positive)
-  float distance = 0.f; // of the tile centre from the robot, on the ground plane (m)
+  std::array<Eigen::Vector2f, 4> quad{
+      Eigen::Vector2f::Zero(), Eigen::Vector2f::Zero(), Eigen::Vector2f::Zero(),
+      Eigen::Vector2f::Zero()}; // image corners (pixels), in the wall tile's corner order
+  float bearing = 0.f;          // of the tile centre in the robot frame (rad, left positive)
+  float distance = 0.f;         // of the tile centre from the robot, on the ground plane (m)
 };
 TESSERA_SERIALIZE(VisibleTile, index, row, column, quad, bearing, distance)
 
@@ -30,7 +31,7 @@ struct BackgroundTiles
 {
   bool isValid = false; // false when the pose or the camera matrix was unknown
   CameraId camera = CameraId::upper;
-  Pose2f robotPose; // the pose estimate the tiles were projected from
+  Pose2f robotPose;               // the pose estimate the tiles were projected from
   std::vector<VisibleTile> tiles; // ordered by bearing, increasing (right to left in the image)
 };
 TESSERA_REPRESENTATION(BackgroundTiles, isValid, camera, robotPose, tiles)

@@ -12,7 +12,8 @@ namespace
 {
 void check(const ChromaticClass& c, const std::string& name)
 {
-  auto fail = [&](const std::string& what) { throw std::invalid_argument("ColourClassDefinitions." + name + ": " + what); };
+  auto fail = [&](const std::string& what)
+  { throw std::invalid_argument("ColourClassDefinitions." + name + ": " + what); };
   if(!std::isfinite(c.minHue) || !std::isfinite(c.maxHue) || c.minHue < -180.f || c.minHue > 180.f ||
      c.maxHue < -180.f || c.maxHue > 180.f)
     fail("minHue and maxHue must be degrees in [-180, 180]");
@@ -66,8 +67,9 @@ void buildColourTable(ColourTable& table)
     }
   for(int y = 0; y < 256; ++y)
   {
-    table.classOf[static_cast<std::size_t>(achromatic << 8 | y)] =
-        y >= d.whiteMinY ? ColourClass::white : y <= d.blackMaxY ? ColourClass::black : ColourClass::none;
+    table.classOf[static_cast<std::size_t>(achromatic << 8 | y)] = y >= d.whiteMinY   ? ColourClass::white
+                                                                   : y <= d.blackMaxY ? ColourClass::black
+                                                                                      : ColourClass::none;
     for(int k = 0; k < 3; ++k)
       table.classOf[static_cast<std::size_t>((1 + k) << 8 | y)] =
           y >= chromatic[k]->minY && y <= chromatic[k]->maxY ? classes[k] : ColourClass::none;

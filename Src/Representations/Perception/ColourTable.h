@@ -64,7 +64,7 @@ struct ColourTable
   ColourClassDefinitions definitions;
   // sectorOf[cb << 8 | cr]: 0 achromatic, 1 + k the k-th chromatic class, sectors - 1 none.
   static constexpr int sectors = 5;
-  std::vector<std::uint8_t> sectorOf;              // 256 * 256, empty until built
+  std::vector<std::uint8_t> sectorOf;               // 256 * 256, empty until built
   std::array<ColourClass, sectors * 256> classOf{}; // [sector << 8 | y]
 
   bool isBuilt() const { return sectorOf.size() == 65536; }
@@ -75,7 +75,10 @@ struct ColourTable
 };
 
 // The table follows from the definitions; a log keeps only them.
-inline void to_json(nlohmann::json& j, const ColourTable& table) { j = nlohmann::json{{"definitions", table.definitions}}; }
+inline void to_json(nlohmann::json& j, const ColourTable& table)
+{
+  j = nlohmann::json{{"definitions", table.definitions}};
+}
 void from_json(const nlohmann::json& j, ColourTable& table);
 TESSERA_REPRESENTATION_NAME(ColourTable)
 

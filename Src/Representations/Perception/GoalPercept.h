@@ -13,17 +13,18 @@ namespace tessera
 enum class PostSide
 {
   unknown,
-  left,  // the left post of its goal, seen from the field
+  left, // the left post of its goal, seen from the field
   right
 };
-NLOHMANN_JSON_SERIALIZE_ENUM(PostSide, {{PostSide::unknown, "unknown"}, {PostSide::left, "left"}, {PostSide::right, "right"}})
+NLOHMANN_JSON_SERIALIZE_ENUM(PostSide,
+                             {{PostSide::unknown, "unknown"}, {PostSide::left, "left"}, {PostSide::right, "right"}})
 
 struct GoalPost
 {
-  Eigen::Vector2f position = Eigen::Vector2f::Zero(); // foot point on the ground, robot frame (m)
+  Eigen::Vector2f position = Eigen::Vector2f::Zero();        // foot point on the ground, robot frame (m)
   Eigen::Vector2f positionInImage = Eigen::Vector2f::Zero(); // foot point (pixels)
-  float bearing = 0.f;  // rad, left positive
-  float distance = 0.f; // m, on the ground
+  float bearing = 0.f;                                       // rad, left positive
+  float distance = 0.f;                                      // m, on the ground
   PostSide side = PostSide::unknown;
 };
 TESSERA_SERIALIZE(GoalPost, position, positionInImage, bearing, distance, side)

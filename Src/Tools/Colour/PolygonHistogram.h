@@ -3,9 +3,9 @@
 // spans (Libs/Geometry/PolygonScan.h) and each pixel is classified by table look-up.
 #pragma once
 
-#include "Representations/Infrastructure/Image.h"
 #include "Libs/Colour/ColourClassifier.h"
 #include "Libs/Colour/ColourHistogram.h"
+#include "Representations/Infrastructure/Image.h"
 
 #include <Eigen/Core>
 #include <array>

@@ -5,9 +5,9 @@
 // image centre, so a ray along the optical axis hits (width / 2, height / 2).
 #pragma once
 
+#include "Libs/Math/Pose2f.h"
 #include "Representations/Infrastructure/CameraInfo.h"
 #include "Representations/Perception/CameraMatrix.h"
-#include "Libs/Math/Pose2f.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -19,8 +19,7 @@ class LogFileTest : public ::testing::Test
 protected:
   void SetUp() override
   {
-    dir = std::filesystem::temp_directory_path() /
-          ("tessera-log-" + std::to_string(std::random_device{}()));
+    dir = std::filesystem::temp_directory_path() / ("tessera-log-" + std::to_string(std::random_device{}()));
     std::filesystem::create_directories(dir);
   }
   void TearDown() override { std::filesystem::remove_all(dir); }
@@ -94,9 +93,23 @@ TEST_F(LogFileTest, ValueSizeAgreesWithTheEncoder)
   // The encoder knows how long each value it writes is; the size scanner must agree
   // for every MessagePack type nlohmann emits, including binary and large containers.
   std::mt19937 random(7);
-  std::vector<nlohmann::json> values = {nullptr, true, false, 0, 127, 128, -1, -33, 65536, -70000, 5000000000LL,
-                                        1.5, std::string(31, 'a'), std::string(32, 'b'), std::string(300, 'c'),
-                                        std::string(70000, 'd'), nlohmann::json::binary(std::vector<std::uint8_t>(10, 1)),
+  std::vector<nlohmann::json> values = {nullptr,
+                                        true,
+                                        false,
+                                        0,
+                                        127,
+                                        128,
+                                        -1,
+                                        -33,
+                                        65536,
+                                        -70000,
+                                        5000000000LL,
+                                        1.5,
+                                        std::string(31, 'a'),
+                                        std::string(32, 'b'),
+                                        std::string(300, 'c'),
+                                        std::string(70000, 'd'),
+                                        nlohmann::json::binary(std::vector<std::uint8_t>(10, 1)),
                                         nlohmann::json::binary(std::vector<std::uint8_t>(300, 2)),
                                         nlohmann::json::binary(std::vector<std::uint8_t>(70000, 3)),
                                         nlohmann::json::binary(std::vector<std::uint8_t>(4, 4), 42)};
@@ -135,7 +148,8 @@ TEST_F(LogFileTest, CorruptedFrameIsReportedAndEarlierFramesStayReadable)
 {
   const std::filesystem::path file = writeLog(3);
   std::vector<std::uint8_t> bytes = bytesOf(file);
-  const std::size_t headerAndTwoFrames = [&] {
+  const std::size_t headerAndTwoFrames = [&]
+  {
     std::size_t position = *messagePackValueSize(bytes.data(), bytes.size());
     for(int i = 0; i < 2; ++i)
       position += *messagePackValueSize(bytes.data() + position, bytes.size() - position);
@@ -184,7 +198,8 @@ TEST_F(LogFileTest, NewerFormatVersionIsRefused)
   }
   catch(const LogError& e)
   {
-    EXPECT_THAT(e.what(), HasSubstr(file.string() + ": written in log format version 2, newer than this build reads (1)"));
+    EXPECT_THAT(e.what(),
+                HasSubstr(file.string() + ": written in log format version 2, newer than this build reads (1)"));
   }
 }
 

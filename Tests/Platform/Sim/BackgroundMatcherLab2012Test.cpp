@@ -23,8 +23,8 @@ namespace
 {
 ModulesConfig compassModules()
 {
-  return ModulesConfig{{"Image", "CameraInfo", "JointAngles", "FrameInfo", "TorsoMatrix", "InertialData", "OdometryData",
-                        "GroundTruthRobotPose", "GroundTruthBall", "RobotPose", "SideConfidence"},
+  return ModulesConfig{{"Image", "CameraInfo", "JointAngles", "FrameInfo", "TorsoMatrix", "InertialData",
+                        "OdometryData", "GroundTruthRobotPose", "GroundTruthBall", "RobotPose", "SideConfidence"},
                        {{"FieldDimensions", "ConfigurationDataProvider"},
                         {"RobotDimensions", "ConfigurationDataProvider"},
                         {"CameraCalibration", "ConfigurationDataProvider"},
@@ -81,14 +81,17 @@ struct Compass
   Cycle cycle;
 };
 
-float degreesBetween(float a, float b) { return radToDeg(angleDistance(a, b)); }
+float degreesBetween(float a, float b)
+{
+  return radToDeg(angleDistance(a, b));
+}
 
 struct Result
 {
-  int frames = 0;        // that see at least 4 tiles
-  double tiles = 0.0;    // seen on average
-  double withinTen = 0;  // % with the belief right: peak within 10 deg of the truth
-  double rejected = 0;   // %: mirrored probability below 0.5
+  int frames = 0;             // that see at least 4 tiles
+  double tiles = 0.0;         // seen on average
+  double withinTen = 0;       // % with the belief right: peak within 10 deg of the truth
+  double rejected = 0;        // %: mirrored probability below 0.5
   double turnedWithinTen = 0; // % with the belief turned by up to 45 deg
   double mirrorRejected = 0;  // % with the belief mirrored: mirrored probability above 0.5
   double mirrorPeak = 0;      // %: peak within 10 deg of the truth
@@ -99,8 +102,9 @@ Result evaluate(const nlohmann::json& wall, const char* name)
   Compass compass(wall);
   // Learning at known poses: a few places on the field, the body turning in 20 degree
   // steps, the head looking ahead and to both sides.
-  for(const Eigen::Vector2f& place : {Eigen::Vector2f(0.f, 0.f), Eigen::Vector2f(-1.5f, 0.8f), Eigen::Vector2f(1.5f, -0.8f),
-                                      Eigen::Vector2f(-1.5f, -0.8f), Eigen::Vector2f(1.5f, 0.8f)})
+  for(const Eigen::Vector2f& place :
+      {Eigen::Vector2f(0.f, 0.f), Eigen::Vector2f(-1.5f, 0.8f), Eigen::Vector2f(1.5f, -0.8f),
+       Eigen::Vector2f(-1.5f, -0.8f), Eigen::Vector2f(1.5f, 0.8f)})
     for(int step = 0; step < 18; ++step)
       for(const float yaw : {-0.5f, 0.f, 0.5f})
       {
@@ -113,7 +117,8 @@ Result evaluate(const nlohmann::json& wall, const char* name)
   // 200 random poses on the field, random head yaw; nothing learned from here on. Three
   // beliefs each: the truth, the truth turned by up to 45 degrees, and its mirror image.
   std::mt19937 random(2012);
-  std::uniform_real_distribution<float> x(-3.f, 3.f), y(-2.f, 2.f), angle(-pi, pi), yaw(-1.5f, 1.5f), error(-0.785f, 0.785f);
+  std::uniform_real_distribution<float> x(-3.f, 3.f), y(-2.f, 2.f), angle(-pi, pi), yaw(-1.5f, 1.5f),
+      error(-0.785f, 0.785f);
   int frames = 0, withinTen = 0, turnedWithinTen = 0, rejected = 0, mirrorRejected = 0, mirrorPeak = 0;
   double tilesSum = 0.0;
   for(int k = 0; k < 200; ++k)
@@ -138,8 +143,13 @@ Result evaluate(const nlohmann::json& wall, const char* name)
     mirrorPeak += mirrored.isValid && degreesBetween(mirrored.peak, truth.rotation) <= 10.f ? 1 : 0;
   }
   const auto percent = [&](int count) { return 100.0 * count / std::max(frames, 1); };
-  Result result{frames, tilesSum / std::max(frames, 1), percent(withinTen), percent(rejected), percent(turnedWithinTen),
-                percent(mirrorRejected), percent(mirrorPeak)};
+  Result result{frames,
+                tilesSum / std::max(frames, 1),
+                percent(withinTen),
+                percent(rejected),
+                percent(turnedWithinTen),
+                percent(mirrorRejected),
+                percent(mirrorPeak)};
   std::printf("Lab2012, %s: %d of 200 frames see >= 4 tiles (%.1f on average)\n"
               "  belief = truth:          peak within 10 deg %.1f%%, mirror rejected %.1f%%\n"
               "  belief turned <= 45 deg: peak within 10 deg of the truth %.1f%%\n"
@@ -156,7 +166,8 @@ TEST(BackgroundMatcherLab2012, FindsTheOrientationAndRejectsTheMirrorImage)
   // around the field centre, so the wall is a circle of 8 m. Then a tile shows the same
   // part of the background from wherever on the field it is seen.
   const Result result =
-      evaluate(nlohmann::json::parse(R"({"shape": "circle", "radius": 8.0, "tileWidth": 0.5, "rows": [{"bottom": 0.2, "top": 1.2}]})"),
+      evaluate(nlohmann::json::parse(
+                   R"({"shape": "circle", "radius": 8.0, "tileWidth": 0.5, "rows": [{"bottom": 0.2, "top": 1.2}]})"),
                "wall on the backdrop (circle, 8 m)");
   EXPECT_GE(result.frames, 100);
   EXPECT_GE(result.withinTen, 90.0);

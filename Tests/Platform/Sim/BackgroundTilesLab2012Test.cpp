@@ -3,12 +3,12 @@
 // rendered carpet's top edge, found by scanning the pixels, not by the camera model), and
 // opposite walls, seen at the same pixels from mirrored poses, have different histograms.
 #include "Framework/Cycle.h"
+#include "Libs/Colour/HistogramDistance.h"
 #include "Platform/Sim/SimulatedRobot.h"
 #include "Representations/Infrastructure/Image.h"
 #include "Representations/Perception/BackgroundTiles.h"
 #include "Representations/Perception/TileHistograms.h"
 #include "Simulator/Scene.h"
-#include "Libs/Colour/HistogramDistance.h"
 
 #include <gtest/gtest.h>
 

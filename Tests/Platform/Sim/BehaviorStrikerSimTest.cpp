@@ -75,12 +75,11 @@ Match play(bool mirrored, const Pose2f& start, const Eigen::Vector2f& ball, doub
   world.setBall(ball, ballVelocity);
   Renderer renderer(scene);
 
-  const ModulesConfig modules{{"Image", "CameraInfo", "JointAngles", "FrameInfo", "TorsoMatrix", "InertialData",
-                               "OdometryData", "GroundTruthRobotPose", "GroundTruthBall", "RobotPose", "BallModel",
-                               "GameState", "FieldDimensions", "RobotDimensions"},
-                              {{"MotionRequest", "Behavior"},
-                               {"BehaviorStatus", "Behavior"},
-                               {"HeadMotionRequest", "HeadControl"}}};
+  const ModulesConfig modules{
+      {"Image", "CameraInfo", "JointAngles", "FrameInfo", "TorsoMatrix", "InertialData", "OdometryData",
+       "GroundTruthRobotPose", "GroundTruthBall", "RobotPose", "BallModel", "GameState", "FieldDimensions",
+       "RobotDimensions"},
+      {{"MotionRequest", "Behavior"}, {"BehaviorStatus", "Behavior"}, {"HeadMotionRequest", "HeadControl"}}};
   Cycle cycle(Config::fromRoot(TESSERA_SOURCE_DIR "/Config"), modules);
   Blackboard& board = cycle.blackboard();
   board.provide<FieldDimensions>() = scene.field;
@@ -140,7 +139,10 @@ Match play(bool mirrored, const Pose2f& start, const Eigen::Vector2f& ball, doub
   return match;
 }
 
-const char* name(Goal goal) { return goal == Goal::opponent ? "opponent goal" : goal == Goal::own ? "own goal" : "no goal"; }
+const char* name(Goal goal)
+{
+  return goal == Goal::opponent ? "opponent goal" : goal == Goal::own ? "own goal" : "no goal";
+}
 } // namespace
 
 TEST(BehaviorStrikerSim, WithTheTruePoseItScoresOnTheOpponentGoal)
@@ -181,9 +183,9 @@ TEST(BehaviorStrikerSim, FromHarderStartsItScoresWithTheTruePoseAndOwnGoalsWithT
     for(const bool mirrored : {false, true})
     {
       const Match match = play(mirrored, start.robot, start.ball, 60.0);
-      std::cout << "[ striker ] " << (mirrored ? "mirrored" : "true") << " pose from (" << start.robot.translation.transpose()
-                << "), ball (" << start.ball.transpose() << "): " << name(match.goal) << " after " << match.time << " s, "
-                << match.kicks << " kicks\n";
+      std::cout << "[ striker ] " << (mirrored ? "mirrored" : "true") << " pose from ("
+                << start.robot.translation.transpose() << "), ball (" << start.ball.transpose()
+                << "): " << name(match.goal) << " after " << match.time << " s, " << match.kicks << " kicks\n";
       EXPECT_EQ(match.goal, mirrored ? Goal::own : Goal::opponent);
     }
 }

@@ -180,7 +180,8 @@ TEST(PerceptionLab2012, CentreCircleFoundWhereItIs)
       ++seen;
       right += toField(rig.truePose(), lines.centreCircle).norm() < 0.15f;
     }
-  std::printf("[ circle   ] seen in %d of %d frames looking at it, %d times within 15 cm of the centre\n", seen, frames, right);
+  std::printf("[ circle   ] seen in %d of %d frames looking at it, %d times within 15 cm of the centre\n", seen, frames,
+              right);
   EXPECT_EQ(right, seen);
   EXPECT_GE(seen, frames * 3 / 4);
 }
@@ -203,14 +204,16 @@ TEST(PerceptionLab2012, BallWithinTenPercent)
     rig.world.setBall(ball);
     rig.look(pose, b, d < 1.2f ? 0.45f : 0.1f);
     const Eigen::Vector2f truth = rig.get<GroundTruthBall>().relative;
-    const auto pixel = robotToImage({truth.x(), truth.y(), rig.field().ballRadius}, rig.get<CameraMatrix>(), rig.get<CameraInfo>());
+    const auto pixel =
+        robotToImage({truth.x(), truth.y(), rig.field().ballRadius}, rig.get<CameraMatrix>(), rig.get<CameraInfo>());
     if(!pixel || pixel->x() < 10.f || pixel->y() < 10.f || pixel->x() > 630.f || pixel->y() > 470.f)
       continue;
     ++frames;
     const BallPercept& percept = rig.get<BallPercept>();
     if(!percept.seen)
     {
-      std::printf("[ ball     ] not seen at %.2f m, %.1f deg\n", truth.norm(), radToDeg(std::atan2(truth.y(), truth.x())));
+      std::printf("[ ball     ] not seen at %.2f m, %.1f deg\n", truth.norm(),
+                  radToDeg(std::atan2(truth.y(), truth.x())));
       continue;
     }
     ++seen;

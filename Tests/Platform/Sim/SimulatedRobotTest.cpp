@@ -3,8 +3,8 @@
 // reproduces the simulator's camera pose and the images are the nominal robot's, bit for
 // bit; with noise the CameraMatrix is off by no more than the noise allows and the image
 // carries its noise; motion and head requests reach the body.
-#include "Framework/Cycle.h"
 #include "Platform/Sim/SimulatedRobot.h"
+#include "Framework/Cycle.h"
 #include "Representations/Infrastructure/FrameInfo.h"
 #include "Representations/Infrastructure/GroundTruthBall.h"
 #include "Representations/Infrastructure/GroundTruthRobotPose.h"
@@ -27,7 +27,10 @@ namespace tessera
 {
 namespace
 {
-Scene lab() { return loadScene(TESSERA_SOURCE_DIR "/Scenes/Lab2012.json"); }
+Scene lab()
+{
+  return loadScene(TESSERA_SOURCE_DIR "/Scenes/Lab2012.json");
+}
 
 /** The nominal robot: its platform's data are exact. */
 Scene exactLab()
@@ -45,8 +48,8 @@ float rotationBetween(const Eigen::Isometry3f& a, const Eigen::Isometry3f& b)
 
 ModulesConfig simModules()
 {
-  return ModulesConfig{{"Image", "CameraInfo", "JointAngles", "FrameInfo", "TorsoMatrix", "InertialData", "OdometryData",
-                        "GroundTruthRobotPose", "GroundTruthBall"},
+  return ModulesConfig{{"Image", "CameraInfo", "JointAngles", "FrameInfo", "TorsoMatrix", "InertialData",
+                        "OdometryData", "GroundTruthRobotPose", "GroundTruthBall"},
                        {{"CameraMatrix", "CameraMatrixProvider"},
                         {"RobotDimensions", "ConfigurationDataProvider"},
                         {"CameraCalibration", "ConfigurationDataProvider"}}};

@@ -7,7 +7,10 @@ namespace tessera
 {
 namespace
 {
-float angleOf(const Eigen::Vector2f& v) { return std::atan2(v.y(), v.x()); }
+float angleOf(const Eigen::Vector2f& v)
+{
+  return std::atan2(v.y(), v.x());
+}
 
 /** The pose at `position` that faces `lookAt`. */
 Pose2f facing(const Eigen::Vector2f& position, const Eigen::Vector2f& lookAt)
@@ -57,13 +60,19 @@ void Behavior::ready(Role role)
   Eigen::Vector2f position;
   switch(role)
   {
-  case Role::keeper: position = {-f.halfLength() + parameters->keeperDistance, 0.f}; break;
+  case Role::keeper:
+    position = {-f.halfLength() + parameters->keeperDistance, 0.f};
+    break;
   case Role::striker:
     position = gameState->ownKickOff ? Eigen::Vector2f(-parameters->kickOffDistance, 0.f)
                                      : Eigen::Vector2f(-f.centreCircleRadius - 0.25f, 0.f);
     break;
-  case Role::defender: position = {-0.5f * f.halfLength(), 0.25f * f.halfWidth()}; break;
-  default: position = {-0.3f * f.halfLength(), -0.5f * f.halfWidth()}; break;
+  case Role::defender:
+    position = {-0.5f * f.halfLength(), 0.25f * f.halfWidth()};
+    break;
+  default:
+    position = {-0.3f * f.halfLength(), -0.5f * f.halfWidth()};
+    break;
   }
   walkTo(Pose2f(0.f, position), Activity::walkingToPosition);
 }
@@ -74,10 +83,14 @@ void Behavior::play(Role role)
     return turnOnSpot(Activity::localizing, 1.f);
   switch(role)
   {
-  case Role::keeper: return keeper();
-  case Role::striker: return striker();
-  case Role::defender: return defender();
-  default: return supporter();
+  case Role::keeper:
+    return keeper();
+  case Role::striker:
+    return striker();
+  case Role::defender:
+    return defender();
+  default:
+    return supporter();
   }
 }
 
@@ -228,8 +241,10 @@ void Behavior::defender()
   if(ballField.x() < 0.f && ballModel->position.norm() < p.playBallDistance)
     return striker();
   const Eigen::Vector2f goal(-fieldDimensions->halfLength(), 0.f);
-  const Eigen::Vector2f towards = ballField.x() > goal.x() + 0.01f ? Eigen::Vector2f(ballField - goal) : Eigen::Vector2f(1.f, 0.f);
-  const float distance = std::clamp(towards.norm() - p.defenderBallDistance, p.keeperDistance + 0.5f, p.defenderDistance);
+  const Eigen::Vector2f towards =
+      ballField.x() > goal.x() + 0.01f ? Eigen::Vector2f(ballField - goal) : Eigen::Vector2f(1.f, 0.f);
+  const float distance =
+      std::clamp(towards.norm() - p.defenderBallDistance, p.keeperDistance + 0.5f, p.defenderDistance);
   const Eigen::Vector2f position = goal + distance * towards.normalized();
   walkTo(facing(position, ballField), Activity::walkingToPosition);
 }
@@ -244,9 +259,9 @@ void Behavior::supporter()
     return striker();
   const FieldDimensions& f = *fieldDimensions;
   const float side = ballField.y() > 0.f ? -1.f : 1.f;
-  const Eigen::Vector2f position(std::clamp(ballField.x() - p.supporterBack, -f.halfLength() + 1.f, f.halfLength() - 1.f),
-                                 std::clamp(ballField.y() + side * p.supporterSide, -f.halfWidth() + 0.3f,
-                                            f.halfWidth() - 0.3f));
+  const Eigen::Vector2f position(
+      std::clamp(ballField.x() - p.supporterBack, -f.halfLength() + 1.f, f.halfLength() - 1.f),
+      std::clamp(ballField.y() + side * p.supporterSide, -f.halfWidth() + 0.3f, f.halfWidth() - 0.3f));
   walkTo(facing(position, ballField), Activity::walkingToPosition);
 }
 

@@ -43,13 +43,13 @@ struct BehaviorParameters
   std::vector<Role> roles = {Role::keeper, Role::striker, Role::defender, Role::supporter, Role::supporter};
 
   // What is asked of the walk (the NAO's walk reaches about these).
-  float maxForward = 0.25f;  // m/s
-  float maxBackward = 0.1f;  // m/s
-  float maxSideways = 0.15f; // m/s
-  float maxTurn = 1.f;       // rad/s
-  float translationGain = 1.2f; // 1/s: speed per metre still to go, near the target
-  float rotationGain = 1.5f;    // 1/s: turn speed per radian still to turn
-  float farDistance = 0.5f;     // m: beyond this, face the way to walk and walk forward
+  float maxForward = 0.25f;        // m/s
+  float maxBackward = 0.1f;        // m/s
+  float maxSideways = 0.15f;       // m/s
+  float maxTurn = 1.f;             // rad/s
+  float translationGain = 1.2f;    // 1/s: speed per metre still to go, near the target
+  float rotationGain = 1.5f;       // 1/s: turn speed per radian still to turn
+  float farDistance = 0.5f;        // m: beyond this, face the way to walk and walk forward
   float positionTolerance = 0.08f; // m: a position counts as reached (then the robot stands)
   float angleTolerance = 0.1f;     // rad: a heading counts as reached
   float searchTurnSpeed = 0.6f;    // rad/s, turning on the spot without ball or pose
@@ -57,23 +57,23 @@ struct BehaviorParameters
   float backOffTime = 4.f;         // s: ... so for this long after it was lost the robot steps back
 
   // Getting behind the ball and kicking it.
-  float kickOffset = 0.19f;    // m, hip centre behind the ball centre when kicking (toes stay off the ball)
-  float kickMinX = 0.12f;      // the ball in the robot frame where a kick hits it (m)
+  float kickOffset = 0.19f; // m, hip centre behind the ball centre when kicking (toes stay off the ball)
+  float kickMinX = 0.12f;   // the ball in the robot frame where a kick hits it (m)
   float kickMaxX = 0.26f;
   float kickMaxY = 0.05f;
   float kickPostMargin = 0.1f; // m inside each post the ball must pass (its radius, and some)
   float kickScatter = 0.1f;    // rad the kick's direction may scatter (the simulated kick: 0.08 std dev)
-  float kickMinOpening = 0.3f;  // rad the goal, less those margins, must open as seen from the ball for a shot
+  float kickMinOpening = 0.3f; // rad the goal, less those margins, must open as seen from the ball for a shot
   float kickMaxAngle = 0.1f;   // rad off the goal's centre within which a long kick (no shot, from afar) is aimed
   float dribbleDistance = 2.f; // m before the goal line within which a ball that is no shot is dribbled
   float passDistance = 1.2f;   // m in front of the goal's centre: where the ball is dribbled to
   float dribbleMaxX = 0.6f;    // the ball in the robot frame while dribbling (m)
   float dribbleMaxY = 0.1f;
-  float dribbleMaxAngle = 0.3f; // rad off the dribble's direction
+  float dribbleMaxAngle = 0.3f;  // rad off the dribble's direction
   float kickMaxBallSpeed = 0.3f; // m/s: a faster ball would have rolled away when the foot arrives
-  float orbitRadius = 0.4f;    // m, circle around the ball on which a robot in front of it gets behind it
-  float orbitStep = 0.8f;      // rad ahead on that circle the robot walks to
-  float behindAngle = 0.5f;    // rad off the line behind the ball within which it walks straight to the kick pose
+  float orbitRadius = 0.4f;      // m, circle around the ball on which a robot in front of it gets behind it
+  float orbitStep = 0.8f;        // rad ahead on that circle the robot walks to
+  float behindAngle = 0.5f;      // rad off the line behind the ball within which it walks straight to the kick pose
   float behindHysteresis = 0.4f; // rad more before it gives up that and goes around again
 
   // No own goals.
@@ -86,16 +86,16 @@ struct BehaviorParameters
   float blockMinSpeed = 0.3f;    // m/s: a ball rolling at least this fast at the own goal is blocked by the keeper
 
   // Positions.
-  float kickOffDistance = 0.55f;  // m the kicking-off striker stands behind the ball in READY (where it still sees it)
-  float keeperDistance = 0.35f;   // m, keeper in front of the own goal line's centre, towards the ball
-  float defenderDistance = 1.2f;  // m from the own goal's centre, towards the ball
+  float kickOffDistance = 0.55f; // m the kicking-off striker stands behind the ball in READY (where it still sees it)
+  float keeperDistance = 0.35f;  // m, keeper in front of the own goal line's centre, towards the ball
+  float defenderDistance = 1.2f; // m from the own goal's centre, towards the ball
   float defenderBallDistance = 0.6f; // m at least between defender and ball on that line
-  float supporterBack = 1.2f;     // m behind the ball (towards the own goal)
-  float supporterSide = 1.2f;     // m to the side away from the ball
-  float playBallDistance = 0.5f;  // m: a defender or supporter this close to the ball on the own half plays it
-  float beyondLines = 0.05f;      // m a target may lie beyond the field lines (the rules penalize 0.15 m)
-  float penaltyAreaMargin = 0.2f; // m a field player's target keeps off its own penalty area (illegal defender)
-  float clearMargin = 0.2f;       // m beyond the own penalty area within which the keeper still clears the ball
+  float supporterBack = 1.2f;        // m behind the ball (towards the own goal)
+  float supporterSide = 1.2f;        // m to the side away from the ball
+  float playBallDistance = 0.5f;     // m: a defender or supporter this close to the ball on the own half plays it
+  float beyondLines = 0.05f;         // m a target may lie beyond the field lines (the rules penalize 0.15 m)
+  float penaltyAreaMargin = 0.2f;    // m a field player's target keeps off its own penalty area (illegal defender)
+  float clearMargin = 0.2f;          // m beyond the own penalty area within which the keeper still clears the ball
 };
 TESSERA_SERIALIZE(BehaviorParameters, roles, maxForward, maxBackward, maxSideways, maxTurn, translationGain,
                   rotationGain, farDistance, positionTolerance, angleTolerance, searchTurnSpeed, backOffDistance,
@@ -149,11 +149,11 @@ private:
   /** `speed` (robot frame) less what of it would push the ball, near it on the own half, at the own goal line. */
   Pose2f offBall(const Pose2f& speed) const;
 
-  Role role = Role::none;  // this frame's
-  bool behindBall = false; // the striker's side of the behindAngle hysteresis
-  float orbitSide = 0.f;   // +1 anticlockwise, -1 clockwise round the ball; 0: not going around
+  Role role = Role::none;      // this frame's
+  bool behindBall = false;     // the striker's side of the behindAngle hysteresis
+  float orbitSide = 0.f;       // +1 anticlockwise, -1 clockwise round the ball; 0: not going around
   float searchDirection = 1.f; // +1 left, -1 right: the side the ball was last known on
   double lostAt = -1.0;        // FrameInfo time the ball became unknown; negative: it is known
-  bool atTarget = false;   // walkTo's: reached, standing until the target moves off by twice the tolerance
+  bool atTarget = false;       // walkTo's: reached, standing until the target moves off by twice the tolerance
 };
 } // namespace tessera

@@ -22,7 +22,7 @@ bool sweptOver(float yaw, float before, float after, const HeadControlParameters
   const float pass = 2.f * p.sweepYaw / p.sweepSpeed;
   const float phaseFrom = sweepPhase(before, p), phaseTo = sweepPhase(after, p);
   const bool turnedLeft = phaseFrom < pass && phaseTo >= pass; // went up to +sweepYaw and back
-  const bool turnedRight = phaseTo < phaseFrom;               // went down to -sweepYaw and back
+  const bool turnedRight = phaseTo < phaseFrom;                // went down to -sweepYaw and back
   const float low = turnedRight ? -p.sweepYaw : std::min(from, to);
   const float high = turnedLeft ? p.sweepYaw : std::max(from, to);
   return yaw >= low && yaw <= high;

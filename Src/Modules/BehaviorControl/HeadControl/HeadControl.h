@@ -29,10 +29,10 @@ struct HeadControlParameters
   float moveSpeed = 4.f;    // rad/s the head may move to the ball and back to the sweep
   float ballLookTime = 1.f; // s the sweep pauses on the ball
   float sweepTimeBetweenLooks = 2.f; // s of sweeping at least between two pauses on the ball
-  float lostBallLookTime = 1.5f; // s the head looks at the estimate of a ball just lost
-  float maxBallYaw = 2.f;   // rad: a ball further to the side is looked at from this yaw
-  float minPitch = -0.672f; // rad, the NAO's head pitch limits (up)
-  float maxPitch = 0.5149f; // (down)
+  float lostBallLookTime = 1.5f;     // s the head looks at the estimate of a ball just lost
+  float maxBallYaw = 2.f;            // rad: a ball further to the side is looked at from this yaw
+  float minPitch = -0.672f;          // rad, the NAO's head pitch limits (up)
+  float maxPitch = 0.5149f;          // (down)
 };
 TESSERA_SERIALIZE(HeadControlParameters, sweepYaw, sweepPitch, searchPitch, sweepSpeed, moveSpeed, ballLookTime,
                   sweepTimeBetweenLooks, lostBallLookTime, maxBallYaw, minPitch, maxPitch)
@@ -64,9 +64,9 @@ public:
 
 private:
   double lastTime = -1.0;
-  float sweepTime = 0.f;  // s spent sweeping so far
-  float sinceLook = 0.f;  // s swept since the last pause on the ball
-  double lookEnd = -1.0;  // FrameInfo time the current pause ends; negative: sweeping
-  double lostAt = -1.0;   // FrameInfo time the ball was lost; negative: known, or never seen
+  float sweepTime = 0.f; // s spent sweeping so far
+  float sinceLook = 0.f; // s swept since the last pause on the ball
+  double lookEnd = -1.0; // FrameInfo time the current pause ends; negative: sweeping
+  double lostAt = -1.0;  // FrameInfo time the ball was lost; negative: known, or never seen
 };
 } // namespace tessera

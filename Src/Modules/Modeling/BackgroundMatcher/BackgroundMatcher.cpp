@@ -14,7 +14,10 @@ namespace tessera
 {
 namespace
 {
-bool isEmpty(const ColourHistogram& histogram) { return !(histogram.pixelCount > 0.f); }
+bool isEmpty(const ColourHistogram& histogram)
+{
+  return !(histogram.pixelCount > 0.f);
+}
 
 /**
  * What matching an observed histogram with each column of a ring row costs, for the
@@ -44,8 +47,9 @@ void matchCosts(const ColourHistogram& observed, std::span<const ColourHistogram
   for(std::size_t c = 0; c < columns; ++c)
     if(learned[c] && !isEmpty(observed))
     {
-      sum += std::min(needed.empty() || needed[c] ? costs[c] : histogramDistance(parameters.distance, observed, ring[c]),
-                      parameters.occlusionPenalty);
+      sum +=
+          std::min(needed.empty() || needed[c] ? costs[c] : histogramDistance(parameters.distance, observed, ring[c]),
+                   parameters.occlusionPenalty);
       ++count;
     }
   const float noEvidence = count > 0 ? sum / static_cast<float>(count) : parameters.occlusionPenalty;
@@ -74,8 +78,9 @@ struct RowObservation
  * Adds every row's alignment costs. If `matched` is not empty (offsets x all observed
  * tiles), the best alignments' matched columns are written there, by observed tile.
  */
-void addRingCosts(const Ring& ring, const std::vector<RowObservation>& rows, const BackgroundMatcherParameters& parameters,
-                  std::span<float> offsetCosts, std::span<const int> offsets, std::span<int> matched = {})
+void addRingCosts(const Ring& ring, const std::vector<RowObservation>& rows,
+                  const BackgroundMatcherParameters& parameters, std::span<float> offsetCosts,
+                  std::span<const int> offsets, std::span<int> matched = {})
 {
   const std::size_t observed = matched.size() / static_cast<std::size_t>(ring.columns);
   std::vector<int> rowMatched;
@@ -219,7 +224,10 @@ std::vector<Eigen::Vector2f> tileDirections(const BackgroundWall& wall, const Ei
   return directions;
 }
 
-void report(const std::string& message) { std::cerr << "BackgroundMatcher: " << message << std::endl; }
+void report(const std::string& message)
+{
+  std::cerr << "BackgroundMatcher: " << message << std::endl;
+}
 } // namespace
 
 OrientationPDF matchBackground(const BackgroundModel& model, const BackgroundWall& wall, const BackgroundTiles& tiles,

@@ -13,6 +13,7 @@
 #pragma once
 
 #include "Framework/Module.h"
+#include "Libs/Colour/HistogramDistance.h"
 #include "Modules/Modeling/BackgroundMatcher/BackgroundModelFile.h"
 #include "Representations/Configuration/BackgroundWall.h"
 #include "Representations/Infrastructure/FrameInfo.h"
@@ -22,7 +23,6 @@
 #include "Representations/Modeling/SideConfidence.h"
 #include "Representations/Perception/BackgroundTiles.h"
 #include "Representations/Perception/TileHistograms.h"
-#include "Libs/Colour/HistogramDistance.h"
 
 #include <filesystem>
 #include <string>

@@ -48,7 +48,8 @@ void checkModel(const nlohmann::json& j)
   const int rows = rowsValue.get<int>();
   const int columns = columnsValue.get<int>();
   if(rows <= 0 || columns <= 0)
-    throw BadModel("rows and columns must be positive, are " + std::to_string(rows) + " and " + std::to_string(columns));
+    throw BadModel("rows and columns must be positive, are " + std::to_string(rows) + " and " +
+                   std::to_string(columns));
   member(j, "tile0Centre", "");
   const nlohmann::json& tiles = member(j, "tiles", "");
   if(!tiles.is_array() || tiles.size() != static_cast<std::size_t>(rows) * static_cast<std::size_t>(columns))
@@ -97,7 +98,8 @@ BackgroundModelFile BackgroundModelFile::load(const std::filesystem::path& file)
   catch(const std::exception& e)
   {
     result.status = Status::corrupt;
-    result.message = std::string(e.what()) + " (a corrupt background model: left as it is and not overwritten; move it away to let the robot learn a new one)";
+    result.message = std::string(e.what()) + " (a corrupt background model: left as it is and not overwritten; move it "
+                                             "away to let the robot learn a new one)";
     return result;
   }
   try
@@ -114,8 +116,8 @@ BackgroundModelFile BackgroundModelFile::load(const std::filesystem::path& file)
     checkModel(j);
     result.model = j.get<BackgroundModel>();
     result.status = Status::loaded;
-    result.message = file.string() + ": background model loaded (" + std::to_string(result.model.learnedCount()) + " of " +
-                     std::to_string(result.model.size()) + " tiles learned)";
+    result.message = file.string() + ": background model loaded (" + std::to_string(result.model.learnedCount()) +
+                     " of " + std::to_string(result.model.size()) + " tiles learned)";
   }
   catch(const std::exception& e)
   {
@@ -147,8 +149,8 @@ void saveBackgroundModel(const BackgroundModel& model, const std::filesystem::pa
   if(file.has_parent_path())
     std::filesystem::create_directories(file.parent_path());
   const std::string text = nlohmann::json(model).dump(1) + "\n";
-  const std::filesystem::path temporary =
-      file.string() + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(reinterpret_cast<std::uintptr_t>(writer));
+  const std::filesystem::path temporary = file.string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+                                          std::to_string(reinterpret_cast<std::uintptr_t>(writer));
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if(fd < 0)
     throw std::runtime_error(temporary.string() + ": cannot be created (" + std::strerror(errno) + ")");

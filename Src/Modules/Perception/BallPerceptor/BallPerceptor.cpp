@@ -1,7 +1,7 @@
 #include "Modules/Perception/BallPerceptor/BallPerceptor.h"
 
-#include "Tools/Geometry/Projection.h"
 #include "Libs/Math/Angle.h"
+#include "Tools/Geometry/Projection.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -67,7 +67,8 @@ std::optional<BallPerceptor::Candidate> BallPerceptor::examine(int x, int y, Box
     const float dx = std::cos(angle), dy = std::sin(angle);
     const int steps = extent(start.x(), start.y(), dx, dy);
     // An edge at the image's border is the border, not the ball's.
-    const float ex = start.x() + static_cast<float>(steps + 1) * dx, ey = start.y() + static_cast<float>(steps + 1) * dy;
+    const float ex = start.x() + static_cast<float>(steps + 1) * dx,
+                ey = start.y() + static_cast<float>(steps + 1) * dy;
     if(ex < 0.f || ey < 0.f || ex >= static_cast<float>(image->width) || ey >= static_cast<float>(image->height))
       continue;
     edge.push_back(start + (static_cast<float>(steps) + 0.5f) * Eigen::Vector2f(dx, dy));

@@ -28,8 +28,8 @@ struct BallPerceptorParameters
   int maxStep = 16;            // ... and the coarsest
   float minRadiusRatio = 0.6f; // measured / expected radius in the image
   float maxRadiusRatio = 1.5f;
-  int minEdgePoints = 6;       // of the 16 directions, those that found an edge inside the image
-  int maxGap = 1;              // pixels of another colour skipped inside the blob
+  int minEdgePoints = 6; // of the 16 directions, those that found an edge inside the image
+  int maxGap = 1;        // pixels of another colour skipped inside the blob
 };
 TESSERA_SERIALIZE(BallPerceptorParameters, minStep, maxStep, minRadiusRatio, maxRadiusRatio, minEdgePoints, maxGap)
 
@@ -50,10 +50,10 @@ public:
 private:
   struct Candidate
   {
-    Eigen::Vector2f centre = Eigen::Vector2f::Zero(); // pixels
-    float radius = 0.f;                               // pixels
+    Eigen::Vector2f centre = Eigen::Vector2f::Zero();   // pixels
+    float radius = 0.f;                                 // pixels
     Eigen::Vector2f position = Eigen::Vector2f::Zero(); // ground, robot frame
-    float score = 0.f;                                // |log(measured / expected radius)|
+    float score = 0.f;                                  // |log(measured / expected radius)|
   };
   struct Box
   {

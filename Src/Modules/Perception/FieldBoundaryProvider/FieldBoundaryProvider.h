@@ -21,9 +21,9 @@ namespace tessera
 {
 struct FieldBoundaryProviderParameters
 {
-  int scanStep = 4;            // pixels between scan columns
-  int maxGap = 4;              // pixels of any colour a green run may skip
-  float lineGapFactor = 2.5f;  // a white gap may be this many field line widths (at its row) thick, plus maxGap
+  int scanStep = 4;           // pixels between scan columns
+  int maxGap = 4;             // pixels of any colour a green run may skip
+  float lineGapFactor = 2.5f; // a white gap may be this many field line widths (at its row) thick, plus maxGap
 };
 TESSERA_SERIALIZE(FieldBoundaryProviderParameters, scanStep, maxGap, lineGapFactor)
 

@@ -161,8 +161,7 @@ std::optional<GoalPost> GoalPerceptor::examine(int left, int right, int row) con
   const Run highest = track(centreX, row, -1, width);
   const int top = highest.row;
   const float postHeight = f.goalHeight + 2.f * f.goalPostRadius;
-  const std::optional<Eigen::Vector2f> topPixel =
-      robotToImage({axis.x(), axis.y(), postHeight}, *cameraMatrix, info);
+  const std::optional<Eigen::Vector2f> topPixel = robotToImage({axis.x(), axis.y(), postHeight}, *cameraMatrix, info);
   const float expectedTop = topPixel ? std::max(topPixel->y(), 0.f) : 0.f;
   const float expectedHeight = static_cast<float>(foot) - expectedTop;
   const float heightRatio = static_cast<float>(foot - top) / std::max(expectedHeight, 1.f);
@@ -214,17 +213,19 @@ void GoalPerceptor::update()
   std::vector<std::pair<int, int>> taken; // columns of the runs that gave posts
   for(const int offset : {p.rowBelowBoundary, -p.rowAboveBoundary})
   {
-    auto searchRow = [&](int x) {
+    auto searchRow = [&](int x)
+    {
       const int y = static_cast<int>(std::floor(boundary.yAt(static_cast<float>(x) + 0.5f))) + offset;
       return std::clamp(y, 0, image->height - 1);
     };
     int runStart = -1, runEnd = -1;
-    auto finish = [&]() {
+    auto finish = [&]()
+    {
       if(runStart < 0)
         return;
-      const bool seen = std::any_of(taken.begin(), taken.end(), [&](const std::pair<int, int>& t) {
-        return runStart <= t.second + step && runEnd >= t.first - step;
-      });
+      const bool seen = std::any_of(taken.begin(), taken.end(),
+                                    [&](const std::pair<int, int>& t)
+                                    { return runStart <= t.second + step && runEnd >= t.first - step; });
       if(!seen)
         if(std::optional<GoalPost> post = examine(runStart, runEnd, searchRow((runStart + runEnd) / 2)))
         {

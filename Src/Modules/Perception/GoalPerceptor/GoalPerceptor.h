@@ -24,22 +24,23 @@ namespace tessera
 {
 struct GoalPerceptorParameters
 {
-  int scanStep = 2;               // pixels between the columns searched above the boundary
-  int rowBelowBoundary = 2;       // pixels below the boundary the first search row lies ...
-  int rowAboveBoundary = 3;       // ... and above it the second
-  int maxGap = 1;                 // pixels of another colour a post's run may skip
-  float minWidthRatio = 0.5f;     // measured / expected width of a post at its foot
+  int scanStep = 2;           // pixels between the columns searched above the boundary
+  int rowBelowBoundary = 2;   // pixels below the boundary the first search row lies ...
+  int rowAboveBoundary = 3;   // ... and above it the second
+  int maxGap = 1;             // pixels of another colour a post's run may skip
+  float minWidthRatio = 0.5f; // measured / expected width of a post at its foot
   float maxWidthRatio = 1.8f;
-  float minHeightRatio = 0.6f;    // measured / expected height up to the top (or the image's top)
+  float minHeightRatio = 0.6f; // measured / expected height up to the top (or the image's top)
   float maxHeightRatio = 1.4f;
   float minMergedHeightRatio = 0.f; // the same where the post runs into something of its colour (a wall behind it)
-  int footGreenSearch = 3;        // pixels below the foot within which green must start (plus half the width)
-  float minCarpetBehind = 0.3f;   // m of carpet between a post and the field boundary behind it (border strip: 0.7)
-  float crossbarMinLength = 2.f;  // post widths the crossbar must continue sideways to count
-  float pairTolerance = 0.3f;     // relative: two posts this close to a goal's width apart form a goal
+  int footGreenSearch = 3;          // pixels below the foot within which green must start (plus half the width)
+  float minCarpetBehind = 0.3f;     // m of carpet between a post and the field boundary behind it (border strip: 0.7)
+  float crossbarMinLength = 2.f;    // post widths the crossbar must continue sideways to count
+  float pairTolerance = 0.3f;       // relative: two posts this close to a goal's width apart form a goal
 };
-TESSERA_SERIALIZE(GoalPerceptorParameters, scanStep, rowBelowBoundary, rowAboveBoundary, maxGap, minWidthRatio, maxWidthRatio,
-                  minHeightRatio, maxHeightRatio, minMergedHeightRatio, footGreenSearch, minCarpetBehind, crossbarMinLength, pairTolerance)
+TESSERA_SERIALIZE(GoalPerceptorParameters, scanStep, rowBelowBoundary, rowAboveBoundary, maxGap, minWidthRatio,
+                  maxWidthRatio, minHeightRatio, maxHeightRatio, minMergedHeightRatio, footGreenSearch, minCarpetBehind,
+                  crossbarMinLength, pairTolerance)
 
 class GoalPerceptor : public Module
 {

@@ -5,10 +5,10 @@
 #pragma once
 
 #include "Framework/Module.h"
+#include "Libs/Colour/ColourClassifier.h"
 #include "Representations/Infrastructure/Image.h"
 #include "Representations/Perception/BackgroundTiles.h"
 #include "Representations/Perception/TileHistograms.h"
-#include "Libs/Colour/ColourClassifier.h"
 
 #include <memory>
 

@@ -74,8 +74,8 @@ int removeBestLine(std::vector<Eigen::Vector2f>& points, float tolerance, int it
     if((a - b).norm() < 0.05f)
       continue;
     const Eigen::Vector2f d = (b - a).normalized();
-    const int count = static_cast<int>(
-        std::count_if(points.begin(), points.end(), [&](const Eigen::Vector2f& q) { return distanceToLine(q, a, d) <= tolerance; }));
+    const int count = static_cast<int>(std::count_if(
+        points.begin(), points.end(), [&](const Eigen::Vector2f& q) { return distanceToLine(q, a, d) <= tolerance; }));
     if(count > best)
       best = count, origin = a, direction = d;
   }
@@ -114,7 +114,8 @@ void LinePerceptor::addRun(const Eigen::Vector2f& edgeA, const Eigen::Vector2f& 
   const float width = (*a - *b).norm();
   // A run crossing a line obliquely is wider than the line; one pixel more or less at the
   // edges is the image's resolution there.
-  const float allowed = p.maxWidthFactor * fieldDimensions->lineWidth + p.pixelAllowance * width / static_cast<float>(pixels);
+  const float allowed =
+      p.maxWidthFactor * fieldDimensions->lineWidth + p.pixelAllowance * width / static_cast<float>(pixels);
   const Eigen::Vector2f middle = 0.5f * (*a + *b);
   if(width <= allowed && middle.norm() <= p.maxDistance)
     linePercept->points.push_back(middle);
@@ -137,7 +138,8 @@ void LinePerceptor::scanColumns()
         --y;
       const int top = y;
       if(top - 1 >= yTop && greenFollows(x, bottom, 0, 1) && greenFollows(x, top, 0, -1) &&
-         static_cast<float>(top) >= fieldBoundary->obstacleFreeYAt(centre, obstacleRadius[static_cast<std::size_t>(top)]))
+         static_cast<float>(top) >=
+             fieldBoundary->obstacleFreeYAt(centre, obstacleRadius[static_cast<std::size_t>(top)]))
         addRun({static_cast<float>(x) + 0.5f, static_cast<float>(bottom + 1)},
                {static_cast<float>(x) + 0.5f, static_cast<float>(top)}, bottom - top + 1);
     }
@@ -177,7 +179,8 @@ void LinePerceptor::findCircle(std::vector<Eigen::Vector2f>& points, std::mt1993
   const int n = static_cast<int>(points.size());
   if(n < p.minCirclePoints || radius <= 0.f)
     return;
-  auto inliersOf = [&](const Eigen::Vector2f& centre) {
+  auto inliersOf = [&](const Eigen::Vector2f& centre)
+  {
     int count = 0;
     for(const Eigen::Vector2f& q : points)
       count += std::abs((q - centre).norm() - radius) <= p.inlierDistance;
@@ -257,7 +260,8 @@ void LinePerceptor::findCircle(std::vector<Eigen::Vector2f>& points, std::mt1993
     return;
   linePercept->centreCircleSeen = true;
   linePercept->centreCircle = centre;
-  std::erase_if(points, [&](const Eigen::Vector2f& q) { return std::abs((q - centre).norm() - radius) <= p.inlierDistance; });
+  std::erase_if(points,
+                [&](const Eigen::Vector2f& q) { return std::abs((q - centre).norm() - radius) <= p.inlierDistance; });
 }
 
 void LinePerceptor::findSegments(std::vector<Eigen::Vector2f>& points, std::mt19937& random, float minLength,
@@ -313,7 +317,8 @@ void LinePerceptor::findSegments(std::vector<Eigen::Vector2f>& points, std::mt19
         first = i;
       }
     // This line's points are used up here; those of pieces too short are handed on in `left`.
-    std::erase_if(points, [&](const Eigen::Vector2f& q) { return distanceToLine(q, origin, direction) <= p.inlierDistance; });
+    std::erase_if(points,
+                  [&](const Eigen::Vector2f& q) { return distanceToLine(q, origin, direction) <= p.inlierDistance; });
   }
   if(left)
     left->insert(left->end(), points.begin(), points.end());

@@ -25,29 +25,31 @@ namespace tessera
 {
 struct LinePerceptorParameters
 {
-  int columnStep = 8;           // pixels between vertical scanlines
-  int rowStep = 8;              // pixels between horizontal scanlines
-  int greenSearch = 2;          // pixels beside a white run within which green must follow
-  float maxWidthFactor = 3.f;   // a run may be this many line widths wide on the ground ...
-  float pixelAllowance = 1.5f;  // ... plus this many of its pixels' ground lengths
-  float maxDistance = 5.f;      // m: points farther away are too inaccurate to report
-  float obstacleMargin = 0.08f; // m: no points this close beside where an obstacle stands (a robot's toes look like lines)
+  int columnStep = 8;          // pixels between vertical scanlines
+  int rowStep = 8;             // pixels between horizontal scanlines
+  int greenSearch = 2;         // pixels beside a white run within which green must follow
+  float maxWidthFactor = 3.f;  // a run may be this many line widths wide on the ground ...
+  float pixelAllowance = 1.5f; // ... plus this many of its pixels' ground lengths
+  float maxDistance = 5.f;     // m: points farther away are too inaccurate to report
+  float obstacleMargin =
+      0.08f; // m: no points this close beside where an obstacle stands (a robot's toes look like lines)
   // RANSAC
   int iterations = 200;
   unsigned seed = 1;
-  float inlierDistance = 0.04f;  // m from a line (or the circle)
+  float inlierDistance = 0.04f; // m from a line (or the circle)
   int minSegmentPoints = 5;
   float minSegmentLength = 0.25f; // m
   float maxPointGap = 0.5f;       // m between neighbouring points of one segment
   int maxSegments = 8;
   int minCirclePoints = 10;
-  float minCircleBend = 0.02f;    // m: the circle's points must deviate at least this much (rms) from a straight line
-  float circleRadiusTolerance = 0.2f; // relative: a circle fitted to them with a free radius must have about the circle's
-  float maxStraightShare = 0.8f;      // of the circle's points, two straight lines may explain at most this share
+  float minCircleBend = 0.02f; // m: the circle's points must deviate at least this much (rms) from a straight line
+  float circleRadiusTolerance =
+      0.2f;                      // relative: a circle fitted to them with a free radius must have about the circle's
+  float maxStraightShare = 0.8f; // of the circle's points, two straight lines may explain at most this share
 };
 TESSERA_SERIALIZE(LinePerceptorParameters, columnStep, rowStep, greenSearch, maxWidthFactor, pixelAllowance,
-                  maxDistance, obstacleMargin, iterations, seed, inlierDistance, minSegmentPoints, minSegmentLength, maxPointGap,
-                  maxSegments, minCirclePoints, minCircleBend, circleRadiusTolerance, maxStraightShare)
+                  maxDistance, obstacleMargin, iterations, seed, inlierDistance, minSegmentPoints, minSegmentLength,
+                  maxPointGap, maxSegments, minCirclePoints, minCircleBend, circleRadiusTolerance, maxStraightShare)
 
 class LinePerceptor : public Module
 {
