@@ -92,6 +92,7 @@ if(NOT TESSERA_ROBOT_ONLY)
   tessera_library(TesseraPlatformSim Src/Platform/Sim TesseraSimulator)
   # Matches run every robot's module graph, so evaluation is where the modules are linked.
   tessera_library(TesseraEvaluation Src/Evaluation TesseraPlatformSim TesseraPlatformLog TesseraModules)
+  include(ViewerAssets) # report.html's page and plotting library, built into TesseraEvaluation
 endif()
 
 add_subdirectory(Src/Apps)

@@ -11,6 +11,8 @@ apt_install "${packages[@]}"
 if [ -x "$TESSERA_ROOT/Util/fetchBackdrops.sh" ]; then
   "$TESSERA_ROOT/Util/fetchBackdrops.sh"
 fi
+# report.html's plotting library and the browser test's driver (npm, into Build/Vendor).
+"$TESSERA_ROOT/Util/fetchViewerPackages.sh"
 
 cmake -S "$TESSERA_ROOT" -B "$TESSERA_BUILD" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
 cmake --build "$TESSERA_BUILD" -j "$TESSERA_JOBS"

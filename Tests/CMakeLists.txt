@@ -26,6 +26,13 @@ if(NOT TESSERA_ROBOT_ONLY)
   tessera_test(Simulator TesseraSimulator)
   tessera_test(Platform/Sim TesseraPlatformSim TesseraModules)
   tessera_test(Evaluation TesseraEvaluation)
+  # The match viewer in headless Chromium: a short simmatch run's report.html; the screenshot is
+  # Testing/Viewer/screenshot.png of the build folder. Skipped (77) only where there is no Chromium.
+  add_test(NAME Viewer.Browser
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/Evaluation/Viewer/browserTest.sh $<TARGET_FILE:simmatch>
+                   ${CMAKE_BINARY_DIR}/Testing/Viewer ${TESSERA_VENDOR_DIR}/node_modules
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Viewer.Browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
 
 # Tests/Benchmarks/*.cpp -> bench (not part of ctest). Benchmarks compare with OpenCV and

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <sys/resource.h>
 #include <thread>
@@ -59,6 +60,27 @@ struct Player
 template <typename T> const T* find(const Blackboard& b)
 {
   return b.contains(representationName<T>()) ? &b.get<T>() : nullptr;
+}
+
+/** What robot `index` sees in frame `f` and what its compass made of it (defaults where its graph has none). */
+CameraSnapshot snapshotOf(const Blackboard& b, int index, const RobotFrame& f)
+{
+  CameraSnapshot s;
+  s.valid = true;
+  s.robot = index;
+  s.time = f.time;
+  s.image = b.get<Image>();
+  if(const BackgroundTiles* tiles = find<BackgroundTiles>(b))
+    s.tiles = *tiles;
+  if(const TileHistograms* histograms = find<TileHistograms>(b))
+    s.histograms = *histograms;
+  if(const BackgroundModel* model = find<BackgroundModel>(b))
+    s.model = *model;
+  if(const OrientationPDF* pdf = find<OrientationPDF>(b))
+    s.pdf = *pdf;
+  s.truth = f.truth;
+  s.estimate = f.estimate;
+  return s;
 }
 } // namespace
 
@@ -149,6 +171,7 @@ MatchResult runMatch(const MatchSetup& setup)
   const double snapshotTime = setup.snapshotTime >= 0.0 ? setup.snapshotTime : 0.5 * duration;
   int bestTiles = -1; // the fallback snapshot: the frame with the most tiles
   bool snapshotTaken = false;
+  std::vector<double> nextCameraSample(players.size(), 0.0); // s, per robot
   const auto start = Clock::now();
   const double cpuStart = cpuSeconds();
   double lastProgress = -1.0;
@@ -227,9 +250,15 @@ MatchResult runMatch(const MatchSetup& setup)
         if(snapshotTaken || f.compassTiles > bestTiles)
         {
           bestTiles = f.compassTiles;
-          result.snapshot = {true, static_cast<int>(i), f.time, b.get<Image>(), b.get<BackgroundTiles>(),
-                             b.get<TileHistograms>(), b.get<BackgroundModel>(), *pdf, f.truth, f.estimate};
+          result.snapshot = snapshotOf(b, static_cast<int>(i), f);
         }
+      }
+      if(setup.cameraSample && setup.cameraSampleInterval > 0.0 && !f.penalized &&
+         f.time >= nextCameraSample[i] - 1e-9)
+      {
+        setup.cameraSample(snapshotOf(b, static_cast<int>(i), f));
+        const double interval = setup.cameraSampleInterval;
+        nextCameraSample[i] = (std::floor(f.time / interval + 1e-9) + 1.0) * interval;
       }
     }
     if(setup.progress && world.time() - lastProgress >= 0.5)

@@ -6,8 +6,8 @@
 // bodies and the frame is recorded. Every robot sees the world as the physics left it, so
 // the results are the same for any number of threads.
 // Records what the statistics need each frame (MatchStatistics.h) and, on request, a log
-// per robot and the moment for the camera figure. A match owns everything it uses, so
-// matches can run side by side in separate processes.
+// per robot, the moment for the camera figure and camera samples for the viewer. A match
+// owns everything it uses, so matches can run side by side in separate processes.
 #pragma once
 
 #include "Framework/Cycle.h"
@@ -29,6 +29,20 @@
 
 namespace tessera
 {
+/** What a robot saw at one moment: the picture beside the knowledge base (the paper's Fig. 3). */
+struct CameraSnapshot
+{
+  bool valid = false;
+  int robot = -1; // index into MatchResult::robots
+  double time = 0.0;
+  Image image;
+  BackgroundTiles tiles;
+  TileHistograms histograms;
+  BackgroundModel model;
+  OrientationPDF pdf;
+  Pose2f truth, estimate; // team frame
+};
+
 struct MatchSetup
 {
   std::filesystem::path scene;                // Scenes/*.json
@@ -45,21 +59,12 @@ struct MatchSetup
   std::filesystem::path logDirectory;         // not empty: a log per robot (Logger, logger.json's selection)
   StatisticsParameters statistics;
   double snapshotTime = -1.0;                 // s, camera figure from the first good frame after it; < 0: mid-match
+  // The viewer's camera samples (report.html): each robot's first frame at or after every multiple of
+  // cameraSampleInterval s while it is not penalized (off the field it sees the side line), handed to cameraSample
+  // as it is taken (none without one), so that the match keeps none.
+  double cameraSampleInterval = 1.0;
+  std::function<void(const CameraSnapshot& sample)> cameraSample;
   std::function<void(double simulated, double duration)> progress; // called now and then
-};
-
-/** What a robot saw at one moment: the picture beside the knowledge base (the paper's Fig. 3). */
-struct CameraSnapshot
-{
-  bool valid = false;
-  int robot = -1; // index into MatchResult::robots
-  double time = 0.0;
-  Image image;
-  BackgroundTiles tiles;
-  TileHistograms histograms;
-  BackgroundModel model;
-  OrientationPDF pdf;
-  Pose2f truth, estimate; // team frame
 };
 
 struct MatchRobot

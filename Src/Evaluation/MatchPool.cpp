@@ -2,6 +2,7 @@
 
 #include "Evaluation/MatchPlots.h"
 #include "Evaluation/MatchReport.h"
+#include "Evaluation/ViewerData.h"
 
 #include <sys/mman.h>
 #include <sys/wait.h>
@@ -69,12 +70,15 @@ private:
       progress.duration = duration;
       progress.simulated = simulated;
     };
+    CameraSamples cameraSamples;
+    setup.cameraSample = cameraSamples.recorder();
     progress.state = 1;
     const MatchResult result = runMatch(setup);
     std::filesystem::create_directories(match.directory);
     writeJsonFile(match.directory / "match.json", matchOutcome(result, setup.statistics));
     writeJsonFile(match.directory / "timing.json", matchTiming(result));
     writeMatchPlots(result, setup.statistics, match.directory);
+    writeTextFile(match.directory / "viewer.json", viewerData(result, setup.statistics, cameraSamples).dump());
     progress.state = 2;
   }
   catch(const std::exception& e)

@@ -14,7 +14,7 @@ namespace tessera
 struct PoolMatch
 {
   MatchSetup setup;                // its progress callback is the pool's
-  std::filesystem::path directory; // match.json, timing.json, plots and tracks; error.txt if it fails
+  std::filesystem::path directory; // match.json, timing.json, plots, tracks, viewer.json; error.txt if it fails
 };
 
 struct PoolRun

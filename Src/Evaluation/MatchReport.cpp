@@ -1,5 +1,6 @@
 #include "Evaluation/MatchReport.h"
 
+#include "Evaluation/ReportHtml.h"
 #include "Evaluation/ReportText.h"
 #include "Framework/Config.h"
 
@@ -169,12 +170,14 @@ void writeReport(const ScenarioReport& report, const std::filesystem::path& fold
   writeJsonFile(folder / "report.json", report.report);
   writeJsonFile(folder / "timing.json", report.timing);
   writeTextFile(folder / "report.md", reportMarkdown(report.report, report.timing));
+  writeReportHtml(report.report, folder);
 }
 
 void writeComparison(const Comparison& comparison, const std::filesystem::path& folder)
 {
   writeJsonFile(folder / "compare.json", comparison);
   writeTextFile(folder / "compare.md", comparisonMarkdown(comparison));
+  writeComparisonHtml(comparison, folder);
 }
 
 void writeTextFile(const std::filesystem::path& file, const std::string& text)

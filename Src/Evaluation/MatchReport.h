@@ -145,9 +145,9 @@ struct ScenarioReport
  */
 ScenarioReport readReport(ReportHeader header, const std::vector<std::filesystem::path>& matchFolders,
                           ReportTiming timing, const StatisticsParameters& parameters);
-/** report.json, timing.json and report.md into `folder`. */
+/** report.json, timing.json, report.md and report.html (ReportHtml.h) into `folder`. */
 void writeReport(const ScenarioReport& report, const std::filesystem::path& folder);
-/** compare.json and compare.md into `folder`. */
+/** compare.json, compare.md and compare.html into `folder`. */
 void writeComparison(const Comparison& comparison, const std::filesystem::path& folder);
 
 /** Writes text or JSON (2-space indented, newline at the end) to a file; throws on failure. */

@@ -79,7 +79,8 @@ std::vector<std::string> matchRow(const std::string& name, const DirectionStatis
               std::to_string(s.interrupted) + ")"};
 }
 
-/** One event of the match's events line; phases and balls out are left out (empty). */
+} // namespace
+
 std::string eventText(const RefereeEvent& e)
 {
   if(e.type == RefereeEventType::phase || e.type == RefereeEventType::ballOut)
@@ -109,21 +110,14 @@ std::string eventText(const RefereeEvent& e)
   return text + " (" + e.what + ")";
 }
 
+namespace
+{
 std::string matchSection(const MatchOutcome& m)
 {
   std::ostringstream md;
   md << "### Seed " << m.seed << ": " << m.score[0] << " : " << m.score[1] << " (own goals " << m.ownGoals[0] << " / "
      << m.ownGoals[1] << ")\n\n";
-  std::vector<std::vector<std::string>> rows;
-  for(const TeamOutcome& t : m.teams)
-    rows.push_back(matchRow("team " + std::to_string(t.team), t.statistics));
-  for(const RobotOutcome& r : m.robots)
-    rows.push_back(matchRow("  #" + std::to_string(r.number) + " (team " + std::to_string(r.team) + ")", r.statistics));
-  md << markdownTable({"", "correct", "flipped", "pos. median", "pos. p95", "orient. median", "compass median",
-                       "compass rejects mirror", "recovered", "recovery median", "falls", "penalties",
-                       "recovered/judged (+interrupted)"},
-                      rows)
-     << "\n";
+  md << markdownTable(matchTable(m)) << "\n";
   md << "Events:";
   int shown = 0;
   for(const RefereeEvent& e : m.events)
@@ -176,6 +170,47 @@ std::string timingSection(const ReportTiming& timing)
   return md.str();
 }
 } // namespace
+
+TextTable headlineTable(const Report& report)
+{
+  TextTable table{{"", "team 1", "team 2", "all robots"}, {}};
+  for(const Headline& headline : headlines())
+  {
+    std::vector<std::string> row = {headline.label};
+    for(const SummaryGroup& g : summaryGroups())
+      row.push_back(format(report.summary.*g.spreads.*headline.spread, headline.unit, true));
+    table.rows.push_back(row);
+  }
+  return table;
+}
+
+TextTable matchTable(const MatchOutcome& m)
+{
+  TextTable table{{"", "correct", "flipped", "pos. median", "pos. p95", "orient. median", "compass median",
+                   "compass rejects mirror", "recovered", "recovery median", "falls", "penalties",
+                   "recovered/judged (+interrupted)"},
+                  {}};
+  for(const TeamOutcome& t : m.teams)
+    table.rows.push_back(matchRow("team " + std::to_string(t.team), t.statistics));
+  for(const RobotOutcome& r : m.robots)
+    table.rows.push_back(
+        matchRow("  #" + std::to_string(r.number) + " (team " + std::to_string(r.team) + ")", r.statistics));
+  return table;
+}
+
+TextTable comparisonTable(const Comparison& comparison, const SummaryGroup& group)
+{
+  TextTable table{{""}, {}};
+  table.head.insert(table.head.end(), comparison.scenarios.begin(), comparison.scenarios.end());
+  for(const Headline& h : headlines())
+  {
+    std::vector<std::string> row = {h.label};
+    for(const ReportSummary& summary : comparison.summaries)
+      row.push_back(format(summary.*group.spreads.*h.spread, h.unit, true));
+    table.rows.push_back(row);
+  }
+  return table;
+}
 
 std::string format(double value, Headline::Unit unit)
 {
@@ -235,6 +270,11 @@ std::string markdownTable(const std::vector<std::string>& head, const std::vecto
   return out;
 }
 
+std::string markdownTable(const TextTable& table)
+{
+  return markdownTable(table.head, table.rows);
+}
+
 std::string alignedTable(const std::vector<std::string>& head, const std::vector<std::vector<std::string>>& rows)
 {
   std::vector<std::size_t> width(head.size(), 0);
@@ -275,15 +315,7 @@ std::string reportMarkdown(const Report& report, const ReportTiming& timing)
      << " a team, robot configuration " << h.robot << ", location " << h.location << ".\n\n";
 
   md << "## Summary (mean ± standard deviation over matches)\n\n";
-  std::vector<std::vector<std::string>> rows;
-  for(const Headline& headline : headlines())
-  {
-    std::vector<std::string> row = {headline.label};
-    for(const SummaryGroup& g : summaryGroups())
-      row.push_back(format(report.summary.*g.spreads.*headline.spread, headline.unit, true));
-    rows.push_back(row);
-  }
-  md << markdownTable({"", "team 1", "team 2", "all robots"}, rows) << "\n";
+  md << markdownTable(headlineTable(report)) << "\n";
   md << targets(report, timing);
 
   md << "## Matches\n\n";
@@ -351,18 +383,7 @@ std::string comparisonMarkdown(const Comparison& comparison)
   const std::vector<SummaryGroup>& groups = summaryGroups();
   for(const SummaryGroup* g : {&groups[2], &groups[0], &groups[1]}) // all robots first
   {
-    md << "## " << g->name << "\n\n";
-    std::vector<std::string> head = {""};
-    head.insert(head.end(), comparison.scenarios.begin(), comparison.scenarios.end());
-    std::vector<std::vector<std::string>> rows;
-    for(const Headline& h : headlines())
-    {
-      std::vector<std::string> row = {h.label};
-      for(const ReportSummary& summary : comparison.summaries)
-        row.push_back(format(summary.*g->spreads.*h.spread, h.unit, true));
-      rows.push_back(row);
-    }
-    md << markdownTable(head, rows) << "\n";
+    md << "## " << g->name << "\n\n" << markdownTable(comparisonTable(comparison, *g)) << "\n";
   }
   return md.str();
 }

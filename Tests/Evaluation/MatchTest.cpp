@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 namespace tessera
@@ -41,9 +42,31 @@ std::string report(const MatchResult& m)
   return nlohmann::json(makeReport({}, {matchOutcome(m, p)}, p)).dump(2);
 }
 
+/** A camera sample as the first run handed it over. */
+struct Sample
+{
+  int robot;
+  double time;
+  int imageWidth;
+  std::size_t tiles;
+};
+
+std::vector<Sample>& firstRunSamples()
+{
+  static std::vector<Sample> samples;
+  return samples;
+}
+
+/** Seed 3, handing its camera samples over (for the viewer) as they are taken. */
 const MatchResult& firstRun()
 {
-  static const MatchResult result = runMatch(shortMatch(3));
+  static const MatchResult result = []
+  {
+    MatchSetup setup = shortMatch(3);
+    setup.cameraSample = [](const CameraSnapshot& s)
+    { firstRunSamples().push_back({s.robot, s.time, s.image.width, s.tiles.tiles.size()}); };
+    return runMatch(setup);
+  }();
   return result;
 }
 } // namespace
@@ -51,8 +74,28 @@ const MatchResult& firstRun()
 TEST(Match, SameSeedSameReportOtherSeedOtherReport)
 {
   const MatchResult& a = firstRun();
-  const MatchResult b = runMatch(shortMatch(3));
+  const MatchResult b = runMatch(shortMatch(3)); // without taking camera samples: the same match
   EXPECT_EQ(report(a), report(b));
+  // A robot's camera samples: in each whole second in which it is not always penalized, its first frame that is not.
+  std::size_t withTiles = 0;
+  for(int robot = 0; robot < 2; ++robot)
+  {
+    std::vector<double> expected;
+    for(const RobotFrame& f : a.robots[static_cast<std::size_t>(robot)].track.frames)
+      if(!f.penalized && (expected.empty() || std::floor(f.time + 1e-9) > std::floor(expected.back() + 1e-9)))
+        expected.push_back(f.time);
+    std::vector<double> sampled;
+    for(const Sample& s : firstRunSamples())
+      if(s.robot == robot)
+      {
+        sampled.push_back(s.time);
+        EXPECT_EQ(s.imageWidth, 320);
+        withTiles += s.tiles > 0 ? 1 : 0;
+      }
+    EXPECT_EQ(sampled, expected) << "robot " << robot;
+    EXPECT_GE(sampled.size(), 10u); // penalized for 3 s at a time: most seconds have a sample
+  }
+  EXPECT_GT(withTiles, 10u);
   const MatchResult c = runMatch(shortMatch(4));
   EXPECT_NE(report(a), report(c));
   // The timings are kept apart from the report: they differ between runs.

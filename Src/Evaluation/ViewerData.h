@@ -1,0 +1,66 @@
+// What the match viewer (report.html) shows of one match, as the JSON its page reads; a
+// match process writes it as viewer.json beside match.json. In the global frame (team 1
+// attacks +x; team 2's poses turned about the centre), as integers to keep the page small:
+// lengths in mm, angles in mrad, times in ms, shares in per mille (in camera samples per cent).
+//   seed, scene, scenario, duration (s), field (FieldDimensions), events (the referee's, each
+//   with the text report.md gives it), backdropChanges [{from, to, photo}] (s), tileColours
+//   (a CSS colour a wall tile index, as the PNG figures draw them),
+//   time: the frames kept, the first of every trackInterval s (all robots share them),
+//   ball {x, y}, and robots [{team, number, x, y, heading (truth), estimateX, estimateY,
+//   estimateHeading, orientationError (estimate - truth; null without an estimate),
+//   compassError (the OrientationPDF's peak - truth; null unless it used enough tiles),
+//   side (SideConfidence), flags (ViewerFlags)}], each an array over `time`,
+//   camera: samples (CameraSamples), robot by robot in time order.
+#pragma once
+
+#include "Evaluation/Match.h"
+
+#include <functional>
+#include <nlohmann/json.hpp>
+
+namespace tessera
+{
+/** The bits of a robot's flags in a kept frame. */
+struct ViewerFlags
+{
+  static constexpr int estimateValid = 1;
+  static constexpr int flipped = 2; // the estimate is closer to the truth's mirror image (isFlipped)
+  static constexpr int penalized = 4;
+  static constexpr int fallen = 8;
+  static constexpr int playing = 16; // the game is in PLAYING
+};
+
+/**
+ * The viewer's camera samples, made compact as the match hands them over
+ * (MatchSetup::cameraSample), so that a long match keeps no images. A sample is
+ *   {robot, time, width, height, jpeg (base64 of the frame, scaled to at most imageWidth x
+ *    height px), cameraWidth, cameraHeight (the frame's own size), tiles [[index, x0, y0, ...,
+ *    x3, y3]] (the quad's corners in the frame's own pixels, by increasing bearing), seen and learned [[14 bins]] (per
+ * cent; learned [] where the tile is not learned), pdf [360 bins of 1 degree] (per cent of its peak, [] unless valid),
+ * truth, estimate, peak (team frame), tilesUsed}.
+ */
+class CameraSamples
+{
+public:
+  // 224 x 168 at JPEG quality 50: about 3 kB a frame (4 kB as base64), which keeps the
+  // default match's report.html (4 robots, 180 s, a sample a robot a second) under 5 MB.
+  explicit CameraSamples(int imageWidth = 224, int jpegQuality = 50);
+
+  void add(const CameraSnapshot& snapshot);
+  /** For MatchSetup::cameraSample: adds to this, which must outlive the match. */
+  std::function<void(const CameraSnapshot&)> recorder();
+  const nlohmann::json& samples() const { return samples_; }
+
+private:
+  int imageWidth_;
+  int jpegQuality_;
+  nlohmann::json samples_ = nlohmann::json::array();
+};
+
+/** The viewer's data of `match` with `samples`; frames kept every `trackInterval` s. */
+nlohmann::json viewerData(const MatchResult& match, const StatisticsParameters& parameters,
+                          const CameraSamples& samples, double trackInterval = 0.1);
+
+/** A colour as CSS "#rrggbb" from OpenCV's BGR (0 .. 255). */
+std::string cssColour(double blue, double green, double red);
+} // namespace tessera
