@@ -43,9 +43,14 @@ std::string seedList(const std::vector<std::uint32_t>& seeds)
 /** `json` as the text of a <script> element: '<' escaped, so that nothing in it can end the element. */
 std::string scriptText(const nlohmann::json& json)
 {
+  const std::string dumped = json.dump();
   std::string text;
-  for(char c : json.dump())
-    text += c == '<' ? std::string("\\u003c") : std::string(1, c);
+  text.reserve(dumped.size());
+  for(char c : dumped)
+    if(c == '<')
+      text += "\\u003c";
+    else
+      text += c;
   return text;
 }
 

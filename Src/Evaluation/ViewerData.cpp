@@ -33,13 +33,14 @@ nlohmann::json histogramJson(const ColourHistogram& histogram)
   return bins;
 }
 
+/** The bins that round to more than 0 % of the peak, as [bin, per cent]: a density has few. */
 nlohmann::json pdfJson(const OrientationPDF& pdf)
 {
   nlohmann::json density = nlohmann::json::array();
   const float peak = *std::max_element(pdf.density.begin(), pdf.density.end());
-  if(pdf.isValid && peak > 0.f)
-    for(float v : pdf.density)
-      density.push_back(percent(v / peak));
+  for(std::size_t bin = 0; pdf.isValid && peak > 0.f && bin < pdf.density.size(); ++bin)
+    if(const int share = percent(pdf.density[bin] / peak); share > 0)
+      density.push_back({bin, share});
   return density;
 }
 

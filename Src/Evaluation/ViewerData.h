@@ -34,10 +34,11 @@ struct ViewerFlags
  * The viewer's camera samples, made compact as the match hands them over
  * (MatchSetup::cameraSample), so that a long match keeps no images. A sample is
  *   {robot, time, width, height, jpeg (base64 of the frame, scaled to at most imageWidth x
- *    height px), cameraWidth, cameraHeight (the frame's own size), tiles [[index, x0, y0, ...,
- *    x3, y3]] (the quad's corners in the frame's own pixels, by increasing bearing), seen and learned [[14 bins]] (per
- * cent; learned [] where the tile is not learned), pdf [360 bins of 1 degree] (per cent of its peak, [] unless valid),
- * truth, estimate, peak (team frame), tilesUsed}.
+ *    height px), cameraWidth, cameraHeight (the frame's own size), tiles [[index, x0, y0,
+ *    ..., x3, y3]] (the quad's corners in the frame's own pixels, by increasing bearing),
+ *    seen and learned [[14 bins]] (per cent; learned [] where the tile is not learned),
+ *    pdf [[bin, per cent of the peak]] (the density's 1-degree bins that are not 0; []
+ *    unless valid), truth, estimate, peak (team frame), tilesUsed}.
  */
 class CameraSamples
 {

@@ -161,11 +161,8 @@ TEST(ViewerData, CameraSampleHasTheFrameAsJpegTilesHistogramsAndDensity)
   EXPECT_EQ(s["tiles"], nlohmann::json({{3, 8, 8, 40, 8, 40, 32, 8, 32}}));
   EXPECT_EQ(s["seen"], nlohmann::json({{0, 25, 0, 0, 0, 75, 0, 0, 0, 0, 0, 0, 0, 0}}));
   EXPECT_EQ(s["learned"], nlohmann::json({{0, 0, 0, 0, 0, 100, 0, 0, 0, 0, 0, 0, 0, 0}}));
-  ASSERT_EQ(s["pdf"].size(), 360u);
-  EXPECT_EQ(s["pdf"][9], 50);
-  EXPECT_EQ(s["pdf"][10], 100);
-  EXPECT_EQ(s["pdf"][12], 0);
-  EXPECT_EQ(s["peak"], 175); // 10 degrees
+  EXPECT_EQ(s["pdf"], nlohmann::json({{9, 50}, {10, 100}, {11, 50}})); // the bins that are not 0
+  EXPECT_EQ(s["peak"], 175);                                           // 10 degrees
   EXPECT_EQ(s["truth"], 100);
   EXPECT_EQ(s["estimate"], 200);
   // The tile colours as the PNG figures draw them, up to the highest index seen.

@@ -40,7 +40,6 @@ class Timeline {
       if (!pane.match) continue;
       pane.match.robots.forEach((robot, index) => this.add(pane, robot, index));
     }
-    window.addEventListener('resize', () => this.resize());
   }
 
   width() { return Math.max(300, this.container.clientWidth); }
@@ -140,5 +139,10 @@ class Timeline {
 
   resize() {
     for (const chart of this.charts) chart.setSize({ width: this.width(), height: 170 });
+  }
+
+  destroy() {
+    for (const chart of this.charts) chart.destroy();
+    this.charts = [];
   }
 }

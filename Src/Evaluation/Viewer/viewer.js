@@ -9,6 +9,12 @@ const $ = (id) => document.getElementById(id);
 function prepareMatch(raw) {
   const si = (a) => a.map((v) => (v === null ? null : v / 1000));
   const shares = (a) => a.map((v) => v / 100);
+  const density = (bins) => { // 360 shares of the peak from [bin, per cent] pairs; [] if there are none
+    if (!bins.length) return [];
+    const dense = new Array(360).fill(0);
+    for (const [bin, percent] of bins) dense[bin] = percent / 100;
+    return dense;
+  };
   const match = Object.assign({}, raw);
   match.time = si(raw.time);
   match.ball = { x: si(raw.ball.x), y: si(raw.ball.y) };
@@ -23,7 +29,7 @@ function prepareMatch(raw) {
   for (const s of raw.camera) {
     const sample = Object.assign({}, s, {
       time: s.time / 1000, truth: s.truth / 1000, estimate: s.estimate / 1000, peak: s.peak / 1000,
-      seen: s.seen.map(shares), learned: s.learned.map(shares), pdf: shares(s.pdf),
+      seen: s.seen.map(shares), learned: s.learned.map(shares), pdf: density(s.pdf),
     });
     if (match.samplesByRobot[s.robot]) match.samplesByRobot[s.robot].push(sample);
   }
@@ -61,7 +67,10 @@ class Viewer {
     this.controls();
     this.choose(this.seeds[0]);
     for (const table of data.tables) $('tables').appendChild(tableElement(table));
-    window.addEventListener('resize', () => this.draw());
+    window.addEventListener('resize', () => {
+      this.timeline.resize();
+      this.draw();
+    });
   }
 
   header() {
@@ -126,6 +135,7 @@ class Viewer {
       });
     });
     if (!this.panes[this.cameraPane] || !this.panes[this.cameraPane].match) this.cameraPane = 0;
+    if (this.timeline) this.timeline.destroy();
     this.timeline = new Timeline($('charts'), this.panes, (t) => this.seek(t));
     this.events();
     this.selectRobot(this.cameraPane, this.robot);
