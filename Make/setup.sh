@@ -13,6 +13,8 @@ if [ -x "$TESSERA_ROOT/Util/fetchBackdrops.sh" ]; then
 fi
 # The independent MCAP reader of the tests (npm; after fetchBackdrops.sh, which installs npm if missing).
 "$TESSERA_ROOT/Util/installMcapReader.sh"
+# report.html's plotting library and the browser test's driver (npm, into Build/Vendor).
+"$TESSERA_ROOT/Util/fetchViewerPackages.sh"
 
 cmake -S "$TESSERA_ROOT" -B "$TESSERA_BUILD" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
 cmake --build "$TESSERA_BUILD" -j "$TESSERA_JOBS"

@@ -3,6 +3,7 @@
 #include "Evaluation/MatchMcap.h"
 #include "Evaluation/MatchPlots.h"
 #include "Evaluation/MatchReport.h"
+#include "Evaluation/ViewerData.h"
 
 #include <sys/mman.h>
 #include <sys/wait.h>
@@ -70,6 +71,8 @@ private:
       progress.duration = duration;
       progress.simulated = simulated;
     };
+    CameraSamples cameraSamples;
+    setup.cameraSample = cameraSamples.recorder();
     progress.state = 1;
     const MatchResult result = runMatch(setup);
     std::filesystem::create_directories(match.directory);
@@ -78,6 +81,7 @@ private:
     writeMatchPlots(result, setup.statistics, match.directory);
     if(match.mcap)
       writeMatchMcap(result, setup.statistics, match.directory / "match.mcap", setup.logDirectory);
+    writeTextFile(match.directory / "viewer.json", viewerData(result, setup.statistics, cameraSamples).dump());
     progress.state = 2;
   }
   catch(const std::exception& e)
