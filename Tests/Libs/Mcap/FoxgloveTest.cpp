@@ -58,11 +58,13 @@ TEST(Foxglove, EveryMessageTypeHasASchemaNamedAfterIt)
     EXPECT_EQ(foxglove::schema(name)["title"], name);
   EXPECT_THROW(foxglove::schema("foxglove.Nothing"), McapError);
   // The schema's fields are the message's.
+  // (Held in variables: a range-for over a temporary's member would iterate freed memory.)
+  const nlohmann::json schema = foxglove::schema("foxglove.Log"), log = foxglove::log(0, 2, "goal", "referee");
   nlohmann::json fields = nlohmann::json::array();
-  for(const auto& item : foxglove::schema("foxglove.Log")["properties"].items())
+  for(const auto& item : schema["properties"].items())
     fields.push_back(item.key());
   nlohmann::json message = nlohmann::json::array();
-  for(const auto& item : foxglove::log(0, 2, "goal", "referee").items())
+  for(const auto& item : log.items())
     message.push_back(item.key());
   EXPECT_EQ(fields, message);
 }
