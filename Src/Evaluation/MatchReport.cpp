@@ -209,7 +209,7 @@ void drawField(const MatchResult& match, const StatisticsParameters& parameters,
   {
     const float inner = side * (hl - f.penaltyAreaLength);
     cv::rectangle(img, px({side * hl, 0.5f * f.penaltyAreaWidth}), px({inner, -0.5f * f.penaltyAreaWidth}), white, lw);
-    const cv::Scalar goal = f.goalColour == "yellow" ? cv::Scalar(0, 220, 240) : white;
+    const cv::Scalar goal = f.goalColour == GoalColour::yellow ? cv::Scalar(0, 220, 240) : white;
     const float x = side * f.halfLength(), back = side * (f.halfLength() + f.goalDepth), y = f.goalPostY();
     cv::line(img, px({x, y}), px({back, y}), goal, 2);
     cv::line(img, px({back, y}), px({back, -y}), goal, 2);
@@ -295,7 +295,7 @@ void drawTimeline(const MatchResult& match, const StatisticsParameters& paramete
   for(const RefereeEvent& e : match.events)
     if(e.type == RefereeEventType::phase)
     {
-      const bool nowPlaying = e.what == "playing";
+      const bool nowPlaying = e.what == RefereeDetail::playing;
       if(nowPlaying && !playing)
         notPlaying.push_back({since, e.time});
       if(!nowPlaying && playing)
@@ -472,18 +472,6 @@ void drawCamera(const MatchResult& match, const std::filesystem::path& file)
   cv::imwrite(file.string(), picture);
 }
 
-const char* phaseName(GamePhase p)
-{
-  switch(p)
-  {
-  case GamePhase::initial: return "initial";
-  case GamePhase::ready: return "ready";
-  case GamePhase::set: return "set";
-  case GamePhase::playing: return "playing";
-  default: return "finished";
-  }
-}
-
 void writeTracks(const MatchResult& match, const StatisticsParameters& parameters, const std::filesystem::path& file)
 {
   std::ofstream out(file);
@@ -493,7 +481,7 @@ void writeTracks(const MatchResult& match, const StatisticsParameters& parameter
   out << std::setprecision(6);
   for(const MatchRobot& robot : match.robots)
     for(const RobotFrame& f : robot.track.frames)
-      out << robot.team << ',' << robot.number << ',' << f.time << ',' << phaseName(f.phase) << ',' << f.penalized
+      out << robot.team << ',' << robot.number << ',' << f.time << ',' << enumName(f.phase) << ',' << f.penalized
           << ',' << f.upright << ',' << f.truth.translation.x() << ',' << f.truth.translation.y() << ','
           << f.truth.rotation << ',' << f.estimate.translation.x() << ',' << f.estimate.translation.y() << ','
           << f.estimate.rotation << ',' << f.estimateValid << ','
@@ -521,7 +509,7 @@ nlohmann::json matchJson(const MatchResult& match, const StatisticsParameters& p
   int ownGoalsWhileFlipped[2] = {0, 0};
   // (A defender's deflection of a shot on target counts for the attackers but is no own goal.)
   for(const RefereeEvent& e : match.events)
-    if(e.type == RefereeEventType::goal && e.what == "own goal" && e.robot >= 0)
+    if(e.type == RefereeEventType::goal && e.what == RefereeDetail::ownGoal && e.robot >= 0)
     {
       const MatchRobot& toucher = match.robots[static_cast<std::size_t>(e.robot)];
       if(flippedAt(toucher.track, e.time, parameters.metresPerRadian))

@@ -110,7 +110,7 @@ RecoveryOutcome recovery(const RobotTrack& track, const std::vector<double>& dur
   const double lastTime = frames.empty() ? 0.0 : frames.back().time + durations.back();
   if(d.end < 0.0)
   {
-    r.outcome = "interrupted";
+    r.outcome = Recovery::interrupted;
     r.flippedAtEnd = true;
     return r;
   }
@@ -140,13 +140,13 @@ RecoveryOutcome recovery(const RobotTrack& track, const std::vector<double>& dur
       runStart = f.time;
     if(std::min(f.time + durations[i], windowEnd) - runStart >= p.recoveryHold - 1e-9)
     {
-      r.outcome = "recovered";
+      r.outcome = Recovery::recovered;
       r.recoveryTime = runStart - d.end;
       return r;
     }
   }
   const bool cutShort = windowEnd < d.end + p.maxRecoveryTime + p.recoveryHold - 1e-9;
-  r.outcome = cutShort ? "interrupted" : "not recovered";
+  r.outcome = cutShort ? Recovery::interrupted : Recovery::notRecovered;
   r.flippedAtEnd = !lastCorrect;
   return r;
 }
@@ -193,12 +193,12 @@ DirectionStatistics computeStatistics(std::span<const RobotTrack> tracks, const 
       s.penalties += d.type == DisturbanceType::penalty ? 1 : 0;
       s.placements += d.type == DisturbanceType::placement ? 1 : 0;
       RecoveryOutcome r = recovery(track, durations, k, p);
-      if(r.outcome == "recovered")
+      if(r.outcome == Recovery::recovered)
       {
         ++s.recovered;
         recoveryTimes.push_back(r.recoveryTime);
       }
-      else if(r.outcome == "not recovered")
+      else if(r.outcome == Recovery::notRecovered)
         ++s.notRecovered;
       else
         ++s.interrupted;

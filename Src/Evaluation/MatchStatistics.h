@@ -68,9 +68,8 @@ enum class DisturbanceType
   penalty,
   placement
 };
-NLOHMANN_JSON_SERIALIZE_ENUM(DisturbanceType, {{DisturbanceType::fall, "fall"},
-                                               {DisturbanceType::penalty, "penalty"},
-                                               {DisturbanceType::placement, "placement"}})
+TESSERA_ENUM(DisturbanceType, {DisturbanceType::fall, "fall"}, {DisturbanceType::penalty, "penalty"},
+             {DisturbanceType::placement, "placement"})
 
 /** Something that knocks a robot's localization: from `start` until `end` (s; end < 0: never over). */
 struct Disturbance
@@ -101,13 +100,23 @@ TESSERA_SERIALIZE(Quantiles, count, median, p95, mean)
 double quantile(std::vector<double> values, double q);
 Quantiles quantiles(const std::vector<double>& values);
 
+/** How a robot's belief in the playing direction came through a disturbance. */
+enum class Recovery
+{
+  recovered,    // correct for recoveryHold within maxRecoveryTime after it
+  notRecovered, // not in that time
+  interrupted   // the next disturbance, or the match's end, came first
+};
+TESSERA_ENUM(Recovery, {Recovery::recovered, "recovered"}, {Recovery::notRecovered, "not recovered"},
+             {Recovery::interrupted, "interrupted"})
+
 struct RecoveryOutcome
 {
   DisturbanceType type = DisturbanceType::fall;
   double start = 0.0;
   double end = 0.0;                // when the disturbance was over
   bool flippedBefore = false;      // the last frame before it was flipped
-  std::string outcome;             // "recovered", "not recovered", "interrupted"
+  Recovery outcome = Recovery::interrupted;
   double recoveryTime = -1.0;      // s, if recovered
   bool flippedAtEnd = false;       // interrupted while flipped (or unknown)
 };

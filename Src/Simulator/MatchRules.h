@@ -7,11 +7,18 @@
 #include "Framework/Representation.h"
 
 #include <array>
-#include <string>
 #include <vector>
 
 namespace tessera
 {
+/** Where robots stand in INITIAL. */
+enum class StartPositions
+{
+  sideLines, // the SPL's: on the side lines of the own half, facing the field, two by two by number
+  scene      // the scene's robot poses
+};
+TESSERA_ENUM(StartPositions, {StartPositions::sideLines, "sideLines"}, {StartPositions::scene, "scene"})
+
 struct PenaltyRules
 {
   float removalTime = 30.f;      // s a penalized robot stays off the field (the SPL's standard removal penalty)
@@ -29,9 +36,7 @@ struct MatchRules
   float readyTime = 45.f;    // s at most in READY (SPL); it ends earlier once every robot stands at a legal position
   float settledTime = 1.f;   // s a robot must stand still at a legal position to count as placed in READY
   float setTime = 5.f;       // s in SET
-  // Where robots stand in INITIAL: "sideLines" (the SPL's: on the side lines of the own half,
-  // facing the field, two by two by number) or "scene" (the scene's robot poses).
-  std::string startPositions = "sideLines";
+  StartPositions startPositions = StartPositions::sideLines;
   int kickOffTeam = 1;       // kicks off first; after a goal the team that conceded it
   bool manualPlacement = true; // at SET the referee places robots standing at illegal positions
   // Where manual placement puts a robot, by player number (1 is the keeper): [x, y, rotation]
@@ -45,8 +50,8 @@ struct MatchRules
   float randomFallRate = 0.f; // falls per minute of PLAYING on top of those from collisions (a stumble)
   PenaltyRules penalties;
 
-  /** Checks ranges and sizes; throws ConfigError naming `origin` and the key. */
-  void validate(const std::string& origin) const;
+  /** Checks ranges and sizes (see Validation.h). */
+  void validate() const;
 };
 TESSERA_SERIALIZE(MatchRules, duration, initialTime, readyTime, settledTime, setTime, startPositions, kickOffTeam, manualPlacement,
                   kickOffPlacement, defendingPlacement, ballOutBack, ballOutInset, randomFallRate, penalties)

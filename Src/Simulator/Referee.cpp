@@ -1,5 +1,6 @@
 #include "Simulator/Referee.h"
 
+#include "Framework/Validation.h"
 #include "Libs/Math/Angle.h"
 
 #include <algorithm>
@@ -9,15 +10,21 @@ namespace tessera
 {
 namespace
 {
-const char* phaseName(GamePhase phase)
+/** A phase event's detail: the phase entered. */
+RefereeDetail entered(GamePhase phase)
 {
   switch(phase)
   {
-  case GamePhase::initial: return "initial";
-  case GamePhase::ready: return "ready";
-  case GamePhase::set: return "set";
-  case GamePhase::playing: return "playing";
-  default: return "finished";
+  case GamePhase::initial:
+    return RefereeDetail::initial;
+  case GamePhase::ready:
+    return RefereeDetail::ready;
+  case GamePhase::set:
+    return RefereeDetail::set;
+  case GamePhase::playing:
+    return RefereeDetail::playing;
+  default:
+    return RefereeDetail::finished;
   }
 }
 
@@ -31,14 +38,14 @@ Referee::Referee(World& world, const MatchRules& rules, std::uint32_t seed)
     : world(world), rules_(rules), random(seed ^ 0x5eedu), kickOffTeam_(rules.kickOffTeam),
       robots(world.robots().size())
 {
-  rules_.validate("match rules");
+  validateLoaded(rules_, "match rules", "match");
   for(std::size_t i = 0; i < robots.size(); ++i)
   {
     robots[i].falls = world.robots()[i].falls;
-    if(rules_.startPositions == "sideLines")
+    if(rules_.startPositions == StartPositions::sideLines)
       world.placeRobot(static_cast<int>(i), sideLinePose(static_cast<int>(i)));
   }
-  events_.push_back({RefereeEventType::phase, now(), now(), -1, 0, 0, phaseName(phase_)});
+  events_.push_back({RefereeEventType::phase, now(), now(), -1, 0, 0, entered(phase_)});
 }
 
 GameState Referee::gameState(int index) const
@@ -132,7 +139,7 @@ void Referee::setPhase(GamePhase phase)
 {
   phase_ = phase;
   phaseStart = now();
-  events_.push_back({RefereeEventType::phase, now(), now(), -1, 0, 0, phaseName(phase)});
+  events_.push_back({RefereeEventType::phase, now(), now(), -1, 0, 0, entered(phase)});
   if(phase == GamePhase::ready)
   {
     centreBall();
@@ -171,7 +178,8 @@ void Referee::trackFalls()
       if(r.openFall < 0)
       {
         r.openFall = static_cast<int>(events_.size());
-        events_.push_back({RefereeEventType::fall, now(), -1.0, static_cast<int>(i), robot.team, robot.number, "collision"});
+        events_.push_back({RefereeEventType::fall, now(), -1.0, static_cast<int>(i), robot.team, robot.number,
+                           RefereeDetail::collision});
       }
     }
     if(r.openFall >= 0 && robot.posture == NaoPosture::upright)
@@ -215,8 +223,8 @@ bool Referee::checkGoal()
     ownGoals_[defending - 1]++;
   const SimulatedNao* toucher = lastTouch_ >= 0 ? &world.robots()[static_cast<std::size_t>(lastTouch_)] : nullptr;
   events_.push_back({RefereeEventType::goal, now(), now(), lastTouch_, toucher ? toucher->team : 0,
-                     toucher ? toucher->number : 0, own ? "own goal" : "goal", credited, toucher ? lastTouchTime : -1.0,
-                     toucher && lastTouchKicked, deflected});
+                     toucher ? toucher->number : 0, own ? RefereeDetail::ownGoal : RefereeDetail::goal, credited,
+                     toucher ? lastTouchTime : -1.0, toucher && lastTouchKicked, deflected});
   lastTouch_ = -1;
   kickOffTeam_ = defending;
   setPhase(GamePhase::ready);
@@ -243,8 +251,8 @@ void Referee::checkBallOut()
   const float y = (ball.y() >= 0.f ? 1.f : -1.f) * (f.halfWidth() - rules_.ballOutInset);
   world.setBall({x, y});
   events_.push_back({RefereeEventType::ballOut, now(), now(), lastTouch_, toucherTeam, 0,
-                     overSide ? "side line" : "goal line", 0, lastTouch_ >= 0 ? lastTouchTime : -1.0,
-                     lastTouch_ >= 0 && lastTouchKicked});
+                     overSide ? RefereeDetail::sideLine : RefereeDetail::goalLine, 0,
+                     lastTouch_ >= 0 ? lastTouchTime : -1.0, lastTouch_ >= 0 && lastTouchKicked});
   lastTouch_ = -1;
 }
 
@@ -262,19 +270,19 @@ void Referee::callPenalties()
     const float x = pose.translation.x(), y = pose.translation.y();
     if(p.leavingTheField &&
        (std::abs(x) > f.halfLength() + p.leavingMargin || std::abs(y) > f.halfWidth() + p.leavingMargin))
-      penalize(static_cast<int>(i), "leaving the field");
+      penalize(static_cast<int>(i), RefereeDetail::leavingTheField);
     else if(phase_ != GamePhase::playing)
       continue;
     else if(p.illegalDefender && robot.number > 1 && x < -f.halfLength() + f.penaltyAreaLength &&
             std::abs(y) < 0.5f * f.penaltyAreaWidth)
-      penalize(static_cast<int>(i), "illegal defender");
+      penalize(static_cast<int>(i), RefereeDetail::illegalDefender);
     else if(p.illegalRate > 0.f &&
             std::uniform_real_distribution<double>(0.0, 1.0)(random) < p.illegalRate / 60.0 * dt)
-      penalize(static_cast<int>(i), "illegal (random)");
+      penalize(static_cast<int>(i), RefereeDetail::illegalRandom);
   }
 }
 
-void Referee::penalize(int index, const std::string& reason)
+void Referee::penalize(int index, RefereeDetail reason)
 {
   RobotState& r = robots.at(static_cast<std::size_t>(index));
   if(r.penalizedUntil >= 0.0)
@@ -335,7 +343,8 @@ void Referee::stumble()
     if(r.openFall < 0)
     {
       r.openFall = static_cast<int>(events_.size());
-      events_.push_back({RefereeEventType::fall, now(), -1.0, static_cast<int>(i), robot.team, robot.number, "stumble"});
+      events_.push_back(
+          {RefereeEventType::fall, now(), -1.0, static_cast<int>(i), robot.team, robot.number, RefereeDetail::stumble});
     }
   }
 }
@@ -390,7 +399,7 @@ void Referee::placeForKickOff()
       robots[i].openFall = -1;
     }
     events_.push_back({RefereeEventType::placement, now(), now(), static_cast<int>(i), robot.team, robot.number,
-                       "illegal position at SET"});
+                       RefereeDetail::illegalPosition});
   }
 }
 

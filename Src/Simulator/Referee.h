@@ -43,27 +43,62 @@
 #include "Simulator/World.h"
 
 #include <random>
-#include <string>
 #include <vector>
 
 namespace tessera
 {
 enum class RefereeEventType
 {
-  phase,    // the game phase changed (what: its name)
-  goal,     // what: "goal" or "own goal"; credited: the team it counts for; robot: the last toucher, if any (touched,
+  phase,    // the game phase changed (what: the phase entered)
+  goal,     // what: goal or ownGoal; credited: the team it counts for; robot: the last toucher, if any (touched,
             // kicked: how)
-  ballOut,  // the ball was put back
+  ballOut,  // the ball was put back; what: the line it crossed
   penalty,  // robot penalized at time, returned at end; what: the reason
-  fall,     // robot fell at time, upright again at end; what: "collision" or "stumble"
-  placement // robot put at its placement position at SET
+  fall,     // robot fell at time, upright again at end; what: collision or stumble
+  placement // robot put at its placement position at SET; what: illegalPosition
 };
-NLOHMANN_JSON_SERIALIZE_ENUM(RefereeEventType, {{RefereeEventType::phase, "phase"},
-                                                {RefereeEventType::goal, "goal"},
-                                                {RefereeEventType::ballOut, "ballOut"},
-                                                {RefereeEventType::penalty, "penalty"},
-                                                {RefereeEventType::fall, "fall"},
-                                                {RefereeEventType::placement, "placement"}})
+TESSERA_ENUM(RefereeEventType, {RefereeEventType::phase, "phase"}, {RefereeEventType::goal, "goal"},
+             {RefereeEventType::ballOut, "ballOut"}, {RefereeEventType::penalty, "penalty"},
+             {RefereeEventType::fall, "fall"}, {RefereeEventType::placement, "placement"})
+
+/** What an event was, within its type. Its names are what the match report shows. */
+enum class RefereeDetail
+{
+  // phase: the phase entered
+  initial,
+  ready,
+  set,
+  playing,
+  finished,
+
+  // goal
+  goal,
+  ownGoal,
+
+  // ballOut: the line the ball crossed
+  sideLine,
+  goalLine,
+
+  // penalty: the reason
+  leavingTheField,
+  illegalDefender,
+  illegalRandom, // the referee's judgement ("pushing", "ball holding"), called at random
+
+  // fall: the cause
+  collision,
+  stumble,
+
+  // placement
+  illegalPosition // standing at an illegal position at SET
+};
+TESSERA_ENUM(RefereeDetail, {RefereeDetail::initial, "initial"}, {RefereeDetail::ready, "ready"},
+             {RefereeDetail::set, "set"}, {RefereeDetail::playing, "playing"}, {RefereeDetail::finished, "finished"},
+             {RefereeDetail::goal, "goal"}, {RefereeDetail::ownGoal, "own goal"},
+             {RefereeDetail::sideLine, "side line"}, {RefereeDetail::goalLine, "goal line"},
+             {RefereeDetail::leavingTheField, "leaving the field"},
+             {RefereeDetail::illegalDefender, "illegal defender"}, {RefereeDetail::illegalRandom, "illegal (random)"},
+             {RefereeDetail::collision, "collision"}, {RefereeDetail::stumble, "stumble"},
+             {RefereeDetail::illegalPosition, "illegal position at SET"})
 
 struct RefereeEvent
 {
@@ -73,7 +108,7 @@ struct RefereeEvent
   int robot = -1;    // index into World::robots(), -1: none
   int team = 0;      // the robot's team, or 0
   int number = 0;    // the robot's player number, or 0
-  std::string what;
+  RefereeDetail what = RefereeDetail::initial;
   int credited = 0;  // goals: the team the goal counts for (of an own goal, not the robot's team); else 0
   double touched = -1.0; // goals and balls out: s when the last toucher touched the ball last, negative: nobody
   bool kicked = false;   // ... and whether by its kick (else by a contact of its body)
@@ -112,7 +147,7 @@ public:
   const MatchRules& rules() const { return rules_; }
 
   /** Calls a penalty on robot `index` now (takes it off the field); `reason` goes into the event. */
-  void penalize(int index, const std::string& reason);
+  void penalize(int index, RefereeDetail reason);
 
   /** Robot pose in its team's field frame <-> global frame (team 2 sees the field turned by pi). */
   static Pose2f toTeam(int team, const Pose2f& global) { return team == 2 ? global.mirrored() : global; }

@@ -2,6 +2,7 @@
 
 #include "Framework/Config.h"
 #include "Framework/ConfigError.h"
+#include "Framework/Validation.h"
 
 #include <set>
 
@@ -11,6 +12,38 @@ TESSERA_SERIALIZE(WalkModel, maxForward, maxBackward, maxSideways, maxTurn, acce
                   speedNoise, noiseTime, odometryNoise, standHipHeight)
 TESSERA_SERIALIZE(FallModel, fallSpeed, fallProbability, lyingTime, standUpTime, headingNoise)
 TESSERA_SERIALIZE(KickModel, speed, directionNoise, speedNoise, reach, duration)
+
+void WalkModel::validate() const
+{
+  checkNonNegative("maxForward", maxForward);
+  checkNonNegative("maxBackward", maxBackward);
+  checkNonNegative("maxSideways", maxSideways);
+  checkNonNegative("maxTurn", maxTurn);
+  checkNonNegative("acceleration", acceleration);
+  checkNonNegative("turnAcceleration", turnAcceleration);
+  checkNonNegative("speedNoise", speedNoise);
+  checkNonNegative("noiseTime", noiseTime);
+  checkNonNegative("odometryNoise", odometryNoise);
+  checkPositive("standHipHeight", standHipHeight);
+}
+
+void FallModel::validate() const
+{
+  checkNonNegative("fallSpeed", fallSpeed);
+  checkRange("fallProbability", fallProbability, 0.f, 1.f);
+  checkNonNegative("lyingTime", lyingTime);
+  checkNonNegative("standUpTime", standUpTime);
+  checkNonNegative("headingNoise", headingNoise);
+}
+
+void KickModel::validate() const
+{
+  checkNonNegative("speed", speed);
+  checkNonNegative("directionNoise", directionNoise);
+  checkNonNegative("speedNoise", speedNoise);
+  checkPositive("reach", reach);
+  checkNonNegative("duration", duration);
+}
 
 namespace
 {
@@ -28,6 +61,12 @@ public:
   {
     throw ConfigError(file + ": key '" + keyPath(key) + "': " + message);
   }
+  /** A bad value found below `key` (e.g. an unknown enum name), named by its whole key path. */
+  [[noreturn]] void fail(const std::string& key, const ValueError& e) const
+  {
+    const ValueError inside = e.within(key);
+    fail(inside.key(), inside.problem());
+  }
   std::string keyPath(const std::string& key) const { return path.empty() ? key : key.empty() ? path : path + "." + key; }
   bool has(const std::string& key) { known.insert(key); return j.contains(key); }
 
@@ -42,6 +81,10 @@ public:
     catch(const nlohmann::json::exception&)
     {
       fail(key, "expected " + std::string(typeName<T>()) + ", got " + j.at(key).dump());
+    }
+    catch(const ValueError& e)
+    {
+      fail(key, e);
     }
   }
   template <typename T> T require(const std::string& key)
@@ -61,11 +104,14 @@ public:
     has(key);
     return j.at(key);
   }
-  /** Strictly merges the object under `key` over `value`'s current contents. */
-  template <typename T> void into(const std::string& key, T& value)
+  /** Strictly merges the object under `key` over `value`'s current contents and validates the result. */
+  template <Validated T> void into(const std::string& key, T& value)
   {
     if(!has(key))
+    {
+      validateLoaded(value, file, keyPath(key));
       return;
+    }
     try
     {
       value = mergeStrict(nlohmann::json(value), j.at(key), file + ": key '" + keyPath(key) + "'").template get<T>();
@@ -74,6 +120,11 @@ public:
     {
       fail(key, e.what());
     }
+    catch(const ValueError& e)
+    {
+      fail(key, e);
+    }
+    validateLoaded(value, file, keyPath(key));
   }
   void finish() const
   {
@@ -163,14 +214,7 @@ Scene loadScene(const std::filesystem::path& file, const std::filesystem::path& 
     if(scene.location.empty() || !std::filesystem::is_directory(root / "Locations" / scene.location))
       r.fail("location", "no folder " + (root / "Locations" / scene.location).string() +
                              " (available: " + folderNames(root / "Locations") + ")");
-    std::string source;
-    Config::fromRoot(root, {"Default", scene.location, "Default"}).loadInto("fieldDimensions", scene.field, &source);
-    if(scene.field.goalColour != "yellow" && scene.field.goalColour != "white")
-      throw ConfigError(source + ": key 'goalColour': expected \"yellow\" or \"white\", got \"" +
-                        scene.field.goalColour + "\"");
-    if(scene.field.ballColour != "orange" && scene.field.ballColour != "blackWhite")
-      throw ConfigError(source + ": key 'ballColour': expected \"orange\" or \"blackWhite\", got \"" +
-                        scene.field.ballColour + "\"");
+    Config::fromRoot(root, {"Default", scene.location, "Default"}).loadInto("fieldDimensions", scene.field);
   }
 
   const std::filesystem::path photos =
@@ -180,15 +224,7 @@ Scene loadScene(const std::filesystem::path& file, const std::filesystem::path& 
     BackdropSpec& spec = scene.backdrop;
     spec.photo = b.require<std::string>("photo");
     spec.file = photoFile(b, "photo", spec.photo, photos);
-    const std::string shape = b.get<std::string>("shape", "sphere");
-    if(shape == "sphere")
-      spec.shape = BackdropShape::sphere;
-    else if(shape == "cylinder")
-      spec.shape = BackdropShape::cylinder;
-    else if(shape == "box")
-      spec.shape = BackdropShape::box;
-    else
-      b.fail("shape", "expected \"sphere\", \"cylinder\" or \"box\", got \"" + shape + "\"");
+    spec.shape = b.get<BackdropShape>("shape", spec.shape);
     if(spec.shape == BackdropShape::box)
     {
       if(b.has("radius"))
@@ -200,7 +236,7 @@ Scene loadScene(const std::filesystem::path& file, const std::filesystem::path& 
     {
       for(const char* key : {"size", "height"})
         if(b.has(key))
-          b.fail(key, "only a box backdrop has a size and height (walls around a " + shape +
+          b.fail(key, "only a box backdrop has a size and height (walls around a " + std::string(enumName(spec.shape)) +
                           " backdrop are the scene's 'walls')");
       spec.radius = b.get<float>("radius", spec.radius);
       if(!(spec.radius > scene.field.carpetHalfLength()))
@@ -303,7 +339,7 @@ Scene loadScene(const std::filesystem::path& file, const std::filesystem::path& 
   {
     Reader ball = r.child("ball");
     scene.ball = vector2(ball, "position", scene.ball);
-    scene.ballMass = ball.get<float>("mass", scene.field.ballColour == "orange" ? 0.055f : 0.045f);
+    scene.ballMass = ball.get<float>("mass", scene.field.ballColour == BallColour::orange ? 0.055f : 0.045f);
     if(!(scene.ballMass > 0.f))
       ball.fail("mass", "must be positive");
     scene.ballDeceleration = ball.get<float>("deceleration", scene.ballDeceleration);
@@ -316,9 +352,7 @@ Scene loadScene(const std::filesystem::path& file, const std::filesystem::path& 
   r.into("fall", scene.fall);
   r.into("kick", scene.kick);
   r.into("noise", scene.noise);
-  scene.noise.validate(origin);
   r.into("match", scene.match);
-  scene.match.validate(origin);
   r.finish();
   return scene;
 }

@@ -199,16 +199,16 @@ TEST(MatchStatistics, RecoveryAfterFallsPenaltiesAndPlacements)
 
   const DirectionStatistics s = computeStatistics(std::span<const RobotTrack>(&track, 1), p);
   ASSERT_EQ(s.recoveries.size(), 5u);
-  EXPECT_EQ(s.recoveries[0].outcome, "recovered");
+  EXPECT_EQ(s.recoveries[0].outcome, Recovery::recovered);
   EXPECT_NEAR(s.recoveries[0].recoveryTime, 3.0, 1e-9);
   EXPECT_FALSE(s.recoveries[0].flippedBefore);
-  EXPECT_EQ(s.recoveries[1].outcome, "recovered");
+  EXPECT_EQ(s.recoveries[1].outcome, Recovery::recovered);
   EXPECT_NEAR(s.recoveries[1].recoveryTime, 0.0, 1e-9);
-  EXPECT_EQ(s.recoveries[2].outcome, "not recovered");
+  EXPECT_EQ(s.recoveries[2].outcome, Recovery::notRecovered);
   EXPECT_TRUE(s.recoveries[2].flippedAtEnd);
-  EXPECT_EQ(s.recoveries[3].outcome, "interrupted");
+  EXPECT_EQ(s.recoveries[3].outcome, Recovery::interrupted);
   EXPECT_FALSE(s.recoveries[3].flippedAtEnd);
-  EXPECT_EQ(s.recoveries[4].outcome, "recovered");
+  EXPECT_EQ(s.recoveries[4].outcome, Recovery::recovered);
   EXPECT_NEAR(s.recoveries[4].recoveryTime, 2.1, 1e-9);
   EXPECT_FALSE(s.recoveries[4].flippedBefore); // correct again at 78.9 s
   EXPECT_EQ(s.falls, 3);
@@ -262,8 +262,8 @@ TEST(MatchStatistics, OwnGoalsWhileFlippedAreThoseOfARobotWithAFlippedEstimate)
   {
     const int team = toucher >= 0 ? match.robots[static_cast<std::size_t>(toucher)].team : 0;
     const bool own = toucher >= 0 && team != credited && !deflected;
-    RefereeEvent e{RefereeEventType::goal,    time,    time, toucher, team, toucher >= 0 ? 1 : 0,
-                   own ? "own goal" : "goal", credited};
+    const RefereeDetail what = own ? RefereeDetail::ownGoal : RefereeDetail::goal;
+    RefereeEvent e{RefereeEventType::goal, time, time, toucher, team, toucher >= 0 ? 1 : 0, what, credited};
     e.deflected = deflected;
     return e;
   };

@@ -140,9 +140,9 @@ TEST(BackgroundWallProvider, RejectsWallsThatWouldShowTheField)
   EXPECT_NE(message(rectangle(0.f, 1.f)).find("'offset'"), std::string::npos);
   BackgroundWallProviderParameters p = rectangle(0.3f, 1.f);
   p.rows = {WallRow{0.5f, 1.5f}, WallRow{1.f, 1.f}};
-  EXPECT_NE(message(p).find("'rows[1]'"), std::string::npos);
+  EXPECT_NE(message(p).find("'rows[1].top'"), std::string::npos);
   p.rows = {WallRow{-0.1f, 1.f}};
-  EXPECT_NE(message(p).find("'rows[0]'"), std::string::npos);
+  EXPECT_NE(message(p).find("'rows[0].bottom'"), std::string::npos);
   p = rectangle(0.3f, 0.f);
   EXPECT_NE(message(p).find("'tileWidth'"), std::string::npos);
   // The 2012 carpet's corners are hypot(3.7, 2.7) = 4.58 m out: a circle of 4.5 m cuts it.
@@ -181,7 +181,7 @@ TEST(BackgroundWallProvider, DefaultWallAroundTheCurrentField)
                                      {"BackgroundWall", "BackgroundWallProvider"}}});
   cycle.run();
   EXPECT_FLOAT_EQ(cycle.blackboard().get<FieldDimensions>().carpetHalfLength(), 5.2f);
-  EXPECT_EQ(cycle.blackboard().get<FieldDimensions>().goalColour, "white");
+  EXPECT_EQ(cycle.blackboard().get<FieldDimensions>().goalColour, GoalColour::white);
   EXPECT_EQ(cycle.blackboard().get<BackgroundWall>().columns, 80);
   EXPECT_EQ(cycle.blackboard().get<BackgroundWall>().rows, 1);
 }

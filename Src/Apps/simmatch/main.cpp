@@ -225,7 +225,7 @@ int main(int argc, char** argv)
       Scene check = scene;
       if(o.duration)
         check.match.duration = *o.duration;
-      check.match.validate(o.scene.string());
+      validateLoaded(check.match, o.scene.string(), "match");
     }
     const float duration = o.duration.value_or(scene.match.duration);
     int perTeam = 0;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "Framework/Representation.h"
+#include "Framework/Validation.h"
 
 #include <Eigen/Core>
 #include <cmath>
@@ -15,7 +16,7 @@ enum class CameraId
   upper,
   lower
 };
-NLOHMANN_JSON_SERIALIZE_ENUM(CameraId, {{CameraId::upper, "upper"}, {CameraId::lower, "lower"}})
+TESSERA_ENUM(CameraId, {CameraId::upper, "upper"}, {CameraId::lower, "lower"})
 
 struct CameraInfo
 {
@@ -31,6 +32,19 @@ struct CameraInfo
   float focalLengthHeight() const { return 0.5f * static_cast<float>(height) / std::tan(0.5f * openingAngleHeight); }
   /** The principal point: the image centre, in pixel coordinates (x right, y down). */
   Eigen::Vector2f opticalCenter() const { return {0.5f * static_cast<float>(width), 0.5f * static_cast<float>(height)}; }
+
+  /** A size of at least a pixel pair by a row (YUV422 pairs pixels), opening angles in (0, pi). */
+  void validate() const
+  {
+    checkAtLeast("width", width, 2);
+    if(width % 2 != 0)
+      throw ValueError("width", "must be even (YUV422 pairs pixels), got " + std::to_string(width));
+    checkAtLeast("height", height, 1);
+    checkPositive("openingAngleWidth", openingAngleWidth);
+    checkRange("openingAngleWidth", openingAngleWidth, 0.f, 3.14159f);
+    checkPositive("openingAngleHeight", openingAngleHeight);
+    checkRange("openingAngleHeight", openingAngleHeight, 0.f, 3.14159f);
+  }
 };
 TESSERA_REPRESENTATION(CameraInfo, camera, width, height, openingAngleWidth, openingAngleHeight)
 
@@ -41,6 +55,12 @@ struct CameraIntrinsics
   CameraInfo lower{CameraId::lower, 320, 240, 1.06412f, 0.83147f};
 
   const CameraInfo& operator[](CameraId id) const { return id == CameraId::upper ? upper : lower; }
+
+  void validate() const
+  {
+    checkPart("upper", upper);
+    checkPart("lower", lower);
+  }
 };
 TESSERA_REPRESENTATION(CameraIntrinsics, upper, lower)
 } // namespace tessera

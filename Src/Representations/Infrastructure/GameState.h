@@ -14,11 +14,8 @@ enum class GamePhase
   playing,
   finished
 };
-NLOHMANN_JSON_SERIALIZE_ENUM(GamePhase, {{GamePhase::initial, "initial"},
-                                         {GamePhase::ready, "ready"},
-                                         {GamePhase::set, "set"},
-                                         {GamePhase::playing, "playing"},
-                                         {GamePhase::finished, "finished"}})
+TESSERA_ENUM(GamePhase, {GamePhase::initial, "initial"}, {GamePhase::ready, "ready"}, {GamePhase::set, "set"},
+             {GamePhase::playing, "playing"}, {GamePhase::finished, "finished"})
 
 struct GameState
 {

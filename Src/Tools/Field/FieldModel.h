@@ -42,6 +42,12 @@ inline float goalPostCentreX(const FieldDimensions& f)
 /** Distance from p to the segment a-b. */
 float distanceToSegment(const Eigen::Vector2f& p, const Eigen::Vector2f& a, const Eigen::Vector2f& b);
 
+/**
+ * Whether a FieldModel built from `a` is the one built from `b`: the dimensions of the
+ * markings, the carpet and the goal posts' feet agree (heights and colours need not).
+ */
+bool sameGeometry(const FieldDimensions& a, const FieldDimensions& b);
+
 struct FieldModel
 {
   std::vector<FieldLine> lines; // every straight marking, marks' bars included

@@ -11,16 +11,6 @@ namespace tessera
 {
 namespace
 {
-bool sameGeometry(const FieldDimensions& a, const FieldDimensions& b)
-{
-  return a.fieldLength == b.fieldLength && a.fieldWidth == b.fieldWidth && a.borderStripWidth == b.borderStripWidth &&
-         a.lineWidth == b.lineWidth && a.centreCircleRadius == b.centreCircleRadius &&
-         a.penaltyAreaLength == b.penaltyAreaLength && a.penaltyAreaWidth == b.penaltyAreaWidth &&
-         a.goalAreaLength == b.goalAreaLength && a.goalAreaWidth == b.goalAreaWidth &&
-         a.penaltyMarkDistance == b.penaltyMarkDistance && a.goalInnerWidth == b.goalInnerWidth &&
-         a.goalPostRadius == b.goalPostRadius;
-}
-
 /** Probability -> log-odds, kept finite. */
 float logit(float p)
 {
@@ -82,14 +72,17 @@ struct SelfLocator::Observations
   }
 };
 
+void SelfLocatorParameters::validate() const
+{
+  checkAtLeast("particles", particles, 1);
+  if(!(compassReliability > 0.5f && compassReliability < 1.f))
+    throw ValueError("compassReliability",
+                     "must lie between 0.5 and 1 (exclusive), got " + std::to_string(compassReliability));
+}
+
 void SelfLocator::initialize()
 {
   random.seed(static_cast<std::mt19937::result_type>(parameters->seed));
-  if(parameters->particles < 1)
-    throw ConfigError("selfLocator: 'particles' must be at least 1, not " + std::to_string(parameters->particles));
-  if(!(parameters->compassReliability > 0.5f && parameters->compassReliability < 1.f))
-    throw ConfigError("selfLocator: 'compassReliability' must lie between 0.5 and 1 (exclusive), not " +
-                      std::to_string(parameters->compassReliability));
 }
 
 float SelfLocator::gaussian(float sigma)

@@ -58,10 +58,8 @@ enum class InitialPlacement
   ownHalf,   // anywhere on the own half, any orientation
   uniform    // anywhere on the carpet, any orientation
 };
-NLOHMANN_JSON_SERIALIZE_ENUM(InitialPlacement, {{InitialPlacement::sidelines, "sidelines"},
-                                                {InitialPlacement::startPose, "startPose"},
-                                                {InitialPlacement::ownHalf, "ownHalf"},
-                                                {InitialPlacement::uniform, "uniform"}})
+TESSERA_ENUM(InitialPlacement, {InitialPlacement::sidelines, "sidelines"}, {InitialPlacement::startPose, "startPose"},
+             {InitialPlacement::ownHalf, "ownHalf"}, {InitialPlacement::uniform, "uniform"})
 
 struct SelfLocatorParameters
 {
@@ -130,6 +128,9 @@ struct SelfLocatorParameters
   float keepClusterRatio = 1.5f;
   float validityRate = 0.1f; // per frame with percepts, of the validity's running average
   float minValidity = 0.5f;  // after a uniform start, RobotPose is valid from this on
+
+  /** At least one particle, a compass reliability in (0.5, 1). */
+  void validate() const;
 };
 TESSERA_SERIALIZE(SelfLocatorParameters, particles, seed, initialPlacement, startPose, startDeviation,
                   startRotationDeviation, resetOnGameState, translationNoise, rotationNoise, rotationPerMetre,

@@ -1,24 +1,18 @@
 #include "Modules/Perception/HistogramProvider/HistogramProvider.h"
 
-#include "Framework/ConfigError.h"
 #include "Tools/Colour/PolygonHistogram.h"
 
 namespace tessera
 {
+void HistogramProviderParameters::validate() const
+{
+  checkPart("thresholds", thresholds);
+  checkAtLeast("pixelStep", pixelStep, 1);
+}
+
 void HistogramProvider::initialize()
 {
-  const std::optional<std::filesystem::path> file = config().find("histogramProvider.json");
-  const std::string origin = file ? file->string() : std::string("histogramProvider parameters");
-  if(parameters->pixelStep < 1)
-    throw ConfigError(origin + ": 'pixelStep' must be >= 1, is " + std::to_string(parameters->pixelStep));
-  try
-  {
-    classifier = std::make_unique<ColourClassifier>(parameters->thresholds);
-  }
-  catch(const std::invalid_argument& e)
-  {
-    throw ConfigError(origin + ": 'thresholds': " + e.what());
-  }
+  classifier = std::make_unique<ColourClassifier>(parameters->thresholds);
 }
 
 void HistogramProvider::update()

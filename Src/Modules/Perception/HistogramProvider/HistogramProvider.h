@@ -18,6 +18,9 @@ struct HistogramProviderParameters
 {
   ColourThresholds thresholds;
   int pixelStep = 1; // 1: every pixel; n: every n-th row and column
+
+  /** Consistent thresholds, a step of at least 1. */
+  void validate() const;
 };
 TESSERA_SERIALIZE(HistogramProviderParameters, thresholds, pixelStep)
 

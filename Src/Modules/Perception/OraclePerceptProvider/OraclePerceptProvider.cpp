@@ -7,18 +7,19 @@
 
 namespace tessera
 {
-namespace
+void OraclePerceptProviderParameters::validate() const
 {
-bool sameGeometry(const FieldDimensions& a, const FieldDimensions& b)
-{
-  return a.fieldLength == b.fieldLength && a.fieldWidth == b.fieldWidth && a.borderStripWidth == b.borderStripWidth &&
-         a.lineWidth == b.lineWidth && a.centreCircleRadius == b.centreCircleRadius &&
-         a.penaltyAreaLength == b.penaltyAreaLength && a.penaltyAreaWidth == b.penaltyAreaWidth &&
-         a.goalAreaLength == b.goalAreaLength && a.goalAreaWidth == b.goalAreaWidth &&
-         a.penaltyMarkDistance == b.penaltyMarkDistance && a.goalInnerWidth == b.goalInnerWidth &&
-         a.goalPostRadius == b.goalPostRadius;
+  // Deviations, distances, counts and rates are never negative (the seed may be anything),
+  // rates are chances, and lines are sampled at a positive spacing.
+  nlohmann::json magnitudes = *this;
+  magnitudes.erase("seed");
+  checkNumbersNonNegative(magnitudes);
+  for(const auto& [key, rate] : {std::pair{"postMissRate", postMissRate}, std::pair{"falsePostRate", falsePostRate},
+                                 std::pair{"lineMissRate", lineMissRate}, std::pair{"circleMissRate", circleMissRate},
+                                 std::pair{"ballMissRate", ballMissRate}})
+    checkRange(key, rate, 0.f, 1.f);
+  checkPositive("linePointSpacing", linePointSpacing);
 }
-} // namespace
 
 void OraclePerceptProvider::initialize()
 {
@@ -165,7 +166,7 @@ void OraclePerceptProvider::perceiveLines(const Pose2f& pose)
   closeRun();
 
   // A perceptor reports a bounded number of points; which ones is up to chance.
-  const std::size_t keep = static_cast<std::size_t>(std::max(0, p.maxLinePoints));
+  const std::size_t keep = static_cast<std::size_t>(p.maxLinePoints);
   if(points.size() > keep)
   {
     for(std::size_t i = 0; i < keep; ++i)
