@@ -374,23 +374,6 @@ void drawCamera(const MatchResult& match, const std::filesystem::path& file)
   cv::imwrite(file.string(), picture);
 }
 
-const char* phaseName(GamePhase p)
-{
-  switch(p)
-  {
-  case GamePhase::initial:
-    return "initial";
-  case GamePhase::ready:
-    return "ready";
-  case GamePhase::set:
-    return "set";
-  case GamePhase::playing:
-    return "playing";
-  default:
-    return "finished";
-  }
-}
-
 void writeTracks(const MatchResult& match, const StatisticsParameters& parameters, const std::filesystem::path& file)
 {
   std::ofstream out(file);

@@ -9,23 +9,6 @@ namespace tessera
 {
 namespace
 {
-const char* phaseName(GamePhase phase)
-{
-  switch(phase)
-  {
-  case GamePhase::initial:
-    return "initial";
-  case GamePhase::ready:
-    return "ready";
-  case GamePhase::set:
-    return "set";
-  case GamePhase::playing:
-    return "playing";
-  default:
-    return "finished";
-  }
-}
-
 /** +1 if `team` attacks towards +x of the global frame, else -1. */
 float attackSign(int team)
 {

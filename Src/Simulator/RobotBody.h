@@ -3,6 +3,8 @@
 // sway's and the inertial unit's state, and what it touched. Internal to the world.
 #pragma once
 
+#include "Libs/Math/Random.h"
+
 #include <Eigen/Core>
 #include <ode/ode.h>
 
@@ -34,15 +36,4 @@ struct RobotBody
   float ballDepth = -1.f; // deepest contact with the ball this step, negative: none
 };
 
-/** Uniform in [-most, most]; no draw if most is 0. */
-inline float uniform(std::mt19937& random, float most)
-{
-  return most > 0.f ? std::uniform_real_distribution<float>(-most, most)(random) : 0.f;
-}
-
-/** Normal with mean 0; no draw if sigma is 0. */
-inline float normal(std::mt19937& random, float sigma)
-{
-  return sigma > 0.f ? std::normal_distribution<float>(0.f, sigma)(random) : 0.f;
-}
 } // namespace tessera

@@ -35,7 +35,7 @@ int World::findRobot(int team, int number) const
 
 float World::gaussian(float sigma)
 {
-  return normal(random_, sigma);
+  return tessera::gaussian(random_, sigma);
 }
 
 void World::placeRobot(int index, const Pose2f& pose)

@@ -177,8 +177,8 @@ void World::sway(SimulatedNao& robot, std::size_t index)
   robot.stepPhase += dt / model.stepDuration;
   if(std::floor(robot.stepPhase) != std::floor(before))
   {
-    noise.rollScale = 1.f + uniform(noise.sway, model.variation);
-    noise.pitchScale = 1.f + uniform(noise.sway, model.variation);
+    noise.rollScale = 1.f + uniformWithin(noise.sway, model.variation);
+    noise.pitchScale = 1.f + uniformWithin(noise.sway, model.variation);
   }
   // Both are zero at each step's start, so a step's new amplitude joins on smoothly.
   const float phase = static_cast<float>(robot.stepPhase - std::floor(robot.stepPhase / 2.0) * 2.0);
@@ -202,10 +202,10 @@ void World::sense(SimulatedNao& robot, std::size_t index)
     while(noise.history.size() > lag + 1)
       noise.history.pop_back();
     reading = noise.history.back() + noise.bias;
-    reading.x() += normal(noise.inertial, model.inertial.noise);
-    reading.y() += normal(noise.inertial, model.inertial.noise);
-    yaw = normal(noise.headJoints, model.headJoints);
-    pitch = normal(noise.headJoints, model.headJoints);
+    reading.x() += tessera::gaussian(noise.inertial, model.inertial.noise);
+    reading.y() += tessera::gaussian(noise.inertial, model.inertial.noise);
+    yaw = tessera::gaussian(noise.headJoints, model.headJoints);
+    pitch = tessera::gaussian(noise.headJoints, model.headJoints);
   }
   robot.inertialRoll = reading.x();
   robot.inertialPitch = reading.y();

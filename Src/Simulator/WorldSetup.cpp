@@ -90,12 +90,12 @@ RobotNoise robotNoise(const Scene& scene, const SceneRobot& s, CameraCalibration
     std::mt19937 mountRandom = robotRandom(scene.seed, s.team, s.number, NoiseSource::cameraMount);
     for(CameraCorrection* c : {&mount.upperCamera, &mount.lowerCamera})
     {
-      c->tilt = uniform(mountRandom, n.cameraMount.tilt);
-      c->roll = uniform(mountRandom, n.cameraMount.roll);
-      c->pan = uniform(mountRandom, n.cameraMount.pan);
+      c->tilt = uniformWithin(mountRandom, n.cameraMount.tilt);
+      c->roll = uniformWithin(mountRandom, n.cameraMount.roll);
+      c->pan = uniformWithin(mountRandom, n.cameraMount.pan);
     }
-    noise.bias.x() = uniform(noise.inertial, n.inertial.bias);
-    noise.bias.y() = uniform(noise.inertial, n.inertial.bias);
+    noise.bias.x() = uniformWithin(noise.inertial, n.inertial.bias);
+    noise.bias.y() = uniformWithin(noise.inertial, n.inertial.bias);
   }
   return noise;
 }

@@ -4,6 +4,8 @@
 
 #include "Framework/Representation.h"
 
+#include <string>
+
 namespace tessera
 {
 enum class GamePhase
@@ -19,6 +21,12 @@ NLOHMANN_JSON_SERIALIZE_ENUM(GamePhase, {{GamePhase::initial, "initial"},
                                          {GamePhase::set, "set"},
                                          {GamePhase::playing, "playing"},
                                          {GamePhase::finished, "finished"}})
+
+/** The phase's name, as in JSON. */
+inline std::string phaseName(GamePhase phase)
+{
+  return nlohmann::json(phase).get<std::string>();
+}
 
 struct GameState
 {

@@ -7,6 +7,16 @@
 
 namespace tessera
 {
+bool sameGeometry(const FieldDimensions& a, const FieldDimensions& b)
+{
+  return a.fieldLength == b.fieldLength && a.fieldWidth == b.fieldWidth && a.borderStripWidth == b.borderStripWidth &&
+         a.lineWidth == b.lineWidth && a.centreCircleRadius == b.centreCircleRadius &&
+         a.penaltyAreaLength == b.penaltyAreaLength && a.penaltyAreaWidth == b.penaltyAreaWidth &&
+         a.goalAreaLength == b.goalAreaLength && a.goalAreaWidth == b.goalAreaWidth &&
+         a.penaltyMarkDistance == b.penaltyMarkDistance && a.goalInnerWidth == b.goalInnerWidth &&
+         a.goalPostRadius == b.goalPostRadius;
+}
+
 float distanceToSegment(const Eigen::Vector2f& p, const Eigen::Vector2f& a, const Eigen::Vector2f& b)
 {
   const Eigen::Vector2f ab = b - a;

@@ -40,6 +40,9 @@ inline float goalPostCentreX(const FieldDimensions& f)
 }
 
 /** Distance from p to the segment a-b. */
+/** Whether two fields have the same markings and posts, so that a model of one serves the other. */
+bool sameGeometry(const FieldDimensions& a, const FieldDimensions& b);
+
 float distanceToSegment(const Eigen::Vector2f& p, const Eigen::Vector2f& a, const Eigen::Vector2f& b);
 
 struct FieldModel

@@ -2,6 +2,7 @@
 
 #include "Libs/Math/Angle.h"
 #include "Libs/Math/Random.h"
+#include "Tools/Field/FieldModel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,19 +10,6 @@
 
 namespace tessera
 {
-namespace
-{
-bool sameGeometry(const FieldDimensions& a, const FieldDimensions& b)
-{
-  return a.fieldLength == b.fieldLength && a.fieldWidth == b.fieldWidth && a.borderStripWidth == b.borderStripWidth &&
-         a.lineWidth == b.lineWidth && a.centreCircleRadius == b.centreCircleRadius &&
-         a.penaltyAreaLength == b.penaltyAreaLength && a.penaltyAreaWidth == b.penaltyAreaWidth &&
-         a.goalAreaLength == b.goalAreaLength && a.goalAreaWidth == b.goalAreaWidth &&
-         a.penaltyMarkDistance == b.penaltyMarkDistance && a.goalInnerWidth == b.goalInnerWidth &&
-         a.goalPostRadius == b.goalPostRadius;
-}
-} // namespace
-
 void to_json(nlohmann::json& json, const SelfLocatorParameters& parameters)
 {
   json = parameters.filter;

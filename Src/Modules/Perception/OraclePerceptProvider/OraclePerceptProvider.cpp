@@ -1,5 +1,6 @@
 #include "Modules/Perception/OraclePerceptProvider/OraclePerceptProvider.h"
 
+#include "Tools/Field/FieldModel.h"
 #include "Tools/Geometry/Projection.h"
 
 #include <algorithm>
@@ -7,19 +8,6 @@
 
 namespace tessera
 {
-namespace
-{
-bool sameGeometry(const FieldDimensions& a, const FieldDimensions& b)
-{
-  return a.fieldLength == b.fieldLength && a.fieldWidth == b.fieldWidth && a.borderStripWidth == b.borderStripWidth &&
-         a.lineWidth == b.lineWidth && a.centreCircleRadius == b.centreCircleRadius &&
-         a.penaltyAreaLength == b.penaltyAreaLength && a.penaltyAreaWidth == b.penaltyAreaWidth &&
-         a.goalAreaLength == b.goalAreaLength && a.goalAreaWidth == b.goalAreaWidth &&
-         a.penaltyMarkDistance == b.penaltyMarkDistance && a.goalInnerWidth == b.goalInnerWidth &&
-         a.goalPostRadius == b.goalPostRadius;
-}
-} // namespace
-
 void OraclePerceptProvider::initialize()
 {
   random.seed(static_cast<std::mt19937::result_type>(parameters->seed));
