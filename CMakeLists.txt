@@ -22,6 +22,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_G
   add_compile_options(-Wno-restrict)
 endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/Make/cmake)
+include(PrecompiledHeaders)
 
 option(TESSERA_HEADER_ONLY_DEPENDENCIES
        "Use Eigen and nlohmann-json straight from the host's headers (cross-builds)" OFF)
@@ -56,6 +57,7 @@ function(tessera_library name folder)
     add_library(${name} STATIC ${sources})
     target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/Src)
     target_link_libraries(${name} PUBLIC ${ARGN})
+    tessera_precompiled_headers(${name})
   else()
     add_library(${name} INTERFACE)
     target_include_directories(${name} INTERFACE ${CMAKE_SOURCE_DIR}/Src)

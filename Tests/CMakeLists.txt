@@ -12,6 +12,9 @@ function(tessera_test folder)
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main GTest::gmock ${ARGN})
   target_compile_definitions(${name} PRIVATE
     TESSERA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TESSERA_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  if(ARGN MATCHES "Tessera") # the precompiled header needs the framework's include paths
+    tessera_test_precompiled_headers(${name} testFramework)
+  endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -68,6 +71,7 @@ if(TESSERA_BUILD_BENCHMARKS AND NOT TESSERA_ROBOT_ONLY)
   target_link_libraries(bench PRIVATE benchmark::benchmark benchmark::benchmark_main
                         TesseraModules TesseraEvaluation opencv_imgproc)
   target_compile_definitions(bench PRIVATE TESSERA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  tessera_precompiled_headers(bench)
 endif()
 
 # Regression: each log in Tests/Regression/Logs is replayed through the compass modules with

@@ -3,6 +3,7 @@ function(tessera_app name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARGN})
+  tessera_precompiled_headers(${name})
 endfunction()
 
 tessera_app(tessera-graph TesseraModules)
