@@ -38,7 +38,7 @@ endif()
 # The apps' command-line convention, checked on the built executables.
 set(apps tessera tessera-graph replay)
 if(NOT TESSERA_ROBOT_ONLY)
-  list(APPEND apps logtool simshot simmatch simrecord tiledebug perceptiondebug)
+  list(APPEND apps logtool simshot simmatch simrecord tiledebug perceptiondebug compasseval suitereport)
 endif()
 tessera_test(Apps nlohmann_json::nlohmann_json)
 list(JOIN apps "," app_list)

@@ -13,7 +13,9 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 OUT="$ROOT/Assets/Backdrops"
 PACKAGE="@pmndrs/assets@1.7.0"
-NAMES=(lab workshop hall warehouse lobby apartment studio)
+# The venues of Scenes/Suite.json: indoor halls, and as outdoor stress cases (bright sky above,
+# no walls, far-away background) city, venice, bridge and park.
+NAMES=(lab workshop hall warehouse lobby apartment studio city venice bridge park)
 
 fail() { echo "fetchBackdrops: $*" >&2; exit 1; }
 
@@ -56,6 +58,9 @@ for name in "${missing[@]}"; do
   sed -e "s/^export default '[^,]*,//" -e "s/'[[:space:];]*$//" "$work/package/hdri/$name.exr.js" |
     tr -d '\n' | base64 -d >"$work/$name.exr" || fail "cannot decode hdri/$name.exr.js"
   "$work/exrToPng" "$work/$name.exr" "$work/$name.png" || fail "cannot convert $name.exr"
-  mv "$work/$name.png" "$OUT/$name.png"
+  # Assets is shared by every worktree: copy beside the target, then rename (atomic on one file
+  # system), so that nobody reads a half-written photo.
+  cp "$work/$name.png" "$OUT/.$name.png.$$"
+  mv "$OUT/.$name.png.$$" "$OUT/$name.png"
   echo "fetchBackdrops: wrote Assets/Backdrops/$name.png"
 done

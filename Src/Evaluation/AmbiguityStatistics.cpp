@@ -126,6 +126,24 @@ int wrongFlips(const RobotTrack& track, const StatisticsParameters& p)
   return flips;
 }
 
+double longestFlipped(const RobotTrack& track, const StatisticsParameters& p)
+{
+  const std::vector<RobotFrame>& f = track.frames;
+  double longest = 0.0, current = 0.0;
+  for(std::size_t i = 0; i < f.size(); ++i)
+  {
+    if(!inGame(f[i]) || !f[i].estimateValid || !isFlipped(f[i].estimate, f[i].truth, p.metresPerRadian))
+    {
+      current = 0.0;
+      continue;
+    }
+    // As MatchStatistics weighs frames: the time to the next one, the last as long as the one before.
+    current += i + 1 < f.size() ? f[i + 1].time - f[i].time : i > 0 ? f[i].time - f[i - 1].time : 0.0;
+    longest = std::max(longest, current);
+  }
+  return longest;
+}
+
 AmbiguityStatistics ambiguityStatistics(std::span<const RobotTrack> tracks, const DirectionStatistics& statistics,
                                         const StatisticsParameters& parameters)
 {
@@ -134,7 +152,10 @@ AmbiguityStatistics ambiguityStatistics(std::span<const RobotTrack> tracks, cons
   for(DisturbanceType kind : disturbanceTypes())
     a.kinds.push_back(kindRecovery(statistics.recoveries, watched, kind, parameters));
   for(const RobotTrack& track : tracks)
+  {
     a.wrongFlips += wrongFlips(track, parameters);
+    a.longestFlipped = std::max(a.longestFlipped, longestFlipped(track, parameters));
+  }
   a.flippedShare = statistics.flippedShare;
   return a;
 }
@@ -164,6 +185,9 @@ std::map<std::string, std::string> ambiguityDefinitions(const StatisticsParamete
                      "penalized) for at least " +
                          hold.str() +
                          " s without a break turned to a flipped estimate while no disturbance of any kind began or "
-                         "ran since the start of that stretch: a flip nothing but its own estimation explains"}};
+                         "ran since the start of that stretch: a flip nothing but its own estimation explains"},
+      {"longestFlipped", "s, the longest run of a robot's frames in READY, SET or PLAYING, not penalized, with a valid "
+                         "and flipped estimate (each frame weighted by the time to the next one); a frame out of game, "
+                         "without a valid estimate or not flipped ends it; the longest of any robot"}};
 }
 } // namespace tessera

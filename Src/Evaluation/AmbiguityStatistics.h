@@ -13,6 +13,10 @@
 //   any kind (fall, penalty, placement, kidnap, restart, turned get-up) began or was running
 //   between the start of that correct stretch and the flipped frame: nothing but the robot's
 //   own estimation explains it.
+// - Longest flipped stretch: s, the longest run of one robot's frames in game (READY, SET or
+//   PLAYING, not penalized) whose estimate is valid and flipped, each frame weighted by the time
+//   to the next one (as playing time is); a frame out of game, without a valid estimate or not
+//   flipped ends it. Of several robots, the longest of any.
 #pragma once
 
 #include "Evaluation/MatchStatistics.h"
@@ -47,8 +51,9 @@ struct AmbiguityStatistics
   std::vector<KindRecovery> kinds; // every DisturbanceType, in its order
   int wrongFlips = 0;
   double flippedShare = std::numeric_limits<double>::quiet_NaN(); // of playing time, as DirectionStatistics
+  double longestFlipped = 0.0;                                    // s, of any robot
 };
-TESSERA_SERIALIZE(AmbiguityStatistics, kinds, wrongFlips, flippedShare)
+TESSERA_SERIALIZE(AmbiguityStatistics, kinds, wrongFlips, flippedShare, longestFlipped)
 
 /** The DisturbanceTypes in order. */
 const std::vector<DisturbanceType>& disturbanceTypes();
@@ -66,6 +71,9 @@ std::vector<double> watchedTimes(std::span<const RobotTrack> tracks);
 
 /** The wrong flips of one robot. */
 int wrongFlips(const RobotTrack& track, const StatisticsParameters& parameters);
+
+/** The longest flipped stretch of one robot (s). */
+double longestFlipped(const RobotTrack& track, const StatisticsParameters& parameters);
 
 /** Of `tracks` (pooled), whose statistics computeStatistics() gave as `statistics`. */
 AmbiguityStatistics ambiguityStatistics(std::span<const RobotTrack> tracks, const DirectionStatistics& statistics,

@@ -6,12 +6,6 @@
 
 namespace tessera
 {
-namespace
-{
-/**
- * The statistics say "no data" with NaN, which JSON has not: it is written as null, and
- * nlohmann reads null into no double. Every null of a match file is such a NaN.
- */
 void nullsToNaN(nlohmann::json& j)
 {
   if(j.is_null())
@@ -20,7 +14,6 @@ void nullsToNaN(nlohmann::json& j)
     for(nlohmann::json& value : j)
       nullsToNaN(value);
 }
-} // namespace
 
 MatchOutcome matchOutcome(const MatchResult& match, const StatisticsParameters& parameters)
 {

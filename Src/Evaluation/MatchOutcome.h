@@ -74,6 +74,11 @@ void from_json(const nlohmann::json& j, MatchOutcome& outcome);
 
 /** The outcome of a played match. */
 MatchOutcome matchOutcome(const MatchResult& match, const StatisticsParameters& parameters);
+/**
+ * The statistics say "no data" with NaN, which JSON has not: it is written as null, and
+ * nlohmann reads null into no double. Every null of a match's (or report's) JSON is such a NaN.
+ */
+void nullsToNaN(nlohmann::json& j);
 /** match.json read back; throws for a file that cannot be read or parsed. */
 MatchOutcome readMatchOutcome(const std::filesystem::path& file);
 

@@ -113,7 +113,7 @@ std::optional<AmbiguitySummary> ambiguitySummary(const std::vector<MatchOutcome>
   AmbiguitySummary a;
   std::vector<RecoveryOutcome> recoveries;
   std::vector<std::vector<KindRecovery>> byKind(disturbanceTypes().size());
-  std::vector<double> flips, flipped, ownGoals;
+  std::vector<double> flips, flipped, ownGoals, longest;
   std::vector<std::vector<double>> within[3];
   for(const MatchOutcome& m : matches)
   {
@@ -125,6 +125,7 @@ std::optional<AmbiguitySummary> ambiguitySummary(const std::vector<MatchOutcome>
     flips.push_back(m.ambiguity.all.wrongFlips);
     flipped.push_back(m.ambiguity.all.flippedShare);
     ownGoals.push_back(m.all.ownGoalsWhileFlipped);
+    longest.push_back(m.ambiguity.all.longestFlipped);
     for(std::size_t k = 0; k < m.ambiguity.all.kinds.size(); ++k)
     {
       const KindRecovery& kind = m.ambiguity.all.kinds[k];
@@ -155,6 +156,7 @@ std::optional<AmbiguitySummary> ambiguitySummary(const std::vector<MatchOutcome>
   a.wrongFlips = spread(flips);
   a.flippedShare = spread(flipped);
   a.ownGoalsWhileFlipped = spread(ownGoals);
+  a.longestFlipped = spread(longest);
   return a;
 }
 

@@ -94,8 +94,9 @@ struct AmbiguitySummary
   int matches = 0;
   std::vector<KindSummary> kinds; // every DisturbanceType, in its order
   Spread wrongFlips, flippedShare, ownGoalsWhileFlipped;
+  Spread longestFlipped; // s, each match's longest flipped stretch of any robot (max: the worst match)
 };
-TESSERA_SERIALIZE(AmbiguitySummary, matches, kinds, wrongFlips, flippedShare, ownGoalsWhileFlipped)
+TESSERA_SERIALIZE(AmbiguitySummary, matches, kinds, wrongFlips, flippedShare, ownGoalsWhileFlipped, longestFlipped)
 
 /** Over those of `matches` that had ambiguity events on; none if no match had. */
 std::optional<AmbiguitySummary> ambiguitySummary(const std::vector<MatchOutcome>& matches);

@@ -20,9 +20,9 @@ ModulesConfig PerceptionRig::modules()
                         {"BallPercept", "BallPerceptor"}}};
 }
 
-PerceptionRig::PerceptionRig(Scene scene, const Config& config, int team, int number)
+PerceptionRig::PerceptionRig(Scene scene, const Config& config, int team, int number, const ModulesConfig& graph)
     : scene(std::move(scene)), world(this->scene), renderer(this->scene), index(findSceneRobot(world, team, number)),
-      cycle(config, modules()), robot(world, renderer, index, cycle.blackboard().get<CameraIntrinsics>())
+      cycle(config, graph), robot(world, renderer, index, cycle.blackboard().get<CameraIntrinsics>())
 {
 }
 

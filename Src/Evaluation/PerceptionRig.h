@@ -15,8 +15,12 @@ struct PerceptionRig
   /** The module graph: the platform's representations, the configuration's data, the perception. */
   static ModulesConfig modules();
 
-  /** Robot TEAM:NUMBER of `scene` (an error if it has none) with `config`'s parameters. */
-  PerceptionRig(Scene scene, const Config& config, int team = 1, int number = 1);
+  /**
+   * Robot TEAM:NUMBER of `scene` (an error if it has none) with `config`'s parameters, running
+   * `graph` (the perception by default; the compass evaluation runs its compass chain so).
+   */
+  PerceptionRig(Scene scene, const Config& config, int team = 1, int number = 1,
+                const ModulesConfig& graph = modules());
 
   /** Renders what `camera` sees, the world as it is now, and runs the perception on it. */
   void look(CameraId camera = CameraId::upper);

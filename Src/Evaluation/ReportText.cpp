@@ -84,7 +84,8 @@ std::string ambiguitySection(const AmbiguitySummary& a, const std::string& title
      << markdownTable({"", "mean ± sd over matches"},
                       {{"wrong flips", format(a.wrongFlips, Headline::count, true)},
                        {"flipped share of playing time", format(a.flippedShare, Headline::share, true)},
-                       {"own goals by flipped robots", format(a.ownGoalsWhileFlipped, Headline::count, true)}})
+                       {"own goals by flipped robots", format(a.ownGoalsWhileFlipped, Headline::count, true)},
+                       {"longest flipped stretch (s)", format(a.longestFlipped, Headline::seconds, true)}})
      << "\n";
   return md.str();
 }

@@ -205,6 +205,34 @@ std::string closestName(const std::string& name, const std::vector<std::string>&
   return best;
 }
 
+namespace
+{
+/**
+ * The location a location folder builds on: its location.json, {"base": "Hall2024"}, puts that
+ * location's folder right after it on the search path, so that venues on the same field share
+ * one fieldDimensions.json. None without the file; an error naming the file and key if it is
+ * malformed, names no other location folder, or names one with a base of its own (one level
+ * keeps the search path easy to read).
+ */
+std::optional<std::string> locationBase(const std::filesystem::path& locationFolder)
+{
+  const std::filesystem::path file = locationFolder / "location.json";
+  if(!std::filesystem::exists(file))
+    return std::nullopt;
+  const nlohmann::json j = readJsonFile(file);
+  if(!j.is_object() || j.size() != 1 || !j.contains("base") || !j["base"].is_string())
+    throw ConfigError(file.string() + ": expected {\"base\": \"<location>\"} and nothing else");
+  const std::string base = j["base"].get<std::string>();
+  const std::filesystem::path folder = locationFolder.parent_path() / base;
+  if(base.empty() || base == locationFolder.filename().string() || !std::filesystem::is_directory(folder))
+    throw ConfigError(file.string() + ": key 'base': no location folder " + folder.string() +
+                      " (available: " + folderNames(locationFolder.parent_path()) + ")");
+  if(std::filesystem::exists(folder / "location.json"))
+    throw ConfigError(file.string() + ": key 'base': " + base + " has a base of its own; one level only");
+  return base;
+}
+} // namespace
+
 Config Config::fromRoot(const std::filesystem::path& root, const ConfigSelection& selection)
 {
   if(!std::filesystem::is_directory(root))
@@ -212,13 +240,13 @@ Config Config::fromRoot(const std::filesystem::path& root, const ConfigSelection
   Config config;
   config.root_ = root;
   config.selection_ = selection;
-  const std::vector<std::filesystem::path> candidates = {root / "Robots" / selection.robot,
-                                                         root / "Locations" / selection.location,
-                                                         root / "Scenarios" / selection.scenario,
-                                                         root / "Robots" / "Default",
-                                                         root / "Locations" / "Default",
-                                                         root / "Scenarios" / "Default",
-                                                         root};
+  const std::filesystem::path location = root / "Locations" / selection.location;
+  std::vector<std::filesystem::path> candidates = {root / "Robots" / selection.robot, location};
+  if(const std::optional<std::string> base = locationBase(location))
+    candidates.push_back(root / "Locations" / *base);
+  for(const std::filesystem::path& rest : {root / "Scenarios" / selection.scenario, root / "Robots" / "Default",
+                                           root / "Locations" / "Default", root / "Scenarios" / "Default", root})
+    candidates.push_back(rest);
   for(const auto& dir : candidates)
     if(std::find(config.searchPath_.begin(), config.searchPath_.end(), dir) == config.searchPath_.end())
       config.searchPath_.push_back(dir);

@@ -383,6 +383,26 @@ TEST(AmbiguityStatistics, AFlipNoEventExplainsIsAWrongFlip)
   EXPECT_EQ(wrongFlips(brief, p), 0);
 }
 
+TEST(AmbiguityStatistics, TheLongestFlippedStretchIsTheLongestRunOfFlippedFramesInGame)
+{
+  // Flipped from 10 to 13 s and from 15 to 20 s: the longest stretch is 5 s.
+  RobotTrack track = still(30.0);
+  flip(track, 10.0, 13.0);
+  flip(track, 15.0, 20.0);
+  const StatisticsParameters p;
+  EXPECT_NEAR(longestFlipped(track, p), 5.0, 1e-9);
+  // A penalized frame at 17 s cuts the second into 2 s and 3 s less a frame: the first, 3 s, is longest.
+  RobotTrack cut = track;
+  for(RobotFrame& f : cut.frames)
+    f.penalized = std::abs(f.time - 17.0) < 1e-9;
+  EXPECT_NEAR(longestFlipped(cut, p), 3.0, 1e-9);
+  // Of two robots, the longest of either; none flipped: 0.
+  const std::vector<RobotTrack> both = {cut, track};
+  const AmbiguityStatistics a = ambiguityStatistics(both, computeStatistics(both, p), p);
+  EXPECT_NEAR(a.longestFlipped, 5.0, 1e-9);
+  EXPECT_EQ(longestFlipped(still(30.0), p), 0.0);
+}
+
 TEST(AmbiguityStatistics, AMatchWithoutAmbiguityEventsWritesNoneOfIt)
 {
   MatchOutcome o;

@@ -49,6 +49,43 @@ TEST(Config, SearchPathOrder)
   EXPECT_EQ(Config::fromRoot(dir.root).searchPath().size(), 4u);
 }
 
+TEST(Config, ALocationsBaseIsSearchedRightAfterIt)
+{
+  TempConfig dir;
+  dir.write("Locations/Hall/testEstimator.json", R"({"window": 7, "gain": 0.25})");
+  dir.write("Locations/Warehouse/location.json", R"(// the field of the hall
+{"base": "Hall"})");
+  dir.write("Locations/Warehouse/testEstimator.json", R"({"window": 9})");
+  const Config config = Config::fromRoot(dir.root, {"Default", "Warehouse", "Default"});
+  const std::filesystem::path& c = dir.root;
+  const std::vector<std::filesystem::path> expected = {c / "Robots/Default",    c / "Locations/Warehouse",
+                                                       c / "Locations/Hall",    c / "Scenarios/Default",
+                                                       c / "Locations/Default", c};
+  EXPECT_EQ(config.searchPath(), expected);
+  // The location's own file wins over its base's; a file it lacks is its base's.
+  EXPECT_EQ(loadEstimator(config).window, 9);
+  dir.write("Locations/Warehouse/testEstimator.json", "{}");
+  EXPECT_EQ(loadEstimator(config).gain, 0.25f);
+  EXPECT_EQ(loadEstimator(config).window, 7);
+}
+
+TEST(Config, ABadLocationBaseNamesTheFileAndKey)
+{
+  TempConfig dir;
+  dir.write("Locations/Hall/fieldDimensions.json", "{}");
+  const auto message = [&](const std::string& text)
+  {
+    dir.write("Locations/Warehouse/location.json", text);
+    return errorOf([&] { Config::fromRoot(dir.root, {"Default", "Warehouse", "Default"}); });
+  };
+  EXPECT_THAT(message(R"({"base": "Gym"})"), testing::AllOf(HasSubstr("Warehouse/location.json"), HasSubstr("'base'"),
+                                                            HasSubstr("available: Hall, Warehouse")));
+  EXPECT_THAT(message(R"({"base": "Warehouse"})"), HasSubstr("'base'"));
+  EXPECT_THAT(message(R"({"bass": "Hall"})"), HasSubstr("Warehouse/location.json"));
+  dir.write("Locations/Hall/location.json", R"({"base": "Warehouse"})");
+  EXPECT_THAT(message(R"({"base": "Hall"})"), HasSubstr("one level only"));
+}
+
 TEST(Config, FirstHitAlongTheSearchPathWins)
 {
   TempConfig dir;
