@@ -4,19 +4,20 @@
 # same seeds on every venue, and writes one table, venue x scenario x metric (suitereport):
 #   Make/evaluate.sh [--seeds K] [--duration S] [--players N] [--out DIR] [--suite FILE] [--jobs J]
 #   --seeds     matches a venue and scenario, seeds 1..K (default 2)
-#   --duration  simulated s a match (default 60)
+#   --duration  simulated s a match (default 120: PLAYING starts after 18 s of INITIAL, READY, SET)
 #   --players   robots a team (default 2)
 #   --out       default Build/Release/Reports/Suite: DIR/<venue>/{Compass,NoCompass}/report.*,
 #               DIR/suite.md and DIR/suite.json
 #   --suite     default Scenes/Suite.json
 #   --jobs      matches at once (default: the cores)
-# The defaults take about 25 minutes on 2 idle cores (11 venues, 44 matches of 60 s).
+# The defaults take about 25 minutes of 2 cores: 44 matches of 120 s with 4 robots, each about
+# 68 CPU-s (measured: 34 CPU-s for 60 s of Lab2012 with 4 robots, 18 CPU-s with 2).
 # A venue whose reports are already in DIR with the same options is not played again
 # (delete DIR to start over); so an interrupted run picks up where it stopped.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
-seeds=2 duration=60 players=2 jobs="$TESSERA_JOBS"
+seeds=2 duration=120 players=2 jobs="$TESSERA_JOBS"
 out="$TESSERA_BUILD/Reports/Suite" suite="$TESSERA_ROOT/Scenes/Suite.json"
 fail() { echo "evaluate: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
