@@ -62,9 +62,10 @@ TEST(Config, ALocationsBaseIsSearchedRightAfterIt)
                                                        c / "Locations/Hall",    c / "Scenarios/Default",
                                                        c / "Locations/Default", c};
   EXPECT_EQ(config.searchPath(), expected);
-  // The location's own file wins over its base's; a file it lacks is its base's.
+  // The location's own file wins over its base's (the first file found is the one loaded);
+  // a file it lacks is its base's.
   EXPECT_EQ(loadEstimator(config).window, 9);
-  dir.write("Locations/Warehouse/testEstimator.json", "{}");
+  std::filesystem::remove(dir.root / "Locations/Warehouse/testEstimator.json");
   EXPECT_EQ(loadEstimator(config).gain, 0.25f);
   EXPECT_EQ(loadEstimator(config).window, 7);
 }
