@@ -3,7 +3,9 @@
 #include "Libs/Math/Angle.h"
 #include "Representations/Infrastructure/Image.h"
 #include "Simulator/BackdropDrawing.h"
+#include "Simulator/CameraExposure.h"
 #include "Simulator/DisplayLists.h"
+#include "Simulator/SpectatorDrawing.h"
 #include "Simulator/YuvConversion.h"
 
 #include <GL/gl.h>
@@ -49,6 +51,7 @@ struct Renderer::Gl
   std::vector<std::uint8_t> buffer; // RGBA, bottom row first
   int bufferWidth = 0, bufferHeight = 0;
   std::optional<BackdropDrawing> backdrop;
+  std::optional<SpectatorDrawing> spectators;
   GLuint fieldList = 0, goalList = 0, wallList = 0, ballList = 0, bodyList[2] = {0, 0}, headList = 0,
          markerList[2] = {0, 0};
 };
@@ -83,6 +86,7 @@ Renderer::Renderer(const Scene& scene, const RobotDimensions& dimensions)
   if(scene.walls)
     gl->wallList = compileWalls(*scene.walls);
   gl->backdrop.emplace(backdrop);
+  gl->spectators.emplace(scene.seed);
   gl->ballList = compileBall(f);
   for(int team = 0; team < 2; ++team)
   {
@@ -185,7 +189,7 @@ void Renderer::drawWorld(const RenderState& state, int ownRobot, bool overview)
 }
 
 void Renderer::drawCamera(const Eigen::Isometry3f& cameraPose, const CameraInfo& info, const RenderState& state,
-                          int ownRobot)
+                          int ownRobot, const Eigen::Vector3f& cameraGains)
 {
   makeCurrent(info.width, info.height);
   // Pinhole with the principal point at the image centre (CameraInfo::opticalCenter) and
@@ -213,13 +217,18 @@ void Renderer::drawCamera(const Eigen::Isometry3f& cameraPose, const CameraInfo&
   glClearColor(0.f, 0.f, 0.f, 1.f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   drawWorld(state, ownRobot, false);
+  gl->spectators->draw(state.people, cameraPose.translation());
   glFinish();
+  // The venue's light and the camera's exposure and white balance, on linear light (CameraExposure.h).
+  const Eigen::Vector3f gains = cameraGains.cwiseProduct(state.lightGain);
+  if(gains != Eigen::Vector3f::Ones())
+    applyLinearGains(gl->buffer.data(), info.width, info.height, gl->bufferWidth, gains);
 }
 
 void Renderer::renderCamera(const Eigen::Isometry3f& cameraPose, const CameraInfo& info, const RenderState& state,
-                            int ownRobot, Image& image)
+                            int ownRobot, Image& image, const Eigen::Vector3f& cameraGains)
 {
-  drawCamera(cameraPose, info, state, ownRobot);
+  drawCamera(cameraPose, info, state, ownRobot, cameraGains);
   rgbaToYuyv(gl->buffer.data(), info.width, info.height, gl->bufferWidth, true, image);
   image.camera = info.camera;
   image.timestamp = state.time;
@@ -238,9 +247,9 @@ void Renderer::readRgb(int width, int height, std::vector<std::uint8_t>& rgb) co
 }
 
 void Renderer::renderCameraRgb(const Eigen::Isometry3f& cameraPose, const CameraInfo& info, const RenderState& state,
-                               int ownRobot, std::vector<std::uint8_t>& rgb)
+                               int ownRobot, std::vector<std::uint8_t>& rgb, const Eigen::Vector3f& cameraGains)
 {
-  drawCamera(cameraPose, info, state, ownRobot);
+  drawCamera(cameraPose, info, state, ownRobot, cameraGains);
   readRgb(info.width, info.height, rgb);
 }
 

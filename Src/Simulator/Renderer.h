@@ -11,6 +11,7 @@
 #include "Representations/Infrastructure/CameraInfo.h"
 #include "Simulator/Backdrop.h"
 #include "Simulator/Scene.h"
+#include "Simulator/Spectators.h"
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -35,7 +36,9 @@ struct RenderState
   std::vector<Robot> robots;
   Eigen::Vector3f ballPosition = Eigen::Vector3f::Zero();
   Eigen::Quaternionf ballOrientation = Eigen::Quaternionf::Identity();
-  double time = 0.0; // s, selects the backdrop's active changes
+  double time = 0.0;                                   // s, selects the backdrop's active changes
+  Eigen::Vector3f lightGain = Eigen::Vector3f::Ones(); // the lights now over the nominal, on linear RGB (Lighting.h)
+  std::vector<PersonPose> people;                      // spectators, drawn facing the camera
 };
 
 /** Half the length and width of what the overview shows: the carpet or the walls, with a margin. */
@@ -52,13 +55,16 @@ public:
   /**
    * Renders what a camera at `cameraPose` (camera frame -> global; x along the optical axis)
    * sees. `ownRobot` (an index into state.robots, or -1) is the robot carrying the camera:
-   * its head is not drawn, since the camera sits inside it.
+   * its head is not drawn, since the camera sits inside it. `cameraGains` are the camera's
+   * exposure and white balance on linear RGB (CameraExposure.h); with the state's lightGain
+   * they scale what the camera sees.
    */
   void renderCamera(const Eigen::Isometry3f& cameraPose, const CameraInfo& info, const RenderState& state, int ownRobot,
-                    Image& image);
+                    Image& image, const Eigen::Vector3f& cameraGains = Eigen::Vector3f::Ones());
   /** The same, as 8-bit RGB rows top to bottom (for PNGs and tests). */
   void renderCameraRgb(const Eigen::Isometry3f& cameraPose, const CameraInfo& info, const RenderState& state,
-                       int ownRobot, std::vector<std::uint8_t>& rgb);
+                       int ownRobot, std::vector<std::uint8_t>& rgb,
+                       const Eigen::Vector3f& cameraGains = Eigen::Vector3f::Ones());
   /** The field from straight above (orthographic, overviewArea), robots marked with heading and team colour. */
   void renderOverview(int width, int height, const RenderState& state, std::vector<std::uint8_t>& rgb);
 
@@ -68,7 +74,8 @@ public:
 private:
   struct Gl;
   void makeCurrent(int width, int height);
-  void drawCamera(const Eigen::Isometry3f& cameraPose, const CameraInfo& info, const RenderState& state, int ownRobot);
+  void drawCamera(const Eigen::Isometry3f& cameraPose, const CameraInfo& info, const RenderState& state, int ownRobot,
+                  const Eigen::Vector3f& cameraGains);
   void drawWorld(const RenderState& state, int ownRobot, bool overview);
   void readRgb(int width, int height, std::vector<std::uint8_t>& rgb) const;
 

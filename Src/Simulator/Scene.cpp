@@ -3,6 +3,7 @@
 #include "Framework/Config.h"
 #include "Framework/ConfigError.h"
 
+#include <algorithm>
 #include <set>
 
 namespace tessera
@@ -11,6 +12,8 @@ TESSERA_SERIALIZE(WalkModel, maxForward, maxBackward, maxSideways, maxTurn, acce
                   noiseTime, odometryNoise, standHipHeight)
 TESSERA_SERIALIZE(FallModel, fallSpeed, fallProbability, lyingTime, standUpTime, headingNoise)
 TESSERA_SERIALIZE(KickModel, speed, directionNoise, speedNoise, reach, duration)
+TESSERA_SERIALIZE(CameraAutomatics, autoExposure, autoWhiteBalance, targetLuma, reactionTime, minExposure, maxExposure,
+                  greyChroma, maxColourGain)
 
 namespace
 {
@@ -29,6 +32,7 @@ public:
   {
     throw ConfigError(file + ": key '" + keyPath(key) + "': " + message);
   }
+  const std::string& fileName() const { return file; }
   std::string keyPath(const std::string& key) const
   {
     return path.empty() ? key : key.empty() ? path : path + "." + key;
@@ -147,6 +151,97 @@ RoomWalls roomWalls(Reader& r, const FieldDimensions& field)
   if(!(walls.height > 0.f))
     r.fail("height", "must be positive");
   return walls;
+}
+/** "kelvin" and "changes" of the light: each change a step ("at") or a drift ("from", "to"). */
+void lightSchedule(Reader& l, LightSchedule& schedule)
+{
+  schedule.kelvin = l.get<float>("kelvin", schedule.kelvin);
+  if(!l.has("changes"))
+    return;
+  const nlohmann::json& list = l.raw("changes");
+  if(!list.is_array())
+    l.fail("changes", "expected an array of {\"at\" or \"from\"/\"to\", \"brightness\", \"kelvin\"}");
+  for(std::size_t i = 0; i < list.size(); ++i)
+  {
+    Reader change(list[i], l.fileName(), l.keyPath("changes[" + std::to_string(i) + "]"));
+    LightChange value;
+    if(change.has("at"))
+    {
+      if(change.has("from") || change.has("to"))
+        change.fail("at", "a step has 'at'; a drift has 'from' and 'to', not both");
+      value.from = value.to = change.require<float>("at");
+    }
+    else
+    {
+      value.from = change.require<float>("from");
+      value.to = change.require<float>("to");
+    }
+    value.brightness = change.get<float>("brightness", -1.f);
+    value.kelvin = change.get<float>("kelvin", -1.f);
+    if(change.has("brightness") && !(value.brightness > 0.f))
+      change.fail("brightness", "must be positive (relative to the nominal light)");
+    if(change.has("kelvin") && !(value.kelvin > 0.f))
+      change.fail("kelvin", "must be positive");
+    change.finish();
+    schedule.changes.push_back(value);
+  }
+}
+
+/** The spectators: counts, the path, and the crowds behind the goals. */
+void people(Reader& p, PeopleSpec& spec)
+{
+  spec.walkers = p.get<int>("walkers", spec.walkers);
+  spec.standing = p.get<int>("standing", spec.standing);
+  spec.distance = p.get<float>("distance", spec.distance);
+  spec.walkSpeed = p.get<float>("walkSpeed", spec.walkSpeed);
+  spec.minHeight = p.get<float>("minHeight", spec.minHeight);
+  spec.maxHeight = p.get<float>("maxHeight", spec.maxHeight);
+  if(!p.has("crowds"))
+    return;
+  const nlohmann::json& list = p.raw("crowds");
+  if(!list.is_array())
+    p.fail("crowds", "expected an array of {\"count\", \"behind\", \"arrive\", \"leave\", \"depth\", \"width\"}");
+  for(std::size_t i = 0; i < list.size(); ++i)
+  {
+    Reader c(list[i], p.fileName(), p.keyPath("crowds[" + std::to_string(i) + "]"));
+    CrowdSpec crowd;
+    crowd.count = c.get<int>("count", crowd.count);
+    crowd.behind = c.require<float>("behind");
+    crowd.arrive = c.get<float>("arrive", crowd.arrive);
+    crowd.leave = c.get<float>("leave", crowd.leave);
+    crowd.depth = c.get<float>("depth", crowd.depth);
+    crowd.width = c.get<float>("width", crowd.width);
+    c.finish();
+    spec.crowds.push_back(crowd);
+  }
+}
+
+/** People walk inside the room's walls and in front of the backdrop. */
+void peopleFitTheVenue(const Reader& p, const Scene& scene)
+{
+  const PeopleSpec& spec = scene.people;
+  float deepest = 0.f;
+  for(const CrowdSpec& c : spec.crowds)
+    deepest = std::max(deepest, c.depth);
+  const Eigen::Vector2f path(scene.field.carpetHalfLength() + spec.distance,
+                             scene.field.carpetHalfWidth() + spec.distance);
+  const Eigen::Vector2f reach = path + Eigen::Vector2f(deepest, 0.f);
+  if(scene.walls &&
+     !(reach.x() + 0.2f < 0.5f * scene.walls->size.x() && reach.y() + 0.2f < 0.5f * scene.walls->size.y()))
+    p.fail("distance", "the people's path (" + std::to_string(path.x()) + " x " + std::to_string(path.y()) +
+                           " m half-size, crowds up to " + std::to_string(deepest) +
+                           " m deeper) must stay 0.2 m inside the walls");
+  if(scene.backdrop.shape != BackdropShape::box)
+  {
+    float far = 0.f;
+    for(const CrowdSpec& c : spec.crowds)
+      far = std::max(far, Eigen::Vector2f(path.x() + c.depth, 0.5f * c.width).norm());
+    far = std::max(far, path.norm());
+    if(!(far + 0.5f < scene.backdrop.radius))
+      p.fail("distance", "the people stand up to " + std::to_string(far) +
+                             " m from the centre: keep them 0.5 m in front of the backdrop (radius " +
+                             std::to_string(scene.backdrop.radius) + " m)");
+  }
 }
 } // namespace
 
@@ -278,7 +373,9 @@ Scene loadScene(const std::filesystem::path& file, const std::filesystem::path& 
       if(scene.light.direction.norm() < 1e-6f)
         l.fail("direction", "must not be zero");
     }
+    lightSchedule(l, scene.light.schedule);
     l.finish();
+    scene.light.schedule.validate(origin);
   }
 
   if(r.has("robots"))
@@ -328,6 +425,16 @@ Scene loadScene(const std::filesystem::path& file, const std::filesystem::path& 
   scene.noise.validate(origin);
   r.into("match", scene.match);
   scene.match.validate(origin);
+  r.into("camera", scene.camera);
+  scene.camera.validate(origin);
+  if(r.has("people"))
+  {
+    Reader p = r.child("people");
+    people(p, scene.people);
+    p.finish();
+    scene.people.validate(origin);
+    peopleFitTheVenue(p, scene);
+  }
   r.finish();
   return scene;
 }

@@ -1,15 +1,18 @@
 // A simulated world as `Scenes/*.json` describes it: its location (the folder of
 // Config/Locations whose fieldDimensions.json gives the field), the backdrop photo and its
 // geometry, walls around the field, light, robots with their start poses, the ball,
-// scheduled backdrop changes, the robots' walk/fall model, how they are imperfect (noise),
-// the match rules and the random seed. README.md's simulator section lists the backdrop's keys.
+// scheduled backdrop changes, light changes, the camera's automatics, spectators, the robots' walk/fall model, how they
+// are imperfect (noise), the match rules and the random seed. README.md's simulator section lists the backdrop's keys.
 // Global frame = team 1's field frame (team 1 plays towards +x).
 #pragma once
 
 #include "Libs/Math/Pose2f.h"
 #include "Representations/Configuration/FieldDimensions.h"
+#include "Simulator/CameraExposure.h"
+#include "Simulator/Lighting.h"
 #include "Simulator/MatchRules.h"
 #include "Simulator/NoiseModel.h"
+#include "Simulator/Spectators.h"
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -73,6 +76,7 @@ struct LightSpec
   float ambient = 0.55f; // fraction of full brightness on shaded objects
   float diffuse = 0.55f;
   Eigen::Vector3f direction{0.3f, 0.2f, -1.f}; // towards which the light shines
+  LightSchedule schedule;                      // the lamps' colour temperature and changes over time (Lighting.h)
 };
 
 struct SceneRobot
@@ -132,8 +136,10 @@ struct Scene
   WalkModel walk;
   FallModel fall;
   KickModel kick;
-  NoiseModel noise; // sway, sensor errors, camera mount errors, image noise
-  MatchRules match; // how the referee runs a match in this scene
+  NoiseModel noise;        // sway, sensor errors, camera mount errors, image noise
+  CameraAutomatics camera; // the NAO camera's auto exposure and white balance (on unless the scene turns them off)
+  PeopleSpec people;       // spectators around the field (none unless the scene has them)
+  MatchRules match;        // how the referee runs a match in this scene
   std::uint32_t seed = 1;
 };
 

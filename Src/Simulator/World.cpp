@@ -130,6 +130,8 @@ RenderState World::renderState() const
   const BallState b = ball();
   state.ballPosition = b.position;
   state.ballOrientation = b.orientation;
+  state.lightGain = lightGain(scene_.light.schedule, time_);
+  state.people = spectators_.at(time_);
   return state;
 }
 

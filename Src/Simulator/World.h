@@ -15,6 +15,7 @@
 #include "Representations/Configuration/RobotDimensions.h"
 #include "Simulator/Renderer.h"
 #include "Simulator/Scene.h"
+#include "Simulator/Spectators.h"
 
 #include <Eigen/Geometry>
 #include <memory>
@@ -136,7 +137,7 @@ public:
   Eigen::Isometry3f torsoInRobot(int index) const;
   /** Camera frame (NAO convention) -> global of robot `index`: its true pose, mount error included. */
   Eigen::Isometry3f cameraPose(int index, bool upper) const;
-  /** Everything the renderer draws, as it is now. */
+  /** Everything the renderer draws, as it is now (the lights and the people included). */
   RenderState renderState() const;
 
   /** The generator all noise comes from (exposed for the platform's sensor noise). */
@@ -165,7 +166,8 @@ private:
   std::int64_t steps_ = 0;
   std::vector<int> ballTouches_;
   int ballToucher_ = -1;
-  int kicker_ = -1; // the robot whose kick hit the ball in this step, or -1
+  int kicker_ = -1;       // the robot whose kick hit the ball in this step, or -1
+  Spectators spectators_; // where the people are at a time (from the scene and its seed alone)
   std::unique_ptr<OdeScene> ode;
 };
 } // namespace tessera

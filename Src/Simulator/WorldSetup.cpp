@@ -125,7 +125,8 @@ void addRobotBody(OdeScene& ode, RobotNoise noise, float standHipHeight, const R
 } // namespace
 
 World::World(const Scene& scene, const RobotDimensions& dimensions)
-    : scene_(scene), dimensions_(dimensions), random_(scene.seed), ode(std::make_unique<OdeScene>())
+    : scene_(scene), dimensions_(dimensions), random_(scene.seed), spectators_(scene.people, scene.field, scene.seed),
+      ode(std::make_unique<OdeScene>())
 {
   addCarpetAndGoals(*ode, scene.field);
   if(scene.walls)

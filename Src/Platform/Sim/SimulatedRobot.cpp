@@ -21,7 +21,8 @@ SimulatedRobot::SimulatedRobot(World& world, Renderer& renderer, int robotIndex,
     : world(world), renderer(renderer), index(robotIndex), intrinsics(intrinsics),
       imageNoise(world.scene().noise.enabled ? world.scene().noise.image : ImageNoiseLevels{0.f, 0.f},
                  robotRandom(world.scene().seed, world.robots().at(static_cast<std::size_t>(robotIndex)).team,
-                             world.robots().at(static_cast<std::size_t>(robotIndex)).number, NoiseSource::image))
+                             world.robots().at(static_cast<std::size_t>(robotIndex)).number, NoiseSource::image)),
+      exposure{CameraExposure(world.scene().camera), CameraExposure(world.scene().camera)}
 {
   if(robotIndex < 0 || robotIndex >= static_cast<int>(world.robots().size()))
     throw std::out_of_range("SimulatedRobot: the world has no robot " + std::to_string(robotIndex));
@@ -36,8 +37,15 @@ void SimulatedRobot::writeFrame(Blackboard& blackboard, CameraId camera, Rendere
   const CameraInfo& info = intrinsics[camera];
   blackboard.provide<CameraInfo>() = info;
   Image& image = blackboard.provide<Image>();
-  renderer.renderCamera(world.cameraPose(index, camera == CameraId::upper), info, world.renderState(), index, image);
+  CameraExposure& automatics = exposure[static_cast<int>(camera)];
+  const CameraAutomatics& settings = world.scene().camera;
+  const bool automatic = settings.autoExposure || settings.autoWhiteBalance;
+  renderer.renderCamera(world.cameraPose(index, camera == CameraId::upper), info, world.renderState(), index, image,
+                        automatics.gains());
   imageNoise.apply(image);
+  // The chip measures the frame it delivered and sets the gains of the next one.
+  if(automatic)
+    automatics.update(image, time);
 
   blackboard.provide<FrameInfo>() = FrameInfo{time, frames++};
   blackboard.provide<JointAngles>() =

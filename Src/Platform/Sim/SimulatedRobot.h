@@ -1,5 +1,6 @@
 // The Sim platform for one robot: each frame it writes what the NAO's hardware would
-// deliver — the camera Image (with the robot's image noise) and its CameraInfo, the measured
+// deliver — the camera Image (taken with its camera's auto exposure and white balance, with the robot's
+// image noise) and its CameraInfo, the measured
 // JointAngles and InertialData, OdometryData, FrameInfo, and the TorsoMatrix from the
 // inertial unit's angles (the body's own when the scene's noise is off) — into the robot's
 // blackboard, plus ground truth (GroundTruthRobotPose, GroundTruthBall) in the robot's own team
@@ -11,6 +12,7 @@
 #include "Framework/Blackboard.h"
 #include "Libs/Math/Pose2f.h"
 #include "Representations/Infrastructure/CameraInfo.h"
+#include "Simulator/CameraExposure.h"
 #include "Simulator/ImageNoise.h"
 #include "Simulator/Renderer.h"
 #include "Simulator/World.h"
@@ -49,6 +51,7 @@ private:
   int index;
   CameraIntrinsics intrinsics;
   ImageNoise imageNoise;
+  CameraExposure exposure[2]; // each camera's own automatics, indexed by CameraId
   std::int64_t frames = 0;
 };
 } // namespace tessera
