@@ -32,7 +32,6 @@ public:
   {
     throw ConfigError(file + ": key '" + keyPath(key) + "': " + message);
   }
-  const std::string& fileName() const { return file; }
   std::string keyPath(const std::string& key) const
   {
     return path.empty() ? key : key.empty() ? path : path + "." + key;
@@ -85,6 +84,21 @@ public:
     catch(const nlohmann::json::exception& e)
     {
       fail(key, e.what());
+    }
+  }
+  /** Calls `read` with a Reader of each element of the array under `key` (if there is one). */
+  template <typename Read> void eachElement(const std::string& key, const std::string& shape, Read&& read)
+  {
+    if(!has(key))
+      return;
+    const nlohmann::json& list = j.at(key);
+    if(!list.is_array())
+      fail(key, "expected an array of " + shape);
+    for(std::size_t i = 0; i < list.size(); ++i)
+    {
+      Reader element(list[i], file, keyPath(key + "[" + std::to_string(i) + "]"));
+      read(element);
+      element.finish();
     }
   }
   void finish() const
@@ -152,39 +166,34 @@ RoomWalls roomWalls(Reader& r, const FieldDimensions& field)
     r.fail("height", "must be positive");
   return walls;
 }
+
 /** "kelvin" and "changes" of the light: each change a step ("at") or a drift ("from", "to"). */
 void lightSchedule(Reader& l, LightSchedule& schedule)
 {
   schedule.kelvin = l.get<float>("kelvin", schedule.kelvin);
-  if(!l.has("changes"))
-    return;
-  const nlohmann::json& list = l.raw("changes");
-  if(!list.is_array())
-    l.fail("changes", "expected an array of {\"at\" or \"from\"/\"to\", \"brightness\", \"kelvin\"}");
-  for(std::size_t i = 0; i < list.size(); ++i)
-  {
-    Reader change(list[i], l.fileName(), l.keyPath("changes[" + std::to_string(i) + "]"));
-    LightChange value;
-    if(change.has("at"))
-    {
-      if(change.has("from") || change.has("to"))
-        change.fail("at", "a step has 'at'; a drift has 'from' and 'to', not both");
-      value.from = value.to = change.require<float>("at");
-    }
-    else
-    {
-      value.from = change.require<float>("from");
-      value.to = change.require<float>("to");
-    }
-    value.brightness = change.get<float>("brightness", -1.f);
-    value.kelvin = change.get<float>("kelvin", -1.f);
-    if(change.has("brightness") && !(value.brightness > 0.f))
-      change.fail("brightness", "must be positive (relative to the nominal light)");
-    if(change.has("kelvin") && !(value.kelvin > 0.f))
-      change.fail("kelvin", "must be positive");
-    change.finish();
-    schedule.changes.push_back(value);
-  }
+  l.eachElement("changes", "{\"at\" or \"from\"/\"to\", \"brightness\", \"kelvin\"}",
+                [&](Reader& change)
+                {
+                  LightChange value;
+                  if(change.has("at"))
+                  {
+                    if(change.has("from") || change.has("to"))
+                      change.fail("at", "a step has 'at'; a drift has 'from' and 'to', not both");
+                    value.from = value.to = change.require<float>("at");
+                  }
+                  else
+                  {
+                    value.from = change.require<float>("from");
+                    value.to = change.require<float>("to");
+                  }
+                  value.brightness = change.get<float>("brightness", -1.f);
+                  value.kelvin = change.get<float>("kelvin", -1.f);
+                  if(change.has("brightness") && !(value.brightness > 0.f))
+                    change.fail("brightness", "must be positive (relative to the nominal light)");
+                  if(change.has("kelvin") && !(value.kelvin > 0.f))
+                    change.fail("kelvin", "must be positive");
+                  schedule.changes.push_back(value);
+                });
 }
 
 /** The spectators: counts, the path, and the crowds behind the goals. */
@@ -196,24 +205,18 @@ void people(Reader& p, PeopleSpec& spec)
   spec.walkSpeed = p.get<float>("walkSpeed", spec.walkSpeed);
   spec.minHeight = p.get<float>("minHeight", spec.minHeight);
   spec.maxHeight = p.get<float>("maxHeight", spec.maxHeight);
-  if(!p.has("crowds"))
-    return;
-  const nlohmann::json& list = p.raw("crowds");
-  if(!list.is_array())
-    p.fail("crowds", "expected an array of {\"count\", \"behind\", \"arrive\", \"leave\", \"depth\", \"width\"}");
-  for(std::size_t i = 0; i < list.size(); ++i)
-  {
-    Reader c(list[i], p.fileName(), p.keyPath("crowds[" + std::to_string(i) + "]"));
-    CrowdSpec crowd;
-    crowd.count = c.get<int>("count", crowd.count);
-    crowd.behind = c.require<float>("behind");
-    crowd.arrive = c.get<float>("arrive", crowd.arrive);
-    crowd.leave = c.get<float>("leave", crowd.leave);
-    crowd.depth = c.get<float>("depth", crowd.depth);
-    crowd.width = c.get<float>("width", crowd.width);
-    c.finish();
-    spec.crowds.push_back(crowd);
-  }
+  p.eachElement("crowds", "{\"count\", \"behind\", \"arrive\", \"leave\", \"depth\", \"width\"}",
+                [&](Reader& c)
+                {
+                  CrowdSpec crowd;
+                  crowd.count = c.get<int>("count", crowd.count);
+                  crowd.behind = c.require<float>("behind");
+                  crowd.arrive = c.get<float>("arrive", crowd.arrive);
+                  crowd.leave = c.get<float>("leave", crowd.leave);
+                  crowd.depth = c.get<float>("depth", crowd.depth);
+                  crowd.width = c.get<float>("width", crowd.width);
+                  spec.crowds.push_back(crowd);
+                });
 }
 
 /** People walk inside the room's walls and in front of the backdrop. */

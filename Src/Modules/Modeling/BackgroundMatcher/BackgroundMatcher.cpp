@@ -304,8 +304,11 @@ bool contradictsPose(const OrientationPDF& pdf, float orientation, const Backgro
 }
 
 void learnBackground(BackgroundModel& model, const BackgroundTiles& tiles, const TileHistograms& histograms,
-                     double time, const BackgroundMatcherParameters& parameters)
+                     double time, const BackgroundMatcherParameters& parameters, std::vector<double>* surprisedSince)
 {
+  const bool gate = parameters.surpriseDistance > 0.f && surprisedSince;
+  if(gate)
+    surprisedSince->resize(model.tiles.size(), -1.0);
   const std::size_t observed = std::min(tiles.tiles.size(), histograms.histograms.size());
   for(std::size_t j = 0; j < observed; ++j)
   {
@@ -314,6 +317,19 @@ void learnBackground(BackgroundModel& model, const BackgroundTiles& tiles, const
     if(isEmpty(seen) || index < 0 || index >= model.size())
       continue;
     LearnedTile& tile = model.tiles[static_cast<std::size_t>(index)];
+    if(gate && tile.learned)
+    {
+      double& since = (*surprisedSince)[static_cast<std::size_t>(index)];
+      if(histogramDistance(parameters.distance, seen, tile.histogram) <= parameters.surpriseDistance)
+        since = -1.0;
+      else
+      {
+        if(since < 0.0)
+          since = time;
+        if(time - since < parameters.lastingAfter)
+          continue;
+      }
+    }
     // The plain mean of the first 1 / learningRate observations, a running average after.
     const float rate = std::max(parameters.learningRate, 1.f / static_cast<float>(tile.timesSeen + 1));
     float sum = 0.f;
@@ -399,7 +415,7 @@ void BackgroundMatcher::update()
   *orientationPDF = matchBackground(model, *backgroundWall, *backgroundTiles, *tileHistograms, *parameters);
   if(mayLearn())
   {
-    learnBackground(model, *backgroundTiles, *tileHistograms, frameInfo->time, *parameters);
+    learnBackground(model, *backgroundTiles, *tileHistograms, frameInfo->time, *parameters, &surprisedSince);
     *backgroundModel = model;
     unsaved = true;
   }

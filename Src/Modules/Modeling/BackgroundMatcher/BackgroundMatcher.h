@@ -55,6 +55,12 @@ struct BackgroundMatcherParameters
   float minInformativeness = 0.3f;
   float maxMirroredProbability = 0.2f;
   float maxPeakDeviation = 0.7853982f; // rad
+  // People who stand in front of the background for a while must not become it; a lasting
+  // change of the venue must. An observation farther than surpriseDistance from its learned
+  // tile is a surprise and is not learned until the tile has surprised for lastingAfter
+  // seconds without a break (an unsurprising look at it ends the stretch). 0: off.
+  float surpriseDistance = 0.f;
+  float lastingAfter = 120.f; // s
 
   // Persistence. "" means Locations/<location>/backgroundModel.json below the config
   // root; a relative path is relative to the config root.
@@ -66,7 +72,7 @@ struct BackgroundMatcherParameters
 TESSERA_SERIALIZE(BackgroundMatcherParameters, distance, occlusionPenalty, ringSkipPenalty, maxShift, temperature,
                   minTiles, hierarchical, coarseFactor, coarseCandidates, mirrorWindow, learningRate, learnedAfter,
                   minPoseValidity, minSideConfidence, minInformativeness, maxMirroredProbability, maxPeakDeviation,
-                  modelFile, loadModel, saveModel, saveInterval)
+                  surpriseDistance, lastingAfter, modelFile, loadModel, saveModel, saveInterval)
 
 /**
  * The density over orientation that the observed tiles give against the model, seen from
@@ -79,9 +85,14 @@ OrientationPDF matchBackground(const BackgroundModel& model, const BackgroundWal
 /** Whether `pdf` contradicts the pose estimate `orientation` (see the parameters). */
 bool contradictsPose(const OrientationPDF& pdf, float orientation, const BackgroundMatcherParameters& parameters);
 
-/** Running average of every observed tile into the model tile it shows at tiles.robotPose. */
+/**
+ * Running average of every observed tile into the model tile it shows at tiles.robotPose.
+ * With parameters.surpriseDistance, `surprisedSince` (one time a tile, negative: not
+ * surprised; resized to the model) holds when each tile's current stretch of surprises began.
+ */
 void learnBackground(BackgroundModel& model, const BackgroundTiles& tiles, const TileHistograms& histograms,
-                     double time, const BackgroundMatcherParameters& parameters);
+                     double time, const BackgroundMatcherParameters& parameters,
+                     std::vector<double>* surprisedSince = nullptr);
 
 class BackgroundMatcher : public Module
 {
@@ -115,6 +126,7 @@ private:
   bool started = false;
   bool mayOverwrite = false; // a bad file found at start is never overwritten
   bool unsaved = false;
+  std::vector<double> surprisedSince; // per tile, for the surprise gate (learnBackground)
   double lastSave = 0.0;
 };
 } // namespace tessera
