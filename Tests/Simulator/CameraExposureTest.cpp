@@ -48,8 +48,8 @@ TEST(CameraExposure, SrgbCurveIsTheStandardOne)
   // IEC 61966-2-1 by hand: level 118 -> ((118/255 + 0.055) / 1.055)^2.4 = 0.49076^2.4 = 0.18116.
   EXPECT_NEAR(srgbToLinear(118.f), 0.18116f, 2e-5f);
   EXPECT_NEAR(srgbToLinear(10.f), 10.f / 255.f / 12.92f, 1e-7f);
-  EXPECT_NEAR(linearToSrgb(0.18116f), 118.f, 1e-3f);
-  EXPECT_EQ(linearToSrgb(2.f), 255.f); // clipped at full scale
+  EXPECT_NEAR(linearToSrgb(0.18116f), 118.f, 5e-3f); // 0.18116 is rounded to 5e-6, about 2.5e-3 levels
+  EXPECT_NEAR(linearToSrgb(2.f), 255.f, 1e-3f);      // clipped at full scale
 }
 
 TEST(CameraExposure, UnitGainsLeaveEveryLevelAlone)
@@ -72,11 +72,12 @@ TEST(CameraExposure, StepOfBrightnessConvergesWithinTheReactionTime)
   const std::uint8_t card = 118; // linear 0.18116 (above)
   double time = 0.0;
   // Settle under the nominal light: level 110 is linear ((110/255 + 0.055) / 1.055)^2.4 = 0.15593,
-  // so the exposure settles at 0.15593 / 0.18116 = 0.8607.
+  // so the exposure settles at 0.15593 / 0.18116 = 0.8607, within the band in which the frame
+  // rounds to level 110: +-0.5 level is +-0.5 * 2.4 / (110 + 0.055 * 255) = +-0.97 % of the gain.
   for(int i = 0; i < 150; ++i, time += frameTime)
     camera.update(shoot(card, Eigen::Vector3f::Ones(), camera), time);
   EXPECT_NEAR(meanLuma(shoot(card, Eigen::Vector3f::Ones(), camera)), 110.0, 0.51);
-  EXPECT_NEAR(camera.exposureGain(), 0.8607f, 0.006f);
+  EXPECT_NEAR(camera.exposureGain(), 0.8607f, 0.0085f);
 
   // The lights go up by 30 %: the (logarithmic) error ln 1.3 = 0.26236 decays as exp(-3 t / 0.5 s).
   const Eigen::Vector3f brighter = Eigen::Vector3f::Constant(1.3f);
@@ -121,9 +122,11 @@ TEST(CameraExposure, WhiteBalanceNeutralisesTheCastOfAWarmLamp)
   const Image balanced = shoot(card, warm, camera);
   EXPECT_NEAR(balanced.u(0, 0), 128, 1);
   EXPECT_NEAR(balanced.v(0, 0), 128, 1);
-  // The balance undoes the lamp's colour: red and blue gains are green's over theirs.
-  EXPECT_NEAR(camera.whiteBalance().x(), warm.y() / warm.x(), 0.02f);
-  EXPECT_NEAR(camera.whiteBalance().z(), warm.y() / warm.z(), 0.03f);
+  // The balance undoes the lamp's colour: red and blue gains are green's over theirs, to within
+  // what U and V rounded to +-1 allow: 1.402 levels of red (2.7 % of the linear value at level
+  // 110) and 1.772 of blue (3.4 %).
+  EXPECT_NEAR(camera.whiteBalance().x(), warm.y() / warm.x(), 0.027f * warm.y() / warm.x());
+  EXPECT_NEAR(camera.whiteBalance().z(), warm.y() / warm.z(), 0.034f * warm.y() / warm.z());
   EXPECT_NEAR(meanLuma(balanced), settings.targetLuma, 1.5);
 }
 

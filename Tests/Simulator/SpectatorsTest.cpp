@@ -115,10 +115,15 @@ TEST(Spectators, SceneKeysAreCheckedStrictly)
 {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "tessera-spectators-test";
   std::filesystem::create_directories(dir);
+  // `extra` goes in front of the scene's keys; a key the scene has already ("light", "camera") replaces its line.
   auto load = [&](const std::string& extra)
   {
     std::ifstream in(TESSERA_SOURCE_DIR "/Scenes/Lab2012.json");
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string key = extra.substr(0, extra.find(':'));
+    const std::size_t existing = text.find("\n  " + key + ":");
+    if(existing != std::string::npos)
+      text.erase(existing + 1, text.find('\n', existing + 1) - existing);
     text.insert(text.find('{') + 1, extra);
     const std::filesystem::path file = dir / "Scene.json";
     std::ofstream(file) << text;
