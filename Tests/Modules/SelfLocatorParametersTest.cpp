@@ -40,6 +40,7 @@ TEST(SelfLocatorParameters, TheFileIsOneFlatObjectWithEveryKeyOnce)
                                      "orientationFloor",
                                      "orientationWindow",
                                      "maxCompassDeviation",
+                                     "minSideTrust",
                                      "sideWindow",
                                      "compassSideGain",
                                      "compassReliability",
@@ -56,9 +57,10 @@ TEST(SelfLocatorParameters, TheFileIsOneFlatObjectWithEveryKeyOnce)
                                      "clusterRadius",
                                      "clusterAngle",
                                      "keepClusterRatio",
+                                     "confirmFrames",
                                      "validityRate",
                                      "minValidity"};
-  ASSERT_EQ(format.size(), 44u);
+  ASSERT_EQ(format.size(), 46u);
   const SelfLocatorParameters defaults;
   const nlohmann::json flat = defaults;
   std::set<std::string> keys;

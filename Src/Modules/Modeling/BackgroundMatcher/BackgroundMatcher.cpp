@@ -3,6 +3,9 @@
 #include "Libs/Colour/HistogramCoarsening.h"
 #include "Libs/Matching/RingAlignment.h"
 #include "Libs/Math/Angle.h"
+#include "Modules/Modeling/BackgroundMatcher/SideTrust.h"
+
+#include "Framework/ConfigError.h"
 
 #include <algorithm>
 #include <iostream>
@@ -292,15 +295,35 @@ OrientationPDF matchBackground(const BackgroundModel& model, const BackgroundWal
   pdf.mirroredProbability = mirroredProbability(pdf.density, estimate.rotation, parameters.mirrorWindow);
   pdf.informativeness = informativeness(pdf.density);
   pdf.tilesUsed = static_cast<int>(observed);
+  pdf.sideTrust = sideTrust(model, wall, tiles, histograms, parameters.distance).trust;
   pdf.isValid = true;
   return pdf;
 }
 
 bool contradictsPose(const OrientationPDF& pdf, float orientation, const BackgroundMatcherParameters& parameters)
 {
-  return pdf.isValid && pdf.informativeness >= parameters.minInformativeness &&
-         (pdf.mirroredProbability > parameters.maxMirroredProbability ||
-          angleDistance(pdf.peak, orientation) > parameters.maxPeakDeviation);
+  if(!pdf.isValid || pdf.informativeness < parameters.minInformativeness)
+    return false;
+  const float deviation = angleDistance(pdf.peak, orientation);
+  if(std::min(deviation, pi - deviation) > parameters.maxPeakDeviation)
+    return true; // neither the orientation nor its mirror image: the pose is off
+  return pdf.sideTrust >= parameters.minSideTrust &&
+         (pdf.mirroredProbability > parameters.maxMirroredProbability || deviation > parameters.maxPeakDeviation);
+}
+
+void BackgroundMatcherParameters::validate() const
+{
+  auto within = [](const char* key, float value, float low, float high)
+  {
+    if(!(value >= low && value <= high))
+      throw ConfigError(std::string("backgroundMatcher: '") + key + "' must lie in [" + std::to_string(low) + ", " +
+                        std::to_string(high) + "], not " + std::to_string(value));
+  };
+  within("minSideConfidence", minSideConfidence, 0.f, 1.f);
+  within("minInformativeness", minInformativeness, 0.f, 2.f); // above 1: never contradicts
+  within("maxMirroredProbability", maxMirroredProbability, 0.f, 1.f);
+  within("maxPeakDeviation", maxPeakDeviation, 0.f, pi);
+  within("minSideTrust", minSideTrust, 0.f, 1.f);
 }
 
 void learnBackground(BackgroundModel& model, const BackgroundTiles& tiles, const TileHistograms& histograms,
@@ -340,6 +363,7 @@ BackgroundMatcher::~BackgroundMatcher()
 
 void BackgroundMatcher::initialize()
 {
+  parameters->validate();
   const Config& configuration = config();
   if(parameters->modelFile.empty())
     file = configuration.root() / "Locations" / configuration.selection().location / "backgroundModel.json";

@@ -8,7 +8,9 @@
 // the other hypothesis of the symmetric field), giving a density over 360 degrees.
 // Learning: while the localization is confident (RobotPose, SideConfidence) and the
 // matcher does not contradict the pose, what is seen updates the knowledge base, so it
-// follows a background that changes during a game.
+// follows a background that changes during a game. The matcher contradicts the pose's
+// side only where it is trusted to tell the sides apart (SideTrust): a half-learned ring
+// that favours the mirror image must not stop the robot from learning the rest.
 // Persistence: the knowledge base is loaded at start and saved, atomically, per location.
 #pragma once
 
@@ -50,11 +52,13 @@ struct BackgroundMatcherParameters
   int learnedAfter = 5;       // observations before a tile is evidence
   float minPoseValidity = 0.5f;
   float minSideConfidence = 0.9f;
-  // The matcher contradicts the pose if its density is informative enough and puts more
-  // than this on the mirrored orientation, or its peak further than maxPeakDeviation away.
+  // The matcher contradicts the pose if its density is informative enough and, trusted at
+  // least minSideTrust, puts more than maxMirroredProbability on the mirrored orientation,
+  // or peaks further than maxPeakDeviation from both the orientation and its opposite.
   float minInformativeness = 0.3f;
   float maxMirroredProbability = 0.2f;
   float maxPeakDeviation = 0.7853982f; // rad
+  float minSideTrust = 0.2f;           // 0..1
 
   // Persistence. "" means Locations/<location>/backgroundModel.json below the config
   // root; a relative path is relative to the config root.
@@ -62,11 +66,14 @@ struct BackgroundMatcherParameters
   bool loadModel = true;
   bool saveModel = false;    // on the robot: true; in simulations and tests the source tree stays clean
   float saveInterval = 30.f; // s between saves while learning; the last one is saved at the end
+
+  /** Throws ConfigError naming the key of a value out of its range. */
+  void validate() const;
 };
 TESSERA_SERIALIZE(BackgroundMatcherParameters, distance, occlusionPenalty, ringSkipPenalty, maxShift, temperature,
                   minTiles, hierarchical, coarseFactor, coarseCandidates, mirrorWindow, learningRate, learnedAfter,
                   minPoseValidity, minSideConfidence, minInformativeness, maxMirroredProbability, maxPeakDeviation,
-                  modelFile, loadModel, saveModel, saveInterval)
+                  minSideTrust, modelFile, loadModel, saveModel, saveInterval)
 
 /**
  * The density over orientation that the observed tiles give against the model, seen from

@@ -1,12 +1,26 @@
 #include "Modules/Modeling/SelfLocator/ParticleClusters.h"
 
+#include "Framework/ConfigError.h"
 #include "Libs/Math/Angle.h"
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace tessera
 {
+void ClusterParameters::validate() const
+{
+  if(!(clusterRadius > 0.f))
+    throw ConfigError("selfLocator: 'clusterRadius' must be > 0, not " + std::to_string(clusterRadius));
+  if(!(clusterAngle > 0.f && clusterAngle <= pi))
+    throw ConfigError("selfLocator: 'clusterAngle' must lie in (0, pi], not " + std::to_string(clusterAngle));
+  if(!(keepClusterRatio >= 1.f))
+    throw ConfigError("selfLocator: 'keepClusterRatio' must be at least 1, not " + std::to_string(keepClusterRatio));
+  if(confirmFrames < 1)
+    throw ConfigError("selfLocator: 'confirmFrames' must be at least 1, not " + std::to_string(confirmFrames));
+}
+
 ParticleClusters::ParticleClusters(const ClusterParameters& parameters)
     : parameters(parameters), radiusSquared(parameters.clusterRadius * parameters.clusterRadius),
       cosine(std::cos(parameters.clusterAngle))
@@ -67,7 +81,7 @@ Pose2f ParticleClusters::meanNear(const std::vector<Particle>& samples, const Po
   return mean;
 }
 
-PoseEstimate ParticleClusters::estimate(std::vector<Particle>& samples, const std::optional<Pose2f>& lastEstimate) const
+PoseEstimate ParticleClusters::estimate(std::vector<Particle>& samples, const std::optional<Pose2f>& lastEstimate)
 {
   for(Particle& particle : samples)
     particle.heading = {std::cos(particle.pose.rotation), std::sin(particle.pose.rotation)};
@@ -86,8 +100,17 @@ PoseEstimate ParticleClusters::estimate(std::vector<Particle>& samples, const st
     }
   }
   Pose2f centre = samples[best].pose;
-  if(lastEstimate && massNear(samples, *lastEstimate) * parameters.keepClusterRatio >= bestMass)
+  if(!lastEstimate)
+    outweighed = 0;
+  else if(massNear(samples, *lastEstimate) * parameters.keepClusterRatio >= bestMass)
+  {
+    outweighed = 0;
     centre = *lastEstimate;
+  }
+  else if(++outweighed < parameters.confirmFrames)
+    centre = *lastEstimate;
+  else
+    outweighed = 0;
   centre = meanNear(samples, centre, nullptr);
   PoseEstimate estimate;
   estimate.mean = meanNear(samples, centre, &estimate.covariance);

@@ -38,7 +38,9 @@ void SelfLocator::initialize()
   if(!(p.side.compassReliability > 0.5f && p.side.compassReliability < 1.f))
     throw ConfigError("selfLocator: 'compassReliability' must lie between 0.5 and 1 (exclusive), not " +
                       std::to_string(p.side.compassReliability));
+  p.compass.validate();
   compassModel = CompassModel(p.compass);
+  p.clusters.validate();
   clusters = ParticleClusters(p.clusters);
   side = SideBelief(p.side);
 }
@@ -185,7 +187,7 @@ float SelfLocator::weigh(const Observations& o, bool compass)
 {
   const ParticleFilterParameters& p = parameters->filter;
   if(compass)
-    compassModel.prepare(orientationPDF->density);
+    compassModel.prepare(*orientationPDF);
 
   std::vector<double> logLikelihoods(samples.size(), 0.0);
   double maxLog = -std::numeric_limits<double>::infinity();
@@ -251,7 +253,7 @@ void SelfLocator::believeSide(const std::optional<Pose2f>& previous, Pose2f mean
   // INITIAL, walking itself in READY, placed there in SET), so the compass may not argue:
   // a not yet learned ring turned robots at the start, and then learned the wrong side.
   if(compass && gameState->phase == GamePhase::playing)
-    side.observeCompass(orientationPDF->density, mean.rotation);
+    side.observeCompass(compassModel.evidence(), mean.rotation);
   if(side.estimateMirrored())
   {
     // The compass has outweighed what was known: the truth is the mirror image.
@@ -326,7 +328,7 @@ void SelfLocator::resample(int replaced, const Observations& o, bool compass)
   while(scratch.size() < n)
   {
     const Pose2f pose =
-        drawFromPercepts(o, field(), parameters->percepts, compass ? &orientationPDF->density : nullptr, random);
+        drawFromPercepts(o, field(), parameters->percepts, compass ? &compassModel.evidence() : nullptr, random);
     scratch.push_back({preferSide(pose, compass), 1.f});
   }
   for(Particle& particle : scratch)
