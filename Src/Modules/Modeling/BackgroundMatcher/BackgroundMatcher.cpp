@@ -5,7 +5,7 @@
 #include "Libs/Math/Angle.h"
 #include "Modules/Modeling/BackgroundMatcher/SideTrust.h"
 
-#include "Framework/ConfigError.h"
+#include "Framework/ConfigRange.h"
 
 #include <algorithm>
 #include <iostream>
@@ -313,17 +313,12 @@ bool contradictsPose(const OrientationPDF& pdf, float orientation, const Backgro
 
 void BackgroundMatcherParameters::validate() const
 {
-  auto within = [](const char* key, float value, float low, float high)
-  {
-    if(!(value >= low && value <= high))
-      throw ConfigError(std::string("backgroundMatcher: '") + key + "' must lie in [" + std::to_string(low) + ", " +
-                        std::to_string(high) + "], not " + std::to_string(value));
-  };
-  within("minSideConfidence", minSideConfidence, 0.f, 1.f);
-  within("minInformativeness", minInformativeness, 0.f, 2.f); // above 1: never contradicts
-  within("maxMirroredProbability", maxMirroredProbability, 0.f, 1.f);
-  within("maxPeakDeviation", maxPeakDeviation, 0.f, pi);
-  within("minSideTrust", minSideTrust, 0.f, 1.f);
+  const char* file = "backgroundMatcher";
+  requireWithin(file, "minSideConfidence", minSideConfidence, 0.f, 1.f);
+  requireWithin(file, "minInformativeness", minInformativeness, 0.f, 2.f); // above 1: never contradicts
+  requireWithin(file, "maxMirroredProbability", maxMirroredProbability, 0.f, 1.f);
+  requireWithin(file, "maxPeakDeviation", maxPeakDeviation, 0.f, pi);
+  requireWithin(file, "minSideTrust", minSideTrust, 0.f, 1.f);
 }
 
 void learnBackground(BackgroundModel& model, const BackgroundTiles& tiles, const TileHistograms& histograms,

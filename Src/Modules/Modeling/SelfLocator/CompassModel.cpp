@@ -2,27 +2,20 @@
 
 #include "Libs/Math/Angle.h"
 
-#include "Framework/ConfigError.h"
+#include "Framework/ConfigRange.h"
 
 #include <algorithm>
 #include <cmath>
-#include <string>
 
 namespace tessera
 {
 void CompassParameters::validate() const
 {
-  auto within = [](const char* key, float value, float low, float high)
-  {
-    if(!(value >= low && value <= high))
-      throw ConfigError(std::string("selfLocator: '") + key + "' must lie in [" + std::to_string(low) + ", " +
-                        std::to_string(high) + "], not " + std::to_string(value));
-  };
-  within("minInformativeness", minInformativeness, 0.f, 1.f);
-  within("orientationFloor", orientationFloor, 0.f, 1.f);
-  within("orientationWindow", orientationWindow, 0.f, pi);
-  within("maxCompassDeviation", maxCompassDeviation, 0.f, pi);
-  within("minSideTrust", minSideTrust, 0.f, 1.f);
+  requireWithin("selfLocator", "minInformativeness", minInformativeness, 0.f, 1.f);
+  requireWithin("selfLocator", "orientationFloor", orientationFloor, 0.f, 1.f);
+  requireWithin("selfLocator", "orientationWindow", orientationWindow, 0.f, pi);
+  requireWithin("selfLocator", "maxCompassDeviation", maxCompassDeviation, 0.f, pi);
+  requireWithin("selfLocator", "minSideTrust", minSideTrust, 0.f, 1.f);
 }
 
 CompassModel::CompassModel(const CompassParameters& parameters) : parameters(parameters) {}

@@ -1,6 +1,6 @@
 #include "Modules/Modeling/SelfLocator/ParticleClusters.h"
 
-#include "Framework/ConfigError.h"
+#include "Framework/ConfigRange.h"
 #include "Libs/Math/Angle.h"
 
 #include <algorithm>
@@ -11,12 +11,9 @@ namespace tessera
 {
 void ClusterParameters::validate() const
 {
-  if(!(clusterRadius > 0.f))
-    throw ConfigError("selfLocator: 'clusterRadius' must be > 0, not " + std::to_string(clusterRadius));
-  if(!(clusterAngle > 0.f && clusterAngle <= pi))
-    throw ConfigError("selfLocator: 'clusterAngle' must lie in (0, pi], not " + std::to_string(clusterAngle));
-  if(!(keepClusterRatio >= 1.f))
-    throw ConfigError("selfLocator: 'keepClusterRatio' must be at least 1, not " + std::to_string(keepClusterRatio));
+  requireWithin("selfLocator", "clusterRadius", clusterRadius, 1e-3f, 10.f);
+  requireWithin("selfLocator", "clusterAngle", clusterAngle, 1e-3f, pi);
+  requireWithin("selfLocator", "keepClusterRatio", keepClusterRatio, 1.f, 1e3f);
   if(confirmFrames < 1)
     throw ConfigError("selfLocator: 'confirmFrames' must be at least 1, not " + std::to_string(confirmFrames));
 }
