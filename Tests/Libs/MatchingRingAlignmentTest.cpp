@@ -1,8 +1,14 @@
-// The ring alignment DP on cases small enough to work out by hand.
+// The ring alignment DP on cases small enough to work out by hand, and on random ones
+// against an enumeration of every alignment.
 #include "Libs/Matching/RingAlignment.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <span>
 #include <vector>
 
 using namespace tessera;
@@ -118,4 +124,100 @@ TEST(RingAlignment, RejectsMismatchedSizes)
   run.costs.pop_back();
   std::vector<float> costs(columns, 0.f);
   EXPECT_THROW(addAlignmentCosts(run, columns, penalties, costs), std::invalid_argument);
+}
+
+namespace
+{
+/**
+ * The cheapest alignment at offset d by trying every one: each tile occluded or matched at
+ * a drift in [-maxShift, maxShift], a match never left of the one before it (the header's
+ * rule, between neighbouring tiles, the last match's drift carried over occlusions), the
+ * cost summed tile by tile as (so far + drift change) + match. Exponential: small cases only.
+ */
+float cheapestByEnumeration(const ObservedRun& run, int ringColumns, const AlignmentPenalties& p, int d)
+{
+  const int m = run.size();
+  auto wrap = [ringColumns](int c) { return ((c % ringColumns) + ringColumns) % ringColumns; };
+  std::vector<int> unwrapped(static_cast<std::size_t>(m));
+  for(int j = 0; j < m; ++j)
+    unwrapped[j] = j == 0 ? wrap(run.expectedColumns[0])
+                          : unwrapped[j - 1] + wrap(run.expectedColumns[j] - run.expectedColumns[j - 1]);
+  float best = std::numeric_limits<float>::infinity();
+  auto visit = [&](auto&& self, int j, int lastDrift, float soFar) -> void
+  {
+    if(j == m)
+    {
+      best = std::min(best, soFar);
+      return;
+    }
+    self(self, j + 1, lastDrift, soFar + p.occlusion);
+    const int gap = j == 0 ? ringColumns : unwrapped[j] - unwrapped[j - 1];
+    for(int s = -p.maxShift; s <= p.maxShift; ++s)
+      if(gap + s - lastDrift >= 0)
+      {
+        const float match = run.costs[static_cast<std::size_t>(j * ringColumns + wrap(unwrapped[j] + d + s))];
+        self(self, j + 1, s, soFar + p.ringSkip * static_cast<float>(std::abs(s - lastDrift)) + match);
+      }
+  };
+  visit(visit, 0, 0, 0.f);
+  return best;
+}
+} // namespace
+
+TEST(RingAlignment, EqualsTheCheapestOfAllAlignmentsTriedOneByOne)
+{
+  // Random runs (neighbours 0..2 columns apart, some costs infinite or equal), every
+  // offset and a few chosen ones, with and without backtracking: the DP's cost must be
+  // exactly the enumeration's, and the alignment it backtracks must be one of that cost.
+  std::mt19937 random(20);
+  std::uniform_real_distribution<float> unit(0.f, 1.f);
+  for(int trial = 0; trial < 400; ++trial)
+  {
+    const int ringColumns = 5 + static_cast<int>(random() % 8);
+    const int m = 1 + static_cast<int>(random() % 6);
+    const AlignmentPenalties p{unit(random), 0.3f * unit(random), static_cast<int>(random() % 3)};
+    ObservedRun run;
+    int column = static_cast<int>(random() % ringColumns);
+    for(int j = 0; j < m; ++j)
+      run.expectedColumns.push_back(column = (column + static_cast<int>(random() % 3)) % ringColumns);
+    for(int k = 0; k < m * ringColumns; ++k)
+      run.costs.push_back(random() % 30 == 0   ? std::numeric_limits<float>::infinity()
+                          : random() % 10 == 0 ? 0.5f
+                                               : unit(random));
+    std::vector<int> offsets;
+    if(trial % 3 == 0)
+      for(int d = 0; d < ringColumns; ++d)
+        if(random() % 2)
+          offsets.push_back(d);
+    std::vector<float> costs(static_cast<std::size_t>(ringColumns), 0.f);
+    std::vector<int> matched(static_cast<std::size_t>(m * ringColumns), -2);
+    addAlignmentCosts(run, ringColumns, p, costs, offsets, trial % 2 ? std::span<int>(matched) : std::span<int>());
+    for(int d = 0; d < ringColumns; ++d)
+    {
+      const bool evaluated = offsets.empty() || std::find(offsets.begin(), offsets.end(), d) != offsets.end();
+      const float expected = evaluated ? cheapestByEnumeration(run, ringColumns, p, d) : 0.f;
+      ASSERT_EQ(costs[static_cast<std::size_t>(d)], expected) << "trial " << trial << ", offset " << d;
+      if(trial % 2 == 0 || !evaluated || !std::isfinite(expected))
+        continue;
+      // The backtracked alignment, costed as the enumeration costs it.
+      float cost = 0.f;
+      int lastDrift = 0;
+      for(int j = 0; j < m; ++j)
+      {
+        const int c = matched[static_cast<std::size_t>(d * m + j)];
+        if(c < 0)
+        {
+          cost += p.occlusion;
+          continue;
+        }
+        int drift = c - (run.expectedColumns[static_cast<std::size_t>(j)] + d) % ringColumns;
+        drift = drift > ringColumns / 2 ? drift - ringColumns : drift < -ringColumns / 2 ? drift + ringColumns : drift;
+        ASSERT_LE(std::abs(drift), p.maxShift) << "trial " << trial << ", offset " << d << ", tile " << j;
+        cost = cost + p.ringSkip * static_cast<float>(std::abs(drift - lastDrift)) +
+               run.costs[static_cast<std::size_t>(j * ringColumns + c)];
+        lastDrift = drift;
+      }
+      EXPECT_EQ(cost, expected) << "trial " << trial << ", offset " << d;
+    }
+  }
 }

@@ -16,6 +16,64 @@ int wrap(int column, int columns)
   const int c = column % columns;
   return c < 0 ? c + columns : c;
 }
+
+constexpr int occludedMove = -1;
+
+/**
+ * One tile's DP step into drift index s, for every lane (offset) at once: the cheapest of
+ * the first `allowed` previous states (the first of equals), then match or occlusion.
+ * cost and to hold rows of `lanes` states, one a drift; drift[p] is what drifting from
+ * index p into s costs; moves (if backtracking) gets how each lane's state was reached.
+ * Branch-free, and with the number of previous states a template constant where it is
+ * small, so that the compiler makes the lane loop SIMD.
+ */
+template <int fixedAllowed, bool backtrack>
+void stepLanes(int allowed, int s, int maxShift, const float* drift, const float* cost, std::size_t lanes,
+               const float* match, float occlusion, float* to, int* moves)
+{
+  const int n = fixedAllowed > 0 ? fixedAllowed : allowed;
+  for(std::size_t lane = 0; lane < lanes; ++lane)
+  {
+    float bestBefore = std::numeric_limits<float>::infinity();
+    int bestPrevious = maxShift; // drift 0, if no previous drift may come before
+    for(int previous = 0; previous < n; ++previous)
+    {
+      const float before = cost[static_cast<std::size_t>(previous) * lanes + lane] + drift[previous];
+      const int better = -static_cast<int>(before < bestBefore); // all ones where better
+      bestPrevious = (bestPrevious & ~better) | (previous & better);
+      bestBefore = before < bestBefore ? before : bestBefore;
+    }
+    const float matched = match[lane] + bestBefore;
+    const float occluded = cost[static_cast<std::size_t>(s) * lanes + lane] + occlusion;
+    to[lane] = std::min(matched, occluded);
+    if constexpr(backtrack)
+    {
+      const int isMatch = -static_cast<int>(matched <= occluded);
+      moves[lane] = (bestPrevious & isMatch) | (occludedMove & ~isMatch);
+    }
+  }
+}
+
+template <bool backtrack>
+void stepLanes(int allowed, int s, int maxShift, const float* drift, const float* cost, std::size_t lanes,
+               const float* match, float occlusion, float* to, int* moves)
+{
+  switch(allowed)
+  {
+  case 1:
+    return stepLanes<1, backtrack>(allowed, s, maxShift, drift, cost, lanes, match, occlusion, to, moves);
+  case 2:
+    return stepLanes<2, backtrack>(allowed, s, maxShift, drift, cost, lanes, match, occlusion, to, moves);
+  case 3:
+    return stepLanes<3, backtrack>(allowed, s, maxShift, drift, cost, lanes, match, occlusion, to, moves);
+  case 4:
+    return stepLanes<4, backtrack>(allowed, s, maxShift, drift, cost, lanes, match, occlusion, to, moves);
+  case 5:
+    return stepLanes<5, backtrack>(allowed, s, maxShift, drift, cost, lanes, match, occlusion, to, moves);
+  default:
+    return stepLanes<0, backtrack>(allowed, s, maxShift, drift, cost, lanes, match, occlusion, to, moves);
+  }
+}
 } // namespace
 
 void addAlignmentCosts(const ObservedRun& run, int columns, const AlignmentPenalties& penalties,
@@ -62,63 +120,79 @@ void addAlignmentCosts(const ObservedRun& run, int columns, const AlignmentPenal
       drift[static_cast<std::size_t>(s * shifts + previous)] =
           penalties.ringSkip * static_cast<float>(std::abs(s - previous));
 
-  // cost[s]: the cheapest alignment of the tiles so far whose last match drifted by s
-  // (or, before any match, s = 0): the state of a stereo DP over disparities.
-  std::vector<float> cost(static_cast<std::size_t>(shifts));
-  std::vector<float> next(static_cast<std::size_t>(shifts));
-  // How each state was reached: the previous drift's index for a match, occluded for none.
-  constexpr signed char occludedMove = -1;
-  std::vector<signed char> moves(backtrack ? static_cast<std::size_t>(m * shifts) : 0);
+  // The offsets are independent DPs over the same tiles: each offset is a lane, and every
+  // step runs over all lanes at once (stepLanes, which the compiler makes SIMD), doing for
+  // each lane exactly the additions and comparisons, in the same order, that one offset's
+  // DP on its own does. Lanes are padded to a multiple of 8 so no loop needs a remainder.
   const int count = offsets.empty() ? columns : static_cast<int>(offsets.size());
+  const std::size_t lanes = (static_cast<std::size_t>(count) + 7) / 8 * 8;
+  std::vector<int> laneOffset(lanes, 0);
+  for(int i = 0; i < count; ++i)
+    laneOffset[static_cast<std::size_t>(i)] = offsets.empty() ? i : wrap(offsets[static_cast<std::size_t>(i)], columns);
+
+  // cost[s * lanes + lane]: the cheapest alignment of the tiles so far whose last match
+  // drifted by s - maxShift (or, before any match, by 0): the state of a stereo DP over
+  // disparities.
+  std::vector<float> cost(static_cast<std::size_t>(shifts) * lanes, infinity);
+  std::fill_n(cost.begin() + static_cast<std::ptrdiff_t>(maxShift * lanes), lanes, 0.f);
+  std::vector<float> next(cost.size());
+  // Per tile and drift, the match cost each lane reads (ring column firstColumn + d + s).
+  std::vector<float> laneMatchCost(static_cast<std::size_t>(shifts) * lanes, 0.f);
+  // How each state was reached, moves[(j * shifts + s) * lanes + lane]: the previous
+  // drift's index for a match, occludedMove for none.
+  std::vector<int> moves(backtrack ? static_cast<std::size_t>(m * shifts) * lanes : 0);
+  for(int j = 0; j < m; ++j)
+  {
+    const float* matchCost = run.costs.data() + static_cast<std::size_t>(j) * columns;
+    for(int s = 0; s < shifts; ++s)
+    {
+      float* const to = laneMatchCost.data() + static_cast<std::size_t>(s) * lanes;
+      const int first = columnAt(firstColumn[j] + s);
+      if(offsets.empty()) // lane d reads column first + d: the row rotated by `first`
+        std::copy(matchCost, matchCost + first, std::copy(matchCost + first, matchCost + columns, to));
+      else
+        for(int i = 0; i < count; ++i)
+          to[i] = matchCost[columnAt(first + laneOffset[static_cast<std::size_t>(i)])];
+    }
+    // The match may not land left of the previous one: gap + s - s' >= 0.
+    const int gap = j == 0 ? columns : unwrapped[j] - unwrapped[j - 1];
+    for(int s = 0; s < shifts; ++s)
+    {
+      // Previous drifts beyond gap + s would put this match left of the previous one.
+      const int lastPrevious = std::min(shifts - 1, gap + s);
+      const float* const driftTo = drift.data() + static_cast<std::size_t>(s * shifts);
+      const float* const match = laneMatchCost.data() + static_cast<std::size_t>(s) * lanes;
+      float* const to = next.data() + static_cast<std::size_t>(s) * lanes;
+      const int allowed = lastPrevious + 1;
+      if(backtrack)
+        stepLanes<true>(allowed, s, maxShift, driftTo, cost.data(), lanes, match, penalties.occlusion, to,
+                        moves.data() + static_cast<std::size_t>(j * shifts + s) * lanes);
+      else
+        stepLanes<false>(allowed, s, maxShift, driftTo, cost.data(), lanes, match, penalties.occlusion, to, nullptr);
+    }
+    std::swap(cost, next);
+  }
+
   for(int i = 0; i < count; ++i)
   {
-    const int d = offsets.empty() ? i : wrap(offsets[static_cast<std::size_t>(i)], columns);
-    std::fill(cost.begin(), cost.end(), infinity);
-    cost[maxShift] = 0.f;
-    for(int j = 0; j < m; ++j)
+    const std::size_t lane = static_cast<std::size_t>(i);
+    const int d = laneOffset[lane];
+    // The first of the cheapest final states, as std::min_element picks it.
+    int state = 0;
+    for(int s = 1; s < shifts; ++s)
+      if(cost[static_cast<std::size_t>(s) * lanes + lane] < cost[static_cast<std::size_t>(state) * lanes + lane])
+        state = s;
+    offsetCosts[static_cast<std::size_t>(d)] += cost[static_cast<std::size_t>(state) * lanes + lane];
+    if(!backtrack)
+      continue;
+    for(int j = m - 1; j >= 0; --j)
     {
-      const float* matchCost = run.costs.data() + static_cast<std::size_t>(j) * columns;
-      // The match may not land left of the previous one: gap + s - s' >= 0.
-      const int gap = j == 0 ? columns : unwrapped[j] - unwrapped[j - 1];
-      for(int s = -maxShift; s <= maxShift; ++s)
-      {
-        float bestBefore = infinity;
-        int bestPrevious = 0;
-        const float* driftTo = drift.data() + static_cast<std::size_t>((s + maxShift) * shifts);
-        // Previous drifts beyond gap + s would put this match left of the previous one.
-        const int lastPrevious = std::min(maxShift, gap + s);
-        for(int previous = -maxShift; previous <= lastPrevious; ++previous)
-        {
-          const float before = cost[previous + maxShift] + driftTo[previous + maxShift];
-          if(before < bestBefore)
-          {
-            bestBefore = before;
-            bestPrevious = previous;
-          }
-        }
-        const float matched = matchCost[columnAt(firstColumn[j] + d + s + maxShift)] + bestBefore;
-        const float occluded = cost[s + maxShift] + penalties.occlusion;
-        next[s + maxShift] = std::min(matched, occluded);
-        if(backtrack)
-          moves[static_cast<std::size_t>(j * shifts + s + maxShift)] =
-              matched <= occluded ? static_cast<signed char>(bestPrevious + maxShift) : occludedMove;
-      }
-      std::swap(cost, next);
-    }
-    const auto best = std::min_element(cost.begin(), cost.end());
-    offsetCosts[d] += *best;
-    if(backtrack)
-    {
-      int state = static_cast<int>(best - cost.begin());
-      for(int j = m - 1; j >= 0; --j)
-      {
-        const signed char move = moves[static_cast<std::size_t>(j * shifts + state)];
-        int& matched =
-            matchedColumns[static_cast<std::size_t>(d) * static_cast<std::size_t>(m) + static_cast<std::size_t>(j)];
-        matched = move == occludedMove ? -1 : columnAt(firstColumn[j] + d + state);
-        if(move != occludedMove)
-          state = move;
-      }
+      const int move = moves[static_cast<std::size_t>(j * shifts + state) * lanes + lane];
+      int& matched =
+          matchedColumns[static_cast<std::size_t>(d) * static_cast<std::size_t>(m) + static_cast<std::size_t>(j)];
+      matched = move == occludedMove ? -1 : columnAt(firstColumn[j] + d + state);
+      if(move != occludedMove)
+        state = move;
     }
   }
 }

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# What the compass costs on the robot's budget, in instructions a frame: for every shipped
+# venue (Scenes/*.json) a short log at 640 x 480 (simrecord, as the robot Default, Oracle
+# scenario, 12 frames of robot 2:3 walking and sweeping its head, as the regression logs
+# are made), replayed under callgrind with one profile dump a cycle, so that each frame's
+# inclusive cost of TileProjector, HistogramProvider and BackgroundMatcher::update() is
+# counted on its own. Prints mean, min and max over the frames after the first (which
+# starts the model) and their number.
+#
+#   Util/compassInstructions.sh [BIN]     BIN: the apps' folder (default Build/Release/bin)
+#
+# callgrind runs the host (x86-64) build: this kernel cannot execute 32-bit binaries, so
+# valgrind's x86 tool cannot run the NAO V4 build (which qemu-i386 runs for Make/verify-nao.sh).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+bin="$(cd "${1:-$root/Build/Release/bin}" && pwd)"
+command -v valgrind >/dev/null || { echo "compassInstructions: valgrind is not installed" >&2; exit 2; }
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+cd "$root"
+modules="TileProjector HistogramProvider BackgroundMatcher"
+printf '%-13s %-26s %-26s %-26s %-26s %s\n' venue $modules together frames
+for scene in Scenes/*.json; do
+  venue="$(basename "$scene" .json)"
+  "$bin/simrecord" "$scene" --player 2:3 --frames 12 --walk 0.25 0 0.5 --out "$work/$venue.log" \
+    --robot Default --scenario Oracle >/dev/null
+  valgrind --tool=callgrind --dump-after='tessera::Cycle::run*' --callgrind-out-file="$work/$venue.cg" \
+    "$bin/replay" "$work/$venue.log" --scenario Replay >/dev/null 2>&1
+  # One line a frame: the three modules' inclusive instructions.
+  for dump in $(ls "$work/$venue.cg".* | sort -t. -k3 -n); do
+    callgrind_annotate --inclusive=yes --threshold=100 "$dump" 2>/dev/null |
+      awk -v modules="$modules" '
+        BEGIN { n = split(modules, names, " ") }
+        { for(i = 1; i <= n; ++i) if(index($0, "tessera::" names[i] "::update() ")) { gsub(",", "", $1); cost[i] = $1 } }
+        END { for(i = 1; i <= n; ++i) printf "%d ", cost[i] + 0; print "" }'
+  done >"$work/$venue.frames"
+  # Skip the first frame; mean [min-max] in thousands of instructions.
+  awk -v venue="$venue" '
+    NR > 1 {
+      ++frames
+      total = 0
+      for(i = 1; i <= 3; ++i) { v[i] = $i; total += $i }
+      v[4] = total
+      for(i = 1; i <= 4; ++i) {
+        sum[i] += v[i]
+        if(frames == 1 || v[i] < lo[i]) lo[i] = v[i]
+        if(frames == 1 || v[i] > hi[i]) hi[i] = v[i]
+      }
+    }
+    END {
+      printf "%-13s", venue
+      for(i = 1; i <= 4; ++i) printf " %-26s", sprintf("%.0f k [%.0f-%.0f]", sum[i] / frames / 1e3, lo[i] / 1e3, hi[i] / 1e3)
+      printf " %d\n", frames
+    }' "$work/$venue.frames"
+done
