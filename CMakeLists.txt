@@ -77,6 +77,9 @@ add_dependencies(TesseraFramework TesseraRevision)
 # (helpers on representations) < Modules; Simulator and Platform use the robot code,
 # Evaluation uses all of it, Apps sit on top.
 tessera_library(TesseraLibs Src/Libs TesseraFramework)
+# sqrt without errno: the same correctly rounded results, but an instruction GCC can make
+# SIMD instead of a call it must keep for negative arguments (histogramDistances' loops).
+set_source_files_properties(Src/Libs/Colour/HistogramDistance.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 tessera_library(TesseraRepresentations Src/Representations TesseraLibs)
 tessera_library(TesseraTools Src/Tools TesseraRepresentations)
 tessera_library(TesseraModulesLib Src/Modules TesseraTools)

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # What the compass costs on the robot's budget, in instructions a frame: for every shipped
 # venue (Scenes/*.json) a short log at 640 x 480 (simrecord, as the robot Default, Oracle
-# scenario, 12 frames of robot 2:3 walking and sweeping its head, as the regression logs
+# scenario, 45 frames of robot 2:3 walking and sweeping its head, as the regression logs
 # are made), replayed under callgrind with one profile dump a cycle, so that each frame's
 # inclusive cost of TileProjector, HistogramProvider and BackgroundMatcher::update() is
-# counted on its own. Prints mean, min and max over the frames after the first (which
-# starts the model) and their number.
+# counted on its own. Prints mean, min and max over the frames after the first 15 (the
+# replay starts from an empty model; by then the tiles in view are learned, as during a
+# match) and their number.
 #
 #   Util/compassInstructions.sh [BIN]     BIN: the apps' folder (default Build/Release/bin)
 #
@@ -22,7 +23,7 @@ modules="TileProjector HistogramProvider BackgroundMatcher"
 printf '%-13s %-26s %-26s %-26s %-26s %s\n' venue $modules together frames
 for scene in Scenes/*.json; do
   venue="$(basename "$scene" .json)"
-  "$bin/simrecord" "$scene" --player 2:3 --frames 12 --walk 0.25 0 0.5 --out "$work/$venue.log" \
+  "$bin/simrecord" "$scene" --player 2:3 --frames 45 --walk 0.25 0 0.5 --out "$work/$venue.log" \
     --robot Default --scenario Oracle >/dev/null
   valgrind --tool=callgrind --dump-after='tessera::Cycle::run*' --callgrind-out-file="$work/$venue.cg" \
     "$bin/replay" "$work/$venue.log" --scenario Replay >/dev/null 2>&1
@@ -34,9 +35,9 @@ for scene in Scenes/*.json; do
         { for(i = 1; i <= n; ++i) if(index($0, "tessera::" names[i] "::update() ")) { gsub(",", "", $1); cost[i] = $1 } }
         END { for(i = 1; i <= n; ++i) printf "%d ", cost[i] + 0; print "" }'
   done >"$work/$venue.frames"
-  # Skip the first frame; mean [min-max] in thousands of instructions.
+  # Skip the first 15 frames; mean [min-max] in thousands of instructions.
   awk -v venue="$venue" '
-    NR > 1 {
+    NR > 15 {
       ++frames
       total = 0
       for(i = 1; i <= 3; ++i) { v[i] = $i; total += $i }

@@ -70,4 +70,66 @@ float histogramDistance(HistogramDistance kind, const ColourHistogram& a, const 
   }
   return l1Distance(a, b);
 }
+
+std::vector<float> binMajor(std::span<const ColourHistogram> histograms)
+{
+  const std::size_t count = histograms.size();
+  std::vector<float> bins(ColourHistogram::numberOfBins * count);
+  for(std::size_t c = 0; c < count; ++c)
+    for(std::size_t i = 0; i < ColourHistogram::numberOfBins; ++i)
+      bins[i * count + c] = histograms[c][i];
+  return bins;
+}
+
+void histogramDistances(HistogramDistance kind, const ColourHistogram& a, const float* bins, std::size_t count,
+                        float* distances)
+{
+  // Each loop over c does for histogram c what the single distance above does, bin by
+  // bin in the same order; branches became selects, so that the loops vectorize.
+  constexpr std::size_t n = ColourHistogram::numberOfBins;
+  std::vector<float> massB(kind == HistogramDistance::l1 || kind == HistogramDistance::chiSquare ? 0 : count, 0.f);
+  std::fill(distances, distances + count, 0.f);
+  float massA = 0.f;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const float ai = a[i];
+    const float* const b = bins + i * count;
+    massA += ai;
+    switch(kind)
+    {
+    case HistogramDistance::chiSquare:
+      for(std::size_t c = 0; c < count; ++c)
+      {
+        const float total = ai + b[c];
+        const float term = (ai - b[c]) * (ai - b[c]) / total;
+        distances[c] = total > 0.f ? distances[c] + term : distances[c];
+      }
+      break;
+    case HistogramDistance::bhattacharyya:
+      for(std::size_t c = 0; c < count; ++c)
+      {
+        distances[c] += std::sqrt(ai * b[c]); // the coefficient, for now
+        massB[c] += b[c];
+      }
+      break;
+    case HistogramDistance::intersection:
+      for(std::size_t c = 0; c < count; ++c)
+      {
+        distances[c] += std::min(ai, b[c]); // what the two have in common, for now
+        massB[c] += b[c];
+      }
+      break;
+    case HistogramDistance::l1:
+      for(std::size_t c = 0; c < count; ++c)
+        distances[c] += std::abs(ai - b[c]);
+      break;
+    }
+  }
+  if(kind == HistogramDistance::bhattacharyya)
+    for(std::size_t c = 0; c < count; ++c)
+      distances[c] = massA == 0.f && massB[c] == 0.f ? 0.f : std::sqrt(std::max(0.f, 1.f - distances[c]));
+  else if(kind == HistogramDistance::intersection)
+    for(std::size_t c = 0; c < count; ++c)
+      distances[c] = massA == 0.f && massB[c] == 0.f ? 0.f : std::max(0.f, 1.f - distances[c]);
+}
 } // namespace tessera

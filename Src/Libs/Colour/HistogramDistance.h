@@ -10,6 +10,8 @@
 #include "Libs/Colour/ColourHistogram.h"
 
 #include <nlohmann/json.hpp>
+#include <span>
+#include <vector>
 
 namespace tessera
 {
@@ -32,4 +34,19 @@ float l1Distance(const ColourHistogram& a, const ColourHistogram& b);
 
 /** The distance of the given kind. */
 float histogramDistance(HistogramDistance kind, const ColourHistogram& a, const ColourHistogram& b);
+
+/**
+ * The bins of `count` histograms, bin by bin: bins[i * count + c] is bin i of histogram c.
+ * The layout histogramDistances reads, so that it can take many histograms at once.
+ */
+std::vector<float> binMajor(std::span<const ColourHistogram> histograms);
+
+/**
+ * The distance of the given kind from `a` to each of the `count` histograms held bin by
+ * bin in `bins` (binMajor), into distances[0 .. count): exactly the numbers
+ * histogramDistance gives one by one (the same operations in the same order for each
+ * pair), computed for all at once in loops that the compiler makes SIMD.
+ */
+void histogramDistances(HistogramDistance kind, const ColourHistogram& a, const float* bins, std::size_t count,
+                        float* distances);
 } // namespace tessera

@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <random>
 #include <stdexcept>
+#include <vector>
 
 using namespace tessera;
 
@@ -56,6 +59,47 @@ TEST(HistogramDistance, NamesInJson)
 {
   EXPECT_EQ(nlohmann::json(HistogramDistance::bhattacharyya), "bhattacharyya");
   EXPECT_EQ(nlohmann::json("chiSquare").get<HistogramDistance>(), HistogramDistance::chiSquare);
+}
+
+TEST(HistogramDistance, ManyAtOnceAreExactlyTheOnesOneByOne)
+{
+  // Random histograms with empty ones, zero bins and equal pairs among them: the
+  // bin-by-bin form must give bit for bit what the single distance gives, for every kind.
+  std::mt19937 random(3);
+  std::uniform_real_distribution<float> unit(0.f, 1.f);
+  auto randomHistogram = [&]
+  {
+    ColourHistogram h;
+    if(random() % 8 == 0)
+      return h; // empty
+    float sum = 0.f;
+    for(float& bin : h.bins)
+      sum += bin = random() % 3 == 0 ? 0.f : unit(random);
+    for(float& bin : h.bins)
+      bin /= sum;
+    h.pixelCount = 100.f;
+    return h;
+  };
+  std::vector<ColourHistogram> others;
+  for(int c = 0; c < 37; ++c)
+    others.push_back(randomHistogram());
+  others.push_back(others.front());
+  const std::vector<float> bins = binMajor(others);
+  for(const HistogramDistance kind : {HistogramDistance::chiSquare, HistogramDistance::bhattacharyya,
+                                      HistogramDistance::intersection, HistogramDistance::l1})
+    for(int trial = 0; trial < 20; ++trial)
+    {
+      const ColourHistogram a = trial == 0 ? ColourHistogram{} : trial == 1 ? others.front() : randomHistogram();
+      std::vector<float> distances(others.size(), -1.f);
+      histogramDistances(kind, a, bins.data(), others.size(), distances.data());
+      for(std::size_t c = 0; c < others.size(); ++c)
+      {
+        const float expected = histogramDistance(kind, a, others[c]);
+        EXPECT_EQ(std::memcmp(&distances[c], &expected, sizeof(float)), 0)
+            << nlohmann::json(kind) << " trial " << trial << " histogram " << c << ": " << distances[c] << " vs "
+            << expected;
+      }
+    }
 }
 
 TEST(HistogramCoarsening, MergeWeighsByPixelCount)

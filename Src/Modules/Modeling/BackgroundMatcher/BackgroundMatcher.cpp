@@ -25,18 +25,24 @@ bool isEmpty(const ColourHistogram& histogram)
  * unlearned one is no evidence either way, so it costs what this observation costs
  * against the row's learned tiles on average: an offset gains nothing from unlearned
  * tiles over an offset at random. Nothing learned (or nothing observed): the occlusion
- * penalty everywhere.
+ * penalty everywhere. ringBins: the row's histograms bin by bin (binMajor); distances:
+ * room for one a column.
  */
-void matchCosts(const ColourHistogram& observed, std::span<const ColourHistogram> ring, std::span<const char> learned,
-                std::span<const char> needed, const BackgroundMatcherParameters& parameters, float* costs)
+void matchCosts(const ColourHistogram& observed, const float* ringBins, std::span<const char> learned,
+                std::span<const char> needed, const BackgroundMatcherParameters& parameters, float* distances,
+                float* costs)
 {
-  const std::size_t columns = ring.size();
+  const std::size_t columns = learned.size();
+  // All columns' distances at once (cheaper per column than one by one) once any is learned.
+  const bool comparable = !isEmpty(observed) && std::find(learned.begin(), learned.end(), 1) != learned.end();
+  if(comparable)
+    histogramDistances(parameters.distance, observed, ringBins, columns, distances);
   bool unlearnedNeeded = false;
   for(std::size_t c = 0; c < columns; ++c)
     if(needed.empty() || needed[c])
     {
-      if(learned[c] && !isEmpty(observed))
-        costs[c] = histogramDistance(parameters.distance, observed, ring[c]);
+      if(learned[c] && comparable)
+        costs[c] = distances[c];
       else
         unlearnedNeeded = true;
     }
@@ -45,16 +51,14 @@ void matchCosts(const ColourHistogram& observed, std::span<const ColourHistogram
   float sum = 0.f;
   int count = 0;
   for(std::size_t c = 0; c < columns; ++c)
-    if(learned[c] && !isEmpty(observed))
+    if(learned[c] && comparable)
     {
-      sum +=
-          std::min(needed.empty() || needed[c] ? costs[c] : histogramDistance(parameters.distance, observed, ring[c]),
-                   parameters.occlusionPenalty);
+      sum += std::min(distances[c], parameters.occlusionPenalty);
       ++count;
     }
   const float noEvidence = count > 0 ? sum / static_cast<float>(count) : parameters.occlusionPenalty;
   for(std::size_t c = 0; c < columns; ++c)
-    if(!learned[c] || isEmpty(observed))
+    if(!learned[c] || !comparable)
       costs[c] = noEvidence;
 }
 
@@ -64,7 +68,20 @@ struct Ring
   int columns = 0;
   std::vector<ColourHistogram> histograms;
   std::vector<char> learned;
+  std::vector<float> rowBins; // each row's histograms bin by bin (binMajor), one row after the other
 };
+
+/** The ring's rowBins from its histograms. */
+void setRowBins(Ring& ring)
+{
+  const std::size_t columns = static_cast<std::size_t>(ring.columns);
+  ring.rowBins.clear();
+  for(std::size_t start = 0; start + columns <= ring.histograms.size(); start += columns)
+  {
+    const std::vector<float> row = binMajor(std::span<const ColourHistogram>(ring.histograms.data() + start, columns));
+    ring.rowBins.insert(ring.rowBins.end(), row.begin(), row.end());
+  }
+}
 
 /** Observed tiles of one row on one level: expected column and histogram, by bearing. */
 struct RowObservation
@@ -85,6 +102,7 @@ void addRingCosts(const Ring& ring, const std::vector<RowObservation>& rows,
   const std::size_t observed = matched.size() / static_cast<std::size_t>(ring.columns);
   std::vector<int> rowMatched;
   std::vector<char> needed;
+  std::vector<float> distances(static_cast<std::size_t>(ring.columns));
   const AlignmentPenalties penalties{parameters.occlusionPenalty, parameters.ringSkipPenalty, parameters.maxShift};
   const std::size_t columns = static_cast<std::size_t>(ring.columns);
   ObservedRun run;
@@ -95,7 +113,7 @@ void addRingCosts(const Ring& ring, const std::vector<RowObservation>& rows,
       continue;
     run.expectedColumns = observation.columns;
     run.costs.assign(observation.columns.size() * columns, std::numeric_limits<float>::infinity());
-    const std::span<const ColourHistogram> ringRow(ring.histograms.data() + row * columns, columns);
+    const float* const ringBins = ring.rowBins.data() + row * columns * ColourHistogram::numberOfBins;
     const std::span<const char> learnedRow(ring.learned.data() + row * columns, columns);
     for(std::size_t j = 0; j < observation.columns.size(); ++j)
     {
@@ -108,7 +126,8 @@ void addRingCosts(const Ring& ring, const std::vector<RowObservation>& rows,
             needed[static_cast<std::size_t>(((observation.columns[j] + d + s) % ring.columns + ring.columns) %
                                             ring.columns)] = 1;
       }
-      matchCosts(observation.histograms[j], ringRow, learnedRow, needed, parameters, run.costs.data() + j * columns);
+      matchCosts(observation.histograms[j], ringBins, learnedRow, needed, parameters, distances.data(),
+                 run.costs.data() + j * columns);
     }
     if(matched.empty())
     {
@@ -138,6 +157,7 @@ void addHierarchicalCosts(const Ring& fine, const std::vector<RowObservation>& r
   coarse.columns = fine.columns / factor;
   coarse.histograms = coarsenRing(fine.histograms, fine.columns, factor);
   coarse.learned.assign(coarse.histograms.size(), 1);
+  setRowBins(coarse);
   for(std::size_t i = 0; i < fine.learned.size(); ++i)
     coarse.learned[(i / static_cast<std::size_t>(fine.columns)) * static_cast<std::size_t>(coarse.columns) +
                    (i % static_cast<std::size_t>(fine.columns)) / static_cast<std::size_t>(factor)] &= fine.learned[i];
@@ -254,6 +274,7 @@ OrientationPDF matchBackground(const BackgroundModel& model, const BackgroundWal
     ring.histograms.push_back(tile.histogram);
     ring.learned.push_back(tile.learned ? 1 : 0);
   }
+  setRowBins(ring);
 
   std::vector<RowObservation> rows(static_cast<std::size_t>(wall.rows));
   std::vector<int> ringIndices;
