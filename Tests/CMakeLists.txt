@@ -33,12 +33,19 @@ if(NOT TESSERA_ROBOT_ONLY)
                    ${CMAKE_BINARY_DIR}/Testing/Viewer ${TESSERA_VENDOR_DIR}/node_modules
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(Viewer.Browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # A real single-node Slurm (installed when missing): a 4-task sweep as a job array and its merge
+  # (Tests/Evaluation/Slurm). Label "slurm": ctest -L slurm runs it alone, -LE slurm leaves it out.
+  add_test(NAME Slurm.SingleNodeSweep
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/Evaluation/Slurm/slurmTest.sh ${CMAKE_BINARY_DIR}
+                   ${CMAKE_BINARY_DIR}/Testing/Slurm
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Slurm.SingleNodeSweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE)
 endif()
 
 # The apps' command-line convention, checked on the built executables.
 set(apps tessera tessera-graph replay)
 if(NOT TESSERA_ROBOT_ONLY)
-  list(APPEND apps logtool simshot simmatch simrecord tiledebug perceptiondebug)
+  list(APPEND apps logtool simshot simmatch simsweep simrecord tiledebug perceptiondebug)
 endif()
 tessera_test(Apps nlohmann_json::nlohmann_json)
 list(JOIN apps "," app_list)

@@ -158,7 +158,8 @@ MatchResult runMatch(const MatchSetup& setup)
     if(!std::filesystem::is_directory(setup.configRoot / kind / name))
       throw ConfigError((setup.configRoot / kind / name).string() +
                         ": no such configuration (available: " + folderNames(setup.configRoot / kind) + ")");
-  const Config config = Config::fromRoot(setup.configRoot, {setup.robot, location, setup.scenario});
+  Config config = Config::fromRoot(setup.configRoot, {setup.robot, location, setup.scenario});
+  applyChanges(setup.parameterChanges, config);
   RobotDimensions dimensions;
   config.loadInto("robotDimensions", dimensions);
 

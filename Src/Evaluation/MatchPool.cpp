@@ -63,9 +63,14 @@ private:
 [[noreturn]] void playMatch(const PoolMatch& match, Progress& progress)
 {
   int status = 0;
+  std::filesystem::path partial = match.directory;
+  partial += ".partial";
   try
   {
+    std::filesystem::remove_all(partial);
     MatchSetup setup = match.setup;
+    if(match.log)
+      setup.logDirectory = partial / "logs";
     setup.progress = [&](double simulated, double duration)
     {
       progress.duration = duration;
@@ -75,20 +80,27 @@ private:
     setup.cameraSample = cameraSamples.recorder();
     progress.state = 1;
     const MatchResult result = runMatch(setup);
-    std::filesystem::create_directories(match.directory);
-    writeJsonFile(match.directory / "match.json", matchOutcome(result, setup.statistics));
-    writeJsonFile(match.directory / "timing.json", matchTiming(result));
-    writeMatchPlots(result, setup.statistics, match.directory);
+    std::filesystem::create_directories(partial);
+    writeJsonFile(partial / "match.json", matchOutcome(result, setup.statistics));
+    writeJsonFile(partial / "timing.json", matchTiming(result));
+    writeMatchPlots(result, setup.statistics, partial);
     if(match.mcap)
-      writeMatchMcap(result, setup.statistics, match.directory / "match.mcap", setup.logDirectory);
-    writeTextFile(match.directory / "viewer.json", viewerData(result, setup.statistics, cameraSamples).dump());
+      writeMatchMcap(result, setup.statistics, partial / "match.mcap", setup.logDirectory);
+    writeTextFile(partial / "viewer.json", viewerData(result, setup.statistics, cameraSamples).dump());
+    std::filesystem::remove_all(match.directory);
+    std::filesystem::rename(partial, match.directory);
     progress.state = 2;
   }
   catch(const std::exception& e)
   {
+    // The failed match's folder holds only error.txt (and its logs, if any), so that nothing takes it for done.
     std::error_code ignored;
-    std::filesystem::create_directories(match.directory, ignored);
-    std::ofstream(match.directory / "error.txt") << e.what() << "\n";
+    std::filesystem::create_directories(partial, ignored);
+    for(const char* file : {"match.json", "timing.json", "viewer.json"})
+      std::filesystem::remove(partial / file, ignored);
+    std::ofstream(partial / "error.txt") << e.what() << "\n";
+    std::filesystem::remove_all(match.directory, ignored);
+    std::filesystem::rename(partial, match.directory, ignored);
     progress.state = 3;
     status = 1;
   }
@@ -111,9 +123,10 @@ std::string readFile(const std::filesystem::path& file)
   return s.str();
 }
 
-/** The progress bar's line: simulated time of all matches, matches done, real-time factors. */
+/** The progress: simulated time of all matches, matches done, real-time factors; as a bar for a terminal, else a
+ * plain line. */
 std::string progressLine(SharedProgress& progress, const std::vector<Clock::time_point>& started, std::size_t done,
-                         double duration, Clock::time_point start)
+                         double duration, Clock::time_point start, bool terminal)
 {
   const auto now = Clock::now();
   double simulated = 0.0, total = 0.0, rtf = 0.0;
@@ -131,15 +144,19 @@ std::string progressLine(SharedProgress& progress, const std::vector<Clock::time
   }
   const double elapsed = std::chrono::duration<double>(now - start).count();
   std::ostringstream line;
-  line << std::fixed << std::setprecision(1) << "\r\033[K" << bar(total > 0.0 ? simulated / total : 0.0, 30) << " "
-       << simulated << " / " << total << " simulated s, " << done << "/" << started.size() << " matches done, "
+  line << std::fixed << std::setprecision(1);
+  if(terminal)
+    line << "\r\033[K" << bar(total > 0.0 ? simulated / total : 0.0, 30) << " ";
+  else
+    line << "simmatch: " << elapsed << " s: ";
+  line << simulated << " / " << total << " simulated s, " << done << "/" << started.size() << " matches done, "
        << std::setprecision(2) << (counted ? rtf / counted : 0.0) << "x real time each, "
-       << (elapsed > 0.0 ? simulated / elapsed : 0.0) << "x in all";
+       << (elapsed > 0.0 ? simulated / elapsed : 0.0) << "x in all" << (terminal ? "" : "\n");
   return line.str();
 }
 } // namespace
 
-PoolRun playMatches(const std::vector<PoolMatch>& matches, int processes, double duration)
+PoolRun playMatches(const std::vector<PoolMatch>& matches, int processes, double duration, double progressInterval)
 {
   SharedProgress progress(matches.size());
   const bool terminal = isatty(STDERR_FILENO) == 1;
@@ -148,7 +165,7 @@ PoolRun playMatches(const std::vector<PoolMatch>& matches, int processes, double
   std::size_t next = 0, running = 0, done = 0;
   std::map<pid_t, std::size_t> byPid;
   PoolRun run;
-  auto lastDraw = start - std::chrono::seconds(1);
+  auto lastDraw = start - std::chrono::seconds(1), lastLine = start;
   while(done < matches.size())
   {
     while(running < static_cast<std::size_t>(processes) && next < matches.size())
@@ -177,7 +194,17 @@ PoolRun playMatches(const std::vector<PoolMatch>& matches, int processes, double
         run.succeeded = false;
         std::string message = readFile(match.directory / "error.txt");
         if(message.empty())
+        {
+          // It died without saying why (a signal, e.g. a crash or the scheduler): its folder says so instead.
           message = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status)) + "\n" : "failed\n";
+          std::filesystem::path partial = match.directory;
+          partial += ".partial";
+          std::error_code ignored;
+          std::filesystem::remove_all(partial, ignored);
+          std::filesystem::remove_all(match.directory, ignored);
+          std::filesystem::create_directories(match.directory, ignored);
+          std::ofstream(match.directory / "error.txt") << message;
+        }
         std::cerr << (terminal ? "\r\033[K" : "") << "simmatch: " << match.setup.scenario << " seed "
                   << match.setup.seed << ": " << message;
       }
@@ -186,7 +213,12 @@ PoolRun playMatches(const std::vector<PoolMatch>& matches, int processes, double
     if(terminal && Clock::now() - lastDraw >= std::chrono::milliseconds(250))
     {
       lastDraw = Clock::now();
-      std::cerr << progressLine(progress, started, done, duration, start) << std::flush;
+      std::cerr << progressLine(progress, started, done, duration, start, true) << std::flush;
+    }
+    if(!terminal && std::chrono::duration<double>(Clock::now() - lastLine).count() >= progressInterval)
+    {
+      lastLine = Clock::now();
+      std::cerr << progressLine(progress, started, done, duration, start, false) << std::flush;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }

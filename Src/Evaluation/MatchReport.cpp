@@ -106,6 +106,14 @@ void to_json(nlohmann::json& j, const Report& report)
   j["summary"] = report.summary;
   if(report.ambiguity)
     j["ambiguitySummary"] = *report.ambiguity;
+  if(!report.revision.empty())
+    j["revision"] = report.revision;
+  if(!report.parameters.is_null())
+    j["parameters"] = report.parameters;
+  if(!report.failed.empty())
+    j["failedMatches"] = report.failed;
+  if(!report.missing.empty())
+    j["missingMatches"] = report.missing;
 }
 
 std::optional<AmbiguitySummary> ambiguitySummary(const std::vector<MatchOutcome>& matches)

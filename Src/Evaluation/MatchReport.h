@@ -111,16 +111,28 @@ struct ReportHeader
 };
 TESSERA_SERIALIZE(ReportHeader, report, scene, sceneFile, scenario, robot, location, duration, playersPerTeam, seeds)
 
+/** A match of a report's set that is not in it: its process failed (with the error), or no run has it. */
+struct UnplayedMatch
+{
+  std::uint32_t seed = 1;
+  std::string error; // "" for a missing match
+};
+TESSERA_SERIALIZE(UnplayedMatch, seed, error)
+
 struct Report
 {
   ReportHeader header;
+  std::string revision;      // the code's (App.h; "" if not known)
+  nlohmann::json parameters; // the effective ones that differ from the defaults (EffectiveParameters.h)
+  std::vector<UnplayedMatch> failed, missing;     // of the set, not among `matches`
   std::map<std::string, std::string> definitions; // statisticsDefinitions()
   StatisticsParameters statisticsParameters;
   std::vector<MatchOutcome> matches; // in seed order
   ReportSummary summary;
   std::optional<AmbiguitySummary> ambiguity; // with ambiguity events only (then definitions have theirs too)
 };
-/** The header's fields, then definitions, statisticsParameters, matches, summary and (if any) ambiguitySummary. */
+/** The header's fields, then definitions, statisticsParameters, matches, summary and (if any) ambiguitySummary;
+ * revision and parameters if known, failedMatches and missingMatches if there are any. */
 void to_json(nlohmann::json& j, const Report& report);
 
 /** The report over `matches` (in seed order), with the summary over them. */

@@ -311,7 +311,25 @@ void Config::setOverride(const std::string& baseName, nlohmann::json value)
   overrides[baseName] = std::move(value);
 }
 
+void Config::setChanges(const std::string& baseName, nlohmann::json values, const std::string& origin)
+{
+  changes[baseName] = {std::move(values), origin};
+}
+
 nlohmann::json Config::load(const std::string& baseName, const nlohmann::json& defaults, std::string* source) const
+{
+  nlohmann::json values = loadUnchanged(baseName, defaults, source);
+  if(const auto it = changes.find(baseName); it != changes.end())
+  {
+    values = mergeStrict(values, it->second.first, it->second.second);
+    if(source)
+      *source += " with " + it->second.second;
+  }
+  return values;
+}
+
+nlohmann::json Config::loadUnchanged(const std::string& baseName, const nlohmann::json& defaults,
+                                     std::string* source) const
 {
   if(const auto it = overrides.find(baseName); it != overrides.end())
   {

@@ -87,6 +87,13 @@ public:
   void setOverride(const std::string& baseName, nlohmann::json value);
 
   /**
+   * Changes to `<baseName>.json` (e.g. simmatch --set): merged over what its file or override
+   * says, strictly like a file, with `origin` named in errors. They outlast setOverride, so a
+   * restarted robot keeps them.
+   */
+  void setChanges(const std::string& baseName, nlohmann::json changes, const std::string& origin);
+
+  /**
    * Loads `<baseName>.json` (or its override) strictly over `defaults`. Returns the defaults
    * when there is no such file; `source`, if given, says where the values came from.
    */
@@ -110,9 +117,12 @@ public:
   }
 
 private:
+  nlohmann::json loadUnchanged(const std::string& baseName, const nlohmann::json& defaults, std::string* source) const;
+
   std::filesystem::path root_;
   ConfigSelection selection_;
   std::vector<std::filesystem::path> searchPath_;
   std::map<std::string, nlohmann::json> overrides;
+  std::map<std::string, std::pair<nlohmann::json, std::string>> changes; // baseName -> (changes, origin)
 };
 } // namespace tessera

@@ -11,19 +11,6 @@ using ::testing::HasSubstr;
 
 namespace
 {
-std::string errorOf(const std::function<void()>& f)
-{
-  try
-  {
-    f();
-  }
-  catch(const ConfigError& e)
-  {
-    return e.what();
-  }
-  return "";
-}
-
 EstimatorParameters loadEstimator(const Config& config)
 {
   EstimatorParameters p;

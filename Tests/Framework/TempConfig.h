@@ -1,9 +1,12 @@
 // A configuration directory in a fresh temporary folder, removed afterwards, for tests
-// that write config files.
+// that write config files; and the message of the ConfigError a piece of code throws.
 #pragma once
+
+#include "Framework/ConfigError.h"
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <string>
 
@@ -32,4 +35,18 @@ public:
 
   std::filesystem::path root;
 };
+
+/** The message of the ConfigError `f` throws; "" if it throws none. */
+inline std::string errorOf(const std::function<void()>& f)
+{
+  try
+  {
+    f();
+  }
+  catch(const ConfigError& e)
+  {
+    return e.what();
+  }
+  return "";
+}
 } // namespace tessera

@@ -1,12 +1,15 @@
 // simmatch: headless simulated matches with a referee, and the statistics of how well the
 // robots keep their playing direction. Each match runs in a process of its own (a World,
 // every robot's Cycle, a Renderer with its OSMesa context for each of its --threads), up to
-// --jobs at a time; the parent draws a progress bar on a terminal and writes the report over
-// all matches.
+// --jobs at a time; the parent shows the progress and writes the report over all matches.
+// For sweeps (Make/sweep.sh): --set changes parameters, --shard plays a part of the matches,
+// --merge reports over several parts, --resume keeps what a folder has done (ShardedRun.h).
 #include "Evaluation/MatchPool.h"
-#include "Evaluation/ReportText.h"
+#include "Evaluation/MatchSetReport.h"
+#include "Evaluation/ShardedRun.h"
 #include "Framework/App.h"
 #include "Framework/Config.h"
+#include "Framework/CpuAllocation.h"
 #include "Simulator/Scene.h"
 
 #include <iostream>
@@ -22,14 +25,17 @@ const char* usage =
     "                [--matches K] [--jobs J] [--threads T] [--players N] [--out DIR] [--log] [--mcap]\n"
     "                [--snapshot S] [--min-tiles N] [--ambiguity]\n"
     "                [--config DIR] [--robot R] [--location L]\n"
+    "                [--set Module.key=value]... [--set-file FILE.json] [--shard I/N] [--resume] [--progress S]\n"
+    "       simmatch --merge DIR... [--out DIR]\n"
     "Plays K matches of the scene (seeds N .. N+K-1) with each robot running the scenario's module\n"
     "graph, and writes report.json, report.md, timing.json and per match plots into DIR.\n"
     "  --scene      default Scenes/Lab2012.json\n"
     "  --scenario   Config/Scenarios/<NAME>; default Compass if it exists, else Default\n"
     "  --compare    runs each scenario on the same seeds; DIR/<scenario>/ and DIR/compare.{md,json}\n"
     "  --duration   simulated seconds from INITIAL to FINISHED (default: the scene's match.duration)\n"
-    "  --seed       first seed (default 1); --matches K (default 1); --jobs J parallel processes (default: cores)\n"
-    "  --threads    threads a match renders and runs its robots on (default: cores / matches running at once,\n"
+    "  --seed       first seed (default 1); --matches K (default 1); --jobs J parallel processes (default: the\n"
+    "               CPUs of the process's affinity, at most $SLURM_CPUS_PER_TASK)\n"
+    "  --threads    threads a match renders and runs its robots on (default: CPUs / matches running at once,\n"
     "               at least 1); the results do not depend on it\n"
     "  --players    robots a team (the scene's first N of each team; default all)\n"
     "  --location   Config/Locations/<L> for the robots (default: the one the scene names)\n"
@@ -42,7 +48,15 @@ const char* usage =
     "               match.ambiguity if it is enabled there, else the default mix of Simulator/MatchRules.h\n"
     "               (per robot and minute of PLAYING 1 kidnap, 0.5 restarts, 1 turned get-up, 15 s apart)\n"
     "  --report-only  plays nothing: writes the reports again from DIR's match-*/match.json (same options)\n"
-    "A progress bar (simulated time, real-time factor) is drawn when stderr is a terminal.\n";
+    "  --set        Module.key=value (repeatable; Module.group.key nests; value JSON or a bare word): a parameter\n"
+    "               over what the module's file says, checked like a file; --set-file: {\"Module\": {...}}\n"
+    "  --shard      I/N: plays the matches whose index (scenario, then seed) is I mod N, into DIR/shard-I-of-N\n"
+    "  --resume     keeps the matches DIR already has done (same options; run.json says which), plays the rest\n"
+    "  --merge      one report into --out over the matches in the run folders DIR... (e.g. shards), listing\n"
+    "               the failed and missing ones; the folders must hold the same match set (run.json)\n"
+    "  --progress   S: s between progress lines when stderr is no terminal (default 5)\n"
+    "A progress bar (simulated time, real-time factor) is drawn when stderr is a terminal, else a line every S s.\n"
+    "A failed match is named; the others still make the report (it lists the failed), and the exit status is 2.\n";
 
 struct Options
 {
@@ -61,6 +75,11 @@ struct Options
   bool ambiguity = false;
   bool reportOnly = false;
   double snapshot = -1.0;
+  std::vector<std::string> settings, settingFiles; // --set, --set-file
+  std::optional<Shard> shard;
+  bool resume = false;
+  double progressInterval = 5.0;
+  int cpus = 1;
   std::filesystem::path configRoot = "Config";
   std::string robot = "Default", location;
   StatisticsParameters statistics;
@@ -115,17 +134,28 @@ Options parse(std::vector<std::string> args)
   o.configRoot = line.value("--config", o.configRoot.string());
   o.robot = line.value("--robot", o.robot);
   o.location = line.value("--location", o.location);
+  o.settings = line.all("--set");
+  o.settingFiles = line.all("--set-file");
+  if(const auto shard = line.option("--shard"))
+    o.shard = parseShard(*shard);
+  o.resume = line.flag("--resume");
+  o.progressInterval = line.number("--progress", o.progressInterval);
+  if(o.progressInterval < 0.0)
+    throw std::invalid_argument("--progress: must be at least 0 s");
   line.positional(0, 0);
   if(o.scenarios.empty())
     o.scenarios = {std::filesystem::is_directory(o.configRoot / "Scenarios" / "Compass") ? "Compass" : "Default"};
   for(const std::string& s : o.scenarios)
     if(!std::filesystem::is_directory(o.configRoot / "Scenarios" / s))
       throw std::invalid_argument("scenario '" + s + "': no folder " + (o.configRoot / "Scenarios" / s).string());
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int cores = processCpus();
+  o.cpus = cores;
   if(o.jobs == 0)
     o.jobs = cores;
   // Matches at once times threads each stays within the cores.
-  const int atOnce = std::min(o.jobs, o.matches * static_cast<int>(o.scenarios.size()));
+  const int shards = o.shard ? o.shard->count : 1;
+  const int ofShard = (o.matches * static_cast<int>(o.scenarios.size()) + shards - 1) / shards;
+  const int atOnce = std::max(1, std::min(o.jobs, ofShard));
   if(o.threads == 0)
     o.threads = std::max(1, cores / atOnce);
   return o;
@@ -134,6 +164,13 @@ Options parse(std::vector<std::string> args)
 
 int simulate(CommandLine& line)
 {
+  if(line.flag("--merge"))
+  {
+    const std::filesystem::path out = line.value("--out", "Build/Reports/simmatch");
+    const std::vector<std::string> runs = line.positional(1);
+    mergeRuns(std::vector<std::filesystem::path>(runs.begin(), runs.end()), out, std::cout);
+    return exitSuccess;
+  }
   const Options o = parse(line.arguments());
   const Scene scene = loadScene(o.scene, {}, o.configRoot); // bad scenes fail here, before any process starts
   {
@@ -142,76 +179,79 @@ int simulate(CommandLine& line)
       check.match.duration = *o.duration;
     check.match.validate(o.scene.string());
   }
-  const float duration = o.duration.value_or(scene.match.duration);
-  int perTeam = 0;
+  ParameterChanges changes;
+  for(const std::string& file : o.settingFiles)
+    addSettingsFile(changes, file);
+  for(const std::string& setting : o.settings)
+    addSetting(changes, setting);
+  checkChanges(changes);
+
+  MatchSet set;
+  set.sceneFile = o.scene.string();
+  set.sceneName = scene.name;
+  set.scenarios = o.scenarios;
+  set.compare = o.compare;
+  set.duration = o.duration.value_or(scene.match.duration);
+  set.players = o.players;
   for(int team = 1; team <= 2; ++team)
   {
     int n = 0;
     for(const SceneRobot& r : scene.robots)
       n += r.team == team ? 1 : 0;
-    perTeam = std::max(perTeam, o.players > 0 ? std::min(n, o.players) : n);
+    set.playersPerTeam = std::max(set.playersPerTeam, o.players > 0 ? std::min(n, o.players) : n);
   }
+  set.ambiguity = o.ambiguity;
+  set.firstSeed = o.seed;
+  set.matches = o.matches;
+  set.configRoot = o.configRoot.string();
+  set.robot = o.robot;
+  set.location = o.location.empty() ? scene.location : o.location;
+  set.snapshot = o.snapshot;
+  set.statistics = o.statistics;
+  set.changes = toJson(changes);
+  set.parameters = scenarioParameters(set, changes);
+  set.revision = codeRevision();
+  const RunFile runFile{set, o.shard.value_or(Shard())};
+  const std::filesystem::path folder = o.shard ? o.out / o.shard->folderName() : o.out;
+  if(o.resume)
+    checkResumable(runFile, folder);
+  writeRunFile(runFile, folder); // before any match, so that --merge knows the set of a run that died
 
   std::vector<PoolMatch> matches;
-  for(const std::string& scenario : o.scenarios)
-    for(int k = 0; k < o.matches; ++k)
+  std::size_t kept = 0;
+  for(const PlannedMatch& planned : plannedMatches(set))
+  {
+    if(!runFile.shard.has(planned.index))
+      continue;
+    if(o.resume && matchDone(folder, planned))
     {
-      PoolMatch match;
-      MatchSetup& setup = match.setup;
-      setup.scene = o.scene;
-      setup.configRoot = o.configRoot;
-      setup.robot = o.robot;
-      setup.location = o.location;
-      setup.scenario = scenario;
-      setup.duration = o.duration;
-      setup.ambiguity = o.ambiguity;
-      setup.seed = o.seed + static_cast<std::uint32_t>(k);
-      setup.playersPerTeam = o.players;
-      setup.threads = o.threads;
-      setup.statistics = o.statistics;
-      setup.snapshotTime = o.snapshot;
-      match.directory = (o.compare ? o.out / scenario : o.out) / ("match-" + std::to_string(setup.seed));
-      if(o.log)
-        setup.logDirectory = match.directory / "logs";
-      match.mcap = o.mcap;
-      matches.push_back(match);
+      ++kept;
+      continue;
     }
-  std::filesystem::create_directories(o.out);
-  const PoolRun run = o.reportOnly ? PoolRun() : playMatches(matches, o.jobs, duration);
-  if(!run.succeeded)
-    return exitError; // the failed matches are named above
+    PoolMatch match;
+    match.setup = matchSetup(set, planned);
+    match.setup.threads = o.threads;
+    match.setup.parameterChanges = changes;
+    match.directory = folder / planned.folder;
+    match.log = o.log;
+    match.mcap = o.mcap;
+    matches.push_back(match);
+  }
+  if(o.resume)
+    std::cerr << "simmatch: --resume keeps " << kept << " done matches, plays " << matches.size() << "\n";
+  const PoolRun run = o.reportOnly ? PoolRun() : playMatches(matches, o.jobs, set.duration, o.progressInterval);
 
-  std::vector<Report> reports;
-  for(const std::string& scenario : o.scenarios)
-  {
-    ReportHeader header;
-    header.scene = scene.name;
-    header.sceneFile = o.scene.string();
-    header.scenario = scenario;
-    header.robot = o.robot;
-    header.duration = duration;
-    header.playersPerTeam = perTeam;
-    ReportTiming timing;
-    timing.jobs = std::min(o.jobs, static_cast<int>(matches.size()));
-    timing.threadsPerMatch = o.threads;
-    timing.cores = static_cast<int>(std::thread::hardware_concurrency());
-    timing.totalWallTime = run.wallTime;
-    std::vector<std::filesystem::path> folders;
-    for(const PoolMatch& match : matches)
-      if(match.setup.scenario == scenario)
-        folders.push_back(match.directory);
-    const ScenarioReport report = readReport(header, folders, timing, o.statistics);
-    const std::filesystem::path folder = o.compare ? o.out / scenario : o.out;
-    writeReport(report, folder);
-    std::cout << runSummary(report) << "report: " << (folder / "report.md").string() << "\n\n";
-    reports.push_back(report.report);
-  }
-  if(o.compare)
-  {
-    writeComparison(makeComparison(o.scenarios, reports), o.out);
-    std::cout << "comparison: " << (o.out / "compare.md").string() << "\n";
-  }
-  return exitSuccess;
+  std::vector<CollectedMatch> collected;
+  for(const CollectedMatch& c : collectMatches(set, {folder}))
+    if(runFile.shard.has(c.match.index))
+      collected.push_back(c);
+  SetTiming timing;
+  timing.jobs = std::min(o.jobs, static_cast<int>(std::max<std::size_t>(1, collected.size())));
+  timing.threadsPerMatch = o.threads;
+  timing.cores = o.cpus;
+  timing.totalWallTime = run.wallTime;
+  writeSetReports(set, collected, folder, timing, std::cout);
+  return run.succeeded ? exitSuccess : exitError; // the failed matches are named above and in the report
 }
 
 int main(int argc, char** argv)
