@@ -81,6 +81,20 @@ tessera_library(TesseraRepresentations Src/Representations TesseraLibs)
 tessera_library(TesseraTools Src/Tools TesseraRepresentations)
 tessera_library(TesseraModulesLib Src/Modules TesseraTools)
 tessera_library(TesseraPlatformLog Src/Platform/Log TesseraRepresentations)
+# Logs compress their images with zstd (Debian's libzstd-dev). The NAO cross-builds have no
+# zstd for their target and write images raw (Src/Platform/Log/ImageCompression.h).
+if(TESSERA_ROBOT_ONLY)
+  set(log_compression_default OFF)
+else()
+  set(log_compression_default ON)
+endif()
+option(TESSERA_LOG_COMPRESSION "Compress the images in logs with zstd" ${log_compression_default})
+if(TESSERA_LOG_COMPRESSION)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+  target_link_libraries(TesseraPlatformLog PUBLIC PkgConfig::ZSTD)
+  target_compile_definitions(TesseraPlatformLog PRIVATE TESSERA_LOG_COMPRESSION)
+endif()
 # The NAO platform reads LoLA's MessagePack with the log reader's value scanner.
 tessera_library(TesseraPlatformNao Src/Platform/Nao TesseraRepresentations TesseraPlatformLog)
 

@@ -80,4 +80,22 @@ foreach(log IN LISTS regression_logs)
            COMMAND replay ${log} --scenario Replay
                    --expect ${CMAKE_CURRENT_SOURCE_DIR}/Regression/Logs/${name}.expected.json
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  # The same log cut into the current format (images compressed): the replay must be the same.
+  if(NOT TESSERA_ROBOT_ONLY)
+    add_test(NAME Regression.${name}.compressed
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/Regression/replayCompressed.sh $<TARGET_FILE:logtool>
+                     $<TARGET_FILE:replay> ${log} ${CMAKE_CURRENT_SOURCE_DIR}/Regression/Logs/${name}.expected.json
+                     ${CMAKE_BINARY_DIR}/Testing/Regression/${name}.log
+             WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  endif()
 endforeach()
+
+# The soak's short version (Make/soak.sh: 5 simulated minutes of Hall2024, 5 a team, ambiguity
+# events, every blackboard checked for NaN each frame, memory sampled). Long on a loaded machine:
+# `ctest -L soak` runs it alone, `ctest -LE soak` everything else.
+if(NOT TESSERA_ROBOT_ONLY)
+  add_test(NAME Soak.FiveMinutes COMMAND ${CMAKE_SOURCE_DIR}/Make/soak.sh 5 ${CMAKE_BINARY_DIR}/Testing/Soak 5
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Soak.FiveMinutes PROPERTIES LABELS soak TIMEOUT 5400
+                       ENVIRONMENT "TESSERA_BUILD=${CMAKE_BINARY_DIR}")
+endif()

@@ -2,6 +2,7 @@
 
 #include "Evaluation/RobotRestart.h"
 #include "Framework/Cycle.h"
+#include "Framework/NonFinite.h"
 #include "Platform/Log/Logger.h"
 #include "Platform/Sim/SimulatedRobot.h"
 #include "Representations/Configuration/FieldDimensions.h"
@@ -267,6 +268,11 @@ MatchResult runMatch(const MatchSetup& setup)
       p.body->applyRequests(b);
       if(p.logger)
         p.logger->record(b, frame);
+      if(setup.checkFinite)
+        if(const std::string where = nonFiniteOnBlackboard(b); !where.empty())
+          throw std::runtime_error("robot " + std::to_string(world.robots()[i].team) + ":" +
+                                   std::to_string(world.robots()[i].number) + ", frame " + std::to_string(frame) +
+                                   " (" + std::to_string(world.time()) + " s): " + where + " is NaN or infinite");
       ++result.frames;
 
       RobotFrame f;

@@ -59,6 +59,7 @@ struct MatchSetup
   double frameRate = 30.0;            // Hz of the upper camera, one cycle a frame
   int threads = 0;                    // robots run side by side on this many threads; 0: one a core
   std::filesystem::path logDirectory; // not empty: a log per robot (Logger, logger.json's selection)
+  bool checkFinite = false;           // each frame, every robot's blackboard: a NaN or infinity is an error
   StatisticsParameters statistics;
   double snapshotTime = -1.0; // s, camera figure from the first good frame after it; < 0: mid-match
   // The viewer's camera samples (report.html): each robot's first frame at or after every multiple of

@@ -59,12 +59,13 @@ protected:
     std::string out, err;
   };
 
-  /** Runs `app arguments` in the source folder (the apps find ./Config and ./Scenes there). */
-  Result run(const std::string& app, const std::string& arguments) const
+  /** Runs `app arguments` in the source folder (the apps find ./Config and ./Scenes there), `input` its stdin. */
+  Result run(const std::string& app, const std::string& arguments, const std::string& input = "") const
   {
-    const std::filesystem::path out = folder / "stdout.txt", err = folder / "stderr.txt";
+    const std::filesystem::path out = folder / "stdout.txt", err = folder / "stderr.txt", in = folder / "stdin.txt";
+    std::ofstream(in) << input;
     const std::string command = "cd " TESSERA_SOURCE_DIR " && " + (bin / app).string() + " " + arguments + " >" +
-                                out.string() + " 2>" + err.string() + " </dev/null";
+                                out.string() + " 2>" + err.string() + " <" + in.string();
     const int status = std::system(command.c_str());
     Result result;
     result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -153,7 +154,47 @@ TEST_F(Apps, OutputsThatDifferFromTheExpectationsExitOne)
   }
 }
 
+TEST_F(Apps, ATypoAtTheStepPromptAsksAgainAndTheReplayGoesOn)
+{
+  // Frame 0, "abc" (asked again), Enter: frame 1, Enter: frame 2, q.
+  const Result result = run("replay", logs + "labStanding.log --scenario Replay --step", "abc\n\n\nq\n");
+  EXPECT_EQ(result.status, 0) << result.err;
+  EXPECT_NE(result.out.find("a frame position wants a number, not 'abc'"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("replayed 3 of"), std::string::npos) << result.out;
+}
+
 #ifdef TESSERA_WITH_SIMULATOR
+TEST_F(Apps, NeitherCutNorReplayOverwritesItsInputNotEvenThroughALink)
+{
+  const std::filesystem::path log = folder / "L.log";
+  std::filesystem::copy_file(logs + "labStanding.log", log);
+  std::filesystem::create_symlink(log, folder / "symlink.log");
+  std::filesystem::create_hard_link(log, folder / "hardlink.log");
+  const std::string before = readText(log);
+  for(const std::string& output : {log.string(), (folder / "symlink.log").string(), (folder / "hardlink.log").string()})
+  {
+    const Result cut = run("logtool", "cut " + log.string() + " " + output + " 0 3");
+    EXPECT_EQ(cut.status, 2) << output;
+    EXPECT_NE(cut.err.find("is the log being read"), std::string::npos) << cut.err;
+    const Result replay = run("replay", log.string() + " --scenario Replay --out " + output);
+    EXPECT_EQ(replay.status, 2) << output;
+    EXPECT_NE(replay.err.find("is the log being read"), std::string::npos) << replay.err;
+  }
+  EXPECT_TRUE(readText(log) == before) << "the input log changed";
+}
+
+// A match's logs hold no odometry or game state; logger.json names the scenario they replay in.
+TEST_F(Apps, AMatchLogReplaysWithoutAScenario)
+{
+  const std::string out = (folder / "match").string();
+  ASSERT_EQ(
+      run("simmatch", "--scene Scenes/Lab2012.json --duration 1 --players 1 --threads 1 --log --out " + out).status, 0);
+  const Result replay = run("replay", out + "/match-1/logs/team1-1.log");
+  EXPECT_EQ(replay.status, 0) << replay.err;
+  EXPECT_NE(replay.err.find("replaying in scenario Replay"), std::string::npos) << replay.err;
+  EXPECT_NE(replay.out.find("replayed "), std::string::npos) << replay.out;
+}
+
 TEST_F(Apps, PerceptionDebugTakesOnlyACameraItHas)
 {
   const Result result = run("perceptiondebug", "Scenes/Lab2012.json --camera both");

@@ -20,7 +20,9 @@ const char* usage = "usage: logtool info LOG\n"
                     "       logtool list LOG\n"
                     "       logtool dump LOG FRAME [REPRESENTATION]   (FRAME: 0-based position)\n"
                     "       logtool images LOG DIR [REPRESENTATION]   (default Image; one PNG a frame)\n"
-                    "       logtool cut LOG OUT FIRST LAST\n"
+                    "       logtool cut LOG OUT FIRST LAST [--level N]   (OUT in the current format, so this also\n"
+                    "                                converts an old log; N: zstd level of the images, 0..19,\n"
+                    "                                default 3; 0 stores them raw)\n"
                     "       logtool mcap LOG OUT.mcap   (every representation a channel; opens in Foxglove)\n";
 
 /** Binary blobs (pixels) shown by their size, so that a dump stays readable. */
@@ -40,7 +42,10 @@ nlohmann::json readable(const nlohmann::json& value)
 
 void info(const LogReader& log)
 {
-  std::cout << "format version " << log.header().version << ", " << log.frameCount() << " frames\n"
+  const double megabytes = static_cast<double>(log.fileSize()) / 1e6;
+  std::cout << "format version " << log.header().version << ", " << log.frameCount() << " frames, " << megabytes
+            << " MB (" << (log.frameCount() ? 1e3 * megabytes / static_cast<double>(log.frameCount()) : 0.0)
+            << " kB a frame)\n"
             << "representations: ";
   for(const std::string& name : log.header().representations)
     std::cout << name << " ";
@@ -100,6 +105,7 @@ int inspect(CommandLine& line)
   // Each command's arguments, the command and the log included: the fewest and the most.
   const std::map<std::string, std::pair<std::size_t, std::size_t>> arguments = {
       {"info", {2, 2}}, {"list", {2, 2}}, {"dump", {3, 4}}, {"images", {3, 4}}, {"cut", {5, 5}}, {"mcap", {3, 3}}};
+  const int level = line.count("--level", defaultImageCompressionLevel, 0);
   const std::vector<std::string> args = line.positional(2, 5);
   const std::string& command = args[0];
   const auto known = arguments.find(command);
@@ -107,11 +113,13 @@ int inspect(CommandLine& line)
     throw CommandLineError("unknown command '" + command + "' (see --help)");
   if(args.size() < known->second.first || args.size() > known->second.second)
     throw CommandLineError("logtool " + command + ": wrong number of arguments (see --help)");
+  if(command == "cut" || command == "mcap")
+    refuseToOverwrite(args[1], args[2]);
   if(command == "cut")
   {
     const auto first = static_cast<std::size_t>(toCount("FIRST", args[3]));
     const auto last = static_cast<std::size_t>(toCount("LAST", args[4]));
-    std::cout << cutLog(args[1], args[2], first, last) << " frames written to " << args[2] << "\n";
+    std::cout << cutLog(args[1], args[2], first, last, level) << " frames written to " << args[2] << "\n";
     return exitSuccess;
   }
   const std::size_t frameIndex = command == "dump" ? static_cast<std::size_t>(toCount("FRAME", args[2])) : 0;

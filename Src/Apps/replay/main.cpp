@@ -37,6 +37,31 @@ std::vector<std::string> split(const std::string& list)
   return items;
 }
 
+/**
+ * The --step prompt: Enter plays the next frame, a number seeks there, q (or the end of the
+ * input) quits. A typo is said and asked again, it does not end the replay. False: quit.
+ */
+bool prompt(LogReplay& replay)
+{
+  for(;;)
+  {
+    std::string line;
+    if(!std::getline(std::cin, line) || line == "q")
+      return false;
+    if(line.empty())
+      return true;
+    try
+    {
+      replay.seek(static_cast<std::size_t>(toCount("a frame position", line)));
+      return true;
+    }
+    catch(const std::exception& e)
+    {
+      std::cout << "replay: " << e.what() << " (Enter = next frame, a number = seek there, q = quit) > " << std::flush;
+    }
+  }
+}
+
 int replayLog(CommandLine& line)
 {
   std::vector<std::string> feed;
@@ -61,16 +86,12 @@ int replayLog(CommandLine& line)
       configArgs.insert(configArgs.end(), {option, *value});
   const std::string logFile = line.positional(1, 1).front();
 
-  std::vector<std::string> selection;
-  const nlohmann::json recorded = LogReader(logFile).header().settings;
-  for(const char* key : {"robot", "location", "scenario"})
-    if(recorded.contains(key) && recorded[key].is_string())
-    {
-      selection.push_back(std::string("--") + key);
-      selection.push_back(recorded[key]);
-    }
-  selection.insert(selection.end(), configArgs.begin(), configArgs.end());
-  const Config config = Config::fromCommandLine(selection);
+  if(!outFile.empty())
+    refuseToOverwrite(logFile, outFile);
+  std::string note;
+  const Config config = replayConfig(LogReader(logFile).header(), configArgs, &note);
+  if(!note.empty())
+    std::cerr << "replay: note: " << note << "\n";
   LogReplay replay(logFile, config, feed);
   for(const std::string& name : replay.unread())
     std::cerr << "replay: note: the log holds " << name << ", which no module of this configuration reads\n";
@@ -110,11 +131,8 @@ int replayLog(CommandLine& line)
     {
       std::cout << "[" << replay.position() - 1 << "/" << replay.frameCount() << "] frame " << frame.frame << " > "
                 << std::flush;
-      std::string line;
-      if(!std::getline(std::cin, line) || line == "q")
+      if(!prompt(replay))
         break;
-      if(!line.empty())
-        replay.seek(static_cast<std::size_t>(toCount("a frame position", line)));
     }
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -20,7 +20,7 @@ namespace
 const char* usage =
     "usage: simmatch [--scene SCENE.json] [--scenario NAME | --compare A,B,...] [--duration S] [--seed N]\n"
     "                [--matches K] [--jobs J] [--threads T] [--players N] [--out DIR] [--log] [--mcap]\n"
-    "                [--snapshot S] [--min-tiles N] [--ambiguity]\n"
+    "                [--snapshot S] [--min-tiles N] [--ambiguity] [--check-finite]\n"
     "                [--config DIR] [--robot R] [--location L]\n"
     "Plays K matches of the scene (seeds N .. N+K-1) with each robot running the scenario's module\n"
     "graph, and writes report.json, report.md, timing.json and per match plots into DIR.\n"
@@ -41,6 +41,8 @@ const char* usage =
     "  --ambiguity  ambiguity events (mirror kidnaps, restarts, turned get-ups; Simulator/Referee.h): the scene's\n"
     "               match.ambiguity if it is enabled there, else the default mix of Simulator/MatchRules.h\n"
     "               (per robot and minute of PLAYING 1 kidnap, 0.5 restarts, 1 turned get-up, 15 s apart)\n"
+    "  --check-finite  each frame, every robot's blackboard is searched for NaN and infinite numbers; the first\n"
+    "               ends the match with an error naming robot, frame, representation and field (the soak's check)\n"
     "  --report-only  plays nothing: writes the reports again from DIR's match-*/match.json (same options)\n"
     "A progress bar (simulated time, real-time factor) is drawn when stderr is a terminal.\n";
 
@@ -59,6 +61,7 @@ struct Options
   bool log = false;
   bool mcap = false;
   bool ambiguity = false;
+  bool checkFinite = false;
   bool reportOnly = false;
   double snapshot = -1.0;
   std::filesystem::path configRoot = "Config";
@@ -109,6 +112,7 @@ Options parse(std::vector<std::string> args)
   o.log = line.flag("--log");
   o.mcap = line.flag("--mcap");
   o.ambiguity = line.flag("--ambiguity");
+  o.checkFinite = line.flag("--check-finite");
   o.reportOnly = line.flag("--report-only");
   o.snapshot = line.number("--snapshot", o.snapshot);
   o.statistics.minCompassTiles = line.count("--min-tiles", o.statistics.minCompassTiles, 1);
@@ -165,6 +169,7 @@ int simulate(CommandLine& line)
       setup.scenario = scenario;
       setup.duration = o.duration;
       setup.ambiguity = o.ambiguity;
+      setup.checkFinite = o.checkFinite;
       setup.seed = o.seed + static_cast<std::uint32_t>(k);
       setup.playersPerTeam = o.players;
       setup.threads = o.threads;

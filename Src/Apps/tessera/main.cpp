@@ -89,15 +89,12 @@ int runRobot(CommandLine& line)
   if(std::find(configArgs.begin(), configArgs.end(), "--config") == configArgs.end())
     if(const std::string beside = configBesideBinary(); !beside.empty())
       selection = {"--config", beside};
-  if(!replayFile.empty())
-  {
-    const nlohmann::json recorded = LogReader(replayFile).header().settings;
-    for(const char* key : {"robot", "location", "scenario"})
-      if(recorded.contains(key) && recorded[key].is_string())
-        selection.insert(selection.end(), {std::string("--") + key, recorded[key].get<std::string>()});
-  }
   selection.insert(selection.end(), configArgs.begin(), configArgs.end());
-  const Config config = Config::fromCommandLine(selection);
+  std::string note;
+  const Config config = replayFile.empty() ? Config::fromCommandLine(selection)
+                                           : replayConfig(LogReader(replayFile).header(), selection, &note);
+  if(!note.empty())
+    std::cerr << "tessera: note: " << note << "\n";
 
   std::signal(SIGINT, requestStop);
   std::signal(SIGTERM, requestStop);
@@ -110,8 +107,11 @@ int runRobot(CommandLine& line)
       std::cerr << "tessera: warning: " << replay.log().damage() << "\n";
     std::unique_ptr<Logger> logger;
     if(!recordFile.empty())
+    {
+      refuseToOverwrite(replayFile, recordFile);
       logger = std::make_unique<Logger>(replay.cycle().config(), recordFile,
                                         nlohmann::json{{"app", "tessera"}, {"replay", replayFile}});
+    }
     std::optional<ExpectationCheck> expected;
     if(!expectFile.empty())
       expected.emplace(expectFile);

@@ -1,175 +1,99 @@
 #include "Platform/Log/LogFile.h"
 
-#include <iterator>
+#include "Libs/Mcap/Crc32.h"
+
+#include <algorithm>
+#include <limits>
+#include <sstream>
 
 namespace tessera
 {
 namespace
 {
-std::uint64_t bigEndian(const std::uint8_t* p, int bytes)
+// A record's head: fixarray of 2, uint 32 (the CRC), bin 32 (the payload's length).
+constexpr std::size_t recordHead = 11;
+// No frame is this large (two 1280 x 960 images are 5 MB raw): a longer one is corruption,
+// and nothing that large is ever allocated for it.
+constexpr std::uint64_t maxFrameBytes = std::uint64_t(256) << 20;
+
+std::uint32_t bigEndian32(const std::uint8_t* p)
 {
-  std::uint64_t value = 0;
-  for(int i = 0; i < bytes; ++i)
-    value = (value << 8) | p[i];
-  return value;
+  return static_cast<std::uint32_t>(p[0]) << 24 | static_cast<std::uint32_t>(p[1]) << 16 |
+         static_cast<std::uint32_t>(p[2]) << 8 | static_cast<std::uint32_t>(p[3]);
 }
 
-nlohmann::json decode(const std::vector<std::uint8_t>& bytes, std::size_t begin, std::size_t size)
+void putBigEndian32(char* p, std::uint32_t value)
 {
-  return nlohmann::json::from_msgpack(bytes.begin() + static_cast<long>(begin),
-                                      bytes.begin() + static_cast<long>(begin + size));
+  for(int i = 0; i < 4; ++i)
+    p[i] = static_cast<char>(value >> (24 - 8 * i));
+}
+
+bool isImage(const nlohmann::json& value)
+{
+  return value.is_object() && value.contains("yuyv") && value["yuyv"].is_binary() && value.contains("width") &&
+         value["width"].is_number_integer() && value.contains("height") && value["height"].is_number_integer();
+}
+
+/** Replaces every image's pixels in `values` (a frame's representations) by their compressed blob. */
+void compressImages(nlohmann::json& values, ImageCompressor& compressor)
+{
+  for(auto& [name, value] : values.items())
+  {
+    if(!isImage(value))
+      continue;
+    auto& pixels = value["yuyv"].get_binary();
+    const long long width = value["width"], height = value["height"];
+    if(!pixels.has_subtype() && compressibleImage(pixels, width, height))
+      value["yuyv"] = nlohmann::json::binary(
+          compressor.compress(pixels, static_cast<int>(width), static_cast<int>(height)), compressedImageType);
+  }
+}
+
+/** The inverse of compressImages, anywhere in `value`. Throws std::runtime_error on a damaged image. */
+void decompressImages(nlohmann::json& value)
+{
+  if(value.is_binary() && value.get_binary().has_subtype() && value.get_binary().subtype() == compressedImageType)
+    value = nlohmann::json::binary(decompressImage(value.get_binary()));
+  else if(value.is_structured())
+    for(auto& item : value)
+      decompressImages(item);
 }
 } // namespace
 
-std::optional<std::size_t> messagePackValueSize(const std::uint8_t* data, std::size_t size, int)
+LogWriter::LogWriter(const std::filesystem::path& file, const LogHeader& header, int compressionLevel) : file_(file)
 {
-  // Walks the value's headers without decoding it: `pending` counts the values still to
-  // be skipped. Every value takes at least one byte, so more pending values than bytes
-  // left means the value is cut off, however large its declared counts.
-  std::size_t position = 0;
-  std::uint64_t pending = 1;
-  while(pending > 0)
-  {
-    if(position >= size || pending > size - position)
-      return std::nullopt;
-    --pending;
-    const std::uint8_t type = data[position];
-    std::uint64_t header = 1, payload = 0, children = 0;
-    auto lengthField = [&](int bytes) -> bool
-    {
-      if(position + 1 + static_cast<std::size_t>(bytes) > size)
-        return false;
-      payload = bigEndian(data + position + 1, bytes);
-      header = 1 + static_cast<std::uint64_t>(bytes);
-      return true;
-    };
-    auto countField = [&](int bytes, std::uint64_t perEntry) -> bool
-    {
-      if(!lengthField(bytes))
-        return false;
-      children = payload * perEntry;
-      payload = 0;
-      return true;
-    };
-    bool complete = true;
-    if(type <= 0x7f || type >= 0xe0 || type == 0xc0 || type == 0xc2 || type == 0xc3)
-      ;
-    else if(type >= 0x80 && type <= 0x8f)
-      children = 2u * (type & 0x0fu);
-    else if(type >= 0x90 && type <= 0x9f)
-      children = type & 0x0fu;
-    else if(type >= 0xa0 && type <= 0xbf)
-      payload = type & 0x1fu;
-    else
-      switch(type)
-      {
-      case 0xc4:
-        complete = lengthField(1);
-        break; // bin 8/16/32
-      case 0xc5:
-        complete = lengthField(2);
-        break;
-      case 0xc6:
-        complete = lengthField(4);
-        break;
-      case 0xc7:
-        complete = lengthField(1);
-        ++header;
-        break; // ext 8/16/32: length, then type byte
-      case 0xc8:
-        complete = lengthField(2);
-        ++header;
-        break;
-      case 0xc9:
-        complete = lengthField(4);
-        ++header;
-        break;
-      case 0xca:
-        payload = 4;
-        break; // float 32/64
-      case 0xcb:
-        payload = 8;
-        break;
-      case 0xcc:
-      case 0xd0:
-        payload = 1;
-        break; // (u)int 8/16/32/64
-      case 0xcd:
-      case 0xd1:
-        payload = 2;
-        break;
-      case 0xce:
-      case 0xd2:
-        payload = 4;
-        break;
-      case 0xcf:
-      case 0xd3:
-        payload = 8;
-        break;
-      case 0xd4:
-        payload = 2;
-        break; // fixext 1/2/4/8/16, with the type byte
-      case 0xd5:
-        payload = 3;
-        break;
-      case 0xd6:
-        payload = 5;
-        break;
-      case 0xd7:
-        payload = 9;
-        break;
-      case 0xd8:
-        payload = 17;
-        break;
-      case 0xd9:
-        complete = lengthField(1);
-        break; // str 8/16/32
-      case 0xda:
-        complete = lengthField(2);
-        break;
-      case 0xdb:
-        complete = lengthField(4);
-        break;
-      case 0xdc:
-        complete = countField(2, 1);
-        break; // array 16/32
-      case 0xdd:
-        complete = countField(4, 1);
-        break;
-      case 0xde:
-        complete = countField(2, 2);
-        break; // map 16/32
-      case 0xdf:
-        complete = countField(4, 2);
-        break;
-      default:
-        throw LogError("byte " + std::to_string(type) + " (0xc1) begins no MessagePack value");
-      }
-    if(!complete || header + payload > size - position)
-      return std::nullopt;
-    position += header + payload;
-    pending += children;
-  }
-  return position;
-}
-
-LogWriter::LogWriter(const std::filesystem::path& file, const LogHeader& header) : file_(file)
-{
+  if(compressionLevel < 0 || compressionLevel > maxImageCompressionLevel)
+    throw LogError(file.string() + ": image compression level " + std::to_string(compressionLevel) + " is not in 0.." +
+                   std::to_string(maxImageCompressionLevel));
+  if(compressionLevel > 0 && imageCompressionAvailable())
+    compressor = std::make_unique<ImageCompressor>(compressionLevel);
   stream.open(file, std::ios::binary | std::ios::trunc);
   if(!stream)
     throw LogError(file.string() + ": cannot be written");
   const nlohmann::json json = {{"format", logFormatName},
-                               {"version", header.version},
+                               {"version", logFormatVersion},
                                {"representations", header.representations},
                                {"settings", header.settings},
                                {"recordedWith", header.recordedWith}};
   nlohmann::json::to_msgpack(json, nlohmann::detail::output_adapter<char>(stream));
+  if(!stream)
+    throw LogError(file.string() + ": writing the header failed");
 }
 
 void LogWriter::write(const LogFrame& frame)
 {
-  const nlohmann::json json = {{"frame", frame.frame}, {"representations", frame.representations}};
-  nlohmann::json::to_msgpack(json, nlohmann::detail::output_adapter<char>(stream));
+  nlohmann::json json = {{"frame", frame.frame}, {"representations", frame.representations}};
+  if(compressor)
+    compressImages(json["representations"], *compressor);
+  const std::vector<std::uint8_t> payload = nlohmann::json::to_msgpack(json);
+  if(payload.size() > maxFrameBytes)
+    throw LogError(file_.string() + ": frame " + std::to_string(frame.frame) + " is " + std::to_string(payload.size()) +
+                   " bytes, more than a log frame may hold");
+  char head[recordHead] = {'\x92', '\xce', 0, 0, 0, 0, '\xc6', 0, 0, 0, 0};
+  putBigEndian32(head + 2, crc32(payload.data(), payload.size()));
+  putBigEndian32(head + 7, static_cast<std::uint32_t>(payload.size()));
+  stream.write(head, recordHead);
+  stream.write(reinterpret_cast<const char*>(payload.data()), static_cast<std::streamsize>(payload.size()));
   stream.flush(); // a crash or a kill leaves a log that ends with a whole frame, mostly
   if(!stream)
     throw LogError(file_.string() + ": writing frame " + std::to_string(frame.frame) + " failed");
@@ -178,37 +102,64 @@ void LogWriter::write(const LogFrame& frame)
 
 LogReader::LogReader(const std::filesystem::path& file) : name(file.string())
 {
-  std::ifstream stream(file, std::ios::binary);
-  if(!stream)
+  auto in = std::make_unique<std::ifstream>(file, std::ios::binary);
+  if(!*in || std::filesystem::is_directory(file))
     throw LogError(name + ": cannot be read");
-  bytes.assign(std::istreambuf_iterator<char>(stream), std::istreambuf_iterator<char>());
+  in->seekg(0, std::ios::end);
+  size = static_cast<std::uint64_t>(std::max<std::streamoff>(0, in->tellg()));
+  stream = std::move(in);
   index();
 }
 
-LogReader::LogReader(std::vector<std::uint8_t> data, std::string name) : name(std::move(name)), bytes(std::move(data))
+LogReader::LogReader(const std::vector<std::uint8_t>& bytes, std::string name)
+    : name(std::move(name)), stream(std::make_unique<std::istringstream>(std::string(bytes.begin(), bytes.end()))),
+      size(bytes.size())
 {
   index();
 }
 
-void LogReader::index()
+std::vector<std::uint8_t> LogReader::read(std::uint64_t offset, std::uint64_t count) const
 {
-  if(bytes.empty())
+  std::vector<std::uint8_t> bytes;
+  if(offset >= size)
+    return bytes;
+  bytes.resize(static_cast<std::size_t>(std::min(count, size - offset)));
+  stream->clear();
+  stream->seekg(static_cast<std::streamoff>(offset));
+  stream->read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  if(stream->gcount() != static_cast<std::streamsize>(bytes.size()))
+    throw LogError(name + ": reading " + std::to_string(bytes.size()) + " bytes at byte " + std::to_string(offset) +
+                   " failed (did the file change while it was read?)");
+  return bytes;
+}
+
+std::string LogReader::where(std::size_t frame, std::uint64_t offset) const
+{
+  return name + ": frame " + std::to_string(frame) + " (byte " + std::to_string(offset) + ")";
+}
+
+void LogReader::readHeader()
+{
+  if(size == 0)
     throw LogError(name + ": empty file, not a Tessera log");
-  std::optional<std::size_t> headerSize;
+  // A header is a few hundred bytes; one larger than this is no header.
+  const std::vector<std::uint8_t> start = read(0, 1 << 20);
+  std::optional<std::size_t> length;
   try
   {
-    headerSize = messagePackValueSize(bytes.data(), bytes.size());
+    length = messagePackValueSize(start.data(), start.size());
   }
   catch(const LogError& e)
   {
     throw LogError(name + ": header: " + e.what() + " (not a Tessera log?)");
   }
-  if(!headerSize)
+  if(!length)
     throw LogError(name + ": header is truncated");
+  headerSize = *length;
   nlohmann::json header;
   try
   {
-    header = decode(bytes, 0, *headerSize);
+    header = nlohmann::json::from_msgpack(start.begin(), start.begin() + static_cast<std::ptrdiff_t>(*length));
   }
   catch(const nlohmann::json::exception& e)
   {
@@ -216,12 +167,18 @@ void LogReader::index()
   }
   if(!header.is_object() || !header.contains("format") || header["format"] != logFormatName)
     throw LogError(name + ": not a Tessera log (the header has no \"format\": \"" + logFormatName + "\")");
-  if(!header.contains("version") || !header["version"].is_number_integer())
+  const nlohmann::json& version = header.contains("version") ? header["version"] : nlohmann::json();
+  if(!version.is_number_integer())
     throw LogError(name + ": header has no integer \"version\"");
-  header_.version = header["version"];
-  if(header_.version > logFormatVersion)
-    throw LogError(name + ": written in log format version " + std::to_string(header_.version) +
-                   ", newer than this build reads (" + std::to_string(logFormatVersion) + "); update Tessera");
+  // Compared as the 64-bit number it is: a version of 2^31 must not wrap into a negative int.
+  if(version.is_number_unsigned() ? version.get<std::uint64_t>() > std::uint64_t(logFormatVersion)
+                                  : version.get<std::int64_t>() > logFormatVersion)
+    throw LogError(name + ": written in log format version " + version.dump() + ", newer than this build reads (" +
+                   std::to_string(logFormatVersion) + "); update Tessera");
+  if(!version.is_number_unsigned() && version.get<std::int64_t>() < 1)
+    throw LogError(name + ": header \"version\" " + version.dump() + " is no log format version (1.." +
+                   std::to_string(logFormatVersion) + ")");
+  header_.version = version.get<int>();
   if(!header.contains("representations") || !header["representations"].is_array())
     throw LogError(name + ": header has no \"representations\" list");
   for(const auto& entry : header["representations"])
@@ -232,61 +189,143 @@ void LogReader::index()
   }
   header_.settings = header.value("settings", nlohmann::json::object());
   header_.recordedWith = header.value("recordedWith", nlohmann::json::object());
+  if(!header_.settings.is_object() || !header_.recordedWith.is_object())
+    throw LogError(name + ": header: \"settings\" and \"recordedWith\" must be maps");
+}
 
-  std::size_t position = *headerSize;
-  while(position < bytes.size())
+void LogReader::index()
+{
+  readHeader();
+  if(header_.version == 1)
+    return indexVersion1(headerSize);
+  std::uint64_t position = headerSize;
+  while(position < size)
   {
-    const std::string where =
-        name + ": frame " + std::to_string(offsets.size()) + " (byte " + std::to_string(position) + ")";
-    try
+    const std::string here = where(records.size(), position);
+    const std::string before = "; " + std::to_string(records.size()) + " whole frames before it";
+    const std::vector<std::uint8_t> head = read(position, recordHead);
+    if(head.size() < recordHead)
     {
-      const auto size = messagePackValueSize(bytes.data() + position, bytes.size() - position);
-      if(!size)
-      {
-        damage_ = where + " is truncated; " + std::to_string(offsets.size()) + " whole frames before it";
-        return;
-      }
-      offsets.emplace_back(position, *size);
-      position += *size;
+      damage_ = here + " is truncated" + before;
+      return;
     }
-    catch(const LogError& e)
+    if(head[0] != 0x92 || head[1] != 0xce || head[6] != 0xc6)
+    {
+      damage_ = here + " is corrupted: no frame record begins there" + before;
+      return;
+    }
+    const std::uint64_t length = bigEndian32(head.data() + 7);
+    if(length > maxFrameBytes)
     {
       damage_ =
-          where + " is corrupted: " + e.what() + "; " + std::to_string(offsets.size()) + " whole frames before it";
+          here + " is corrupted: it declares " + std::to_string(length) + " bytes, more than a frame holds" + before;
       return;
+    }
+    if(length > size - position - recordHead)
+    {
+      damage_ = here + " is truncated: it declares " + std::to_string(length) + " bytes, the file holds " +
+                std::to_string(size - position - recordHead) + before;
+      return;
+    }
+    records.push_back({position + recordHead, length, bigEndian32(head.data() + 2)});
+    position += recordHead + length;
+  }
+}
+
+void LogReader::indexVersion1(std::uint64_t position)
+{
+  // A version-1 frame says how long it is only through its structure: it is scanned in a
+  // window that starts at 1 MiB and grows until the frame fits, so memory stays near the
+  // largest frame, never the file.
+  std::uint64_t window = 1 << 20;
+  while(position < size)
+  {
+    const std::string here = where(records.size(), position);
+    const std::string before = "; " + std::to_string(records.size()) + " whole frames before it";
+    for(;;)
+    {
+      const std::vector<std::uint8_t> bytes = read(position, window);
+      std::optional<std::size_t> length;
+      try
+      {
+        length = messagePackValueSize(bytes.data(), bytes.size());
+      }
+      catch(const LogError& e)
+      {
+        damage_ = here + " is corrupted: " + e.what() + before;
+        return;
+      }
+      if(length)
+      {
+        records.push_back({position, *length, 0});
+        position += *length;
+        break;
+      }
+      if(bytes.size() < window) // the frame runs past the end of the file
+      {
+        damage_ = here + " is truncated" + before;
+        return;
+      }
+      if(window >= maxFrameBytes)
+      {
+        damage_ = here + " is corrupted: longer than a frame can be" + before;
+        return;
+      }
+      window *= 4;
     }
   }
 }
 
 LogFrame LogReader::frame(std::size_t index) const
 {
-  if(index >= offsets.size())
-    throw LogError(name + ": no frame " + std::to_string(index) + " (the log has " + std::to_string(offsets.size()) +
+  if(index >= records.size())
+    throw LogError(name + ": no frame " + std::to_string(index) + " (the log has " + std::to_string(records.size()) +
                    ")");
-  const std::string where = name + ": frame " + std::to_string(index);
+  const Record& record = records[index];
+  const std::string here = where(index, record.begin - (header_.version == 1 ? 0 : recordHead));
+  const std::vector<std::uint8_t> bytes = read(record.begin, record.size);
+  if(header_.version >= 2 && crc32(bytes.data(), bytes.size()) != record.crc)
+    throw LogError(here + " is corrupted: its checksum does not match");
   nlohmann::json json;
   try
   {
-    json = decode(bytes, offsets[index].first, offsets[index].second);
+    json = nlohmann::json::from_msgpack(bytes);
   }
   catch(const nlohmann::json::exception& e)
   {
-    throw LogError(where + " is corrupted: " + e.what());
+    throw LogError(here + " is corrupted: " + e.what());
   }
   if(!json.is_object() || !json.contains("frame") || !json["frame"].is_number_integer() ||
      !json.contains("representations") || !json["representations"].is_object())
-    throw LogError(where + " is corrupted: expected {\"frame\": integer, \"representations\": map}");
+    throw LogError(here + " is corrupted: expected {\"frame\": integer, \"representations\": map}");
+  try
+  {
+    decompressImages(json["representations"]);
+  }
+  catch(const std::runtime_error& e)
+  {
+    throw LogError(here + ": " + e.what());
+  }
   LogFrame frame;
   frame.frame = json["frame"];
   frame.representations = std::move(json["representations"]);
   return frame;
 }
 
-std::size_t cutLog(const std::filesystem::path& input, const std::filesystem::path& output, std::size_t first,
-                   std::size_t last)
+void refuseToOverwrite(const std::filesystem::path& input, const std::filesystem::path& output)
 {
+  std::error_code error;
+  if(std::filesystem::equivalent(input, output, error))
+    throw LogError(output.string() + " is the log being read (" + input.string() +
+                   "); write to another file, the input would be lost");
+}
+
+std::size_t cutLog(const std::filesystem::path& input, const std::filesystem::path& output, std::size_t first,
+                   std::size_t last, int compressionLevel)
+{
+  refuseToOverwrite(input, output);
   const LogReader reader(input);
-  LogWriter writer(output, reader.header());
+  LogWriter writer(output, reader.header(), compressionLevel);
   for(std::size_t i = first; i <= last && i < reader.frameCount(); ++i)
     writer.write(reader.frame(i));
   return static_cast<std::size_t>(writer.framesWritten());

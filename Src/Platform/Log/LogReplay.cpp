@@ -52,6 +52,36 @@ ModulesConfig feedFromLog(ModulesConfig modules, const std::vector<std::string>&
   return modules;
 }
 
+Config replayConfig(const LogHeader& header, const std::vector<std::string>& options, std::string* note)
+{
+  const auto configWith = [&](const std::string& scenario)
+  {
+    std::vector<std::string> selection;
+    for(const char* key : {"robot", "location", "scenario"})
+      if(header.settings.contains(key) && header.settings[key].is_string())
+        selection.insert(selection.end(), {std::string("--") + key, header.settings[key].get<std::string>()});
+    if(!scenario.empty())
+      selection.insert(selection.end(), {"--scenario", scenario});
+    selection.insert(selection.end(), options.begin(), options.end());
+    return Config::fromCommandLine(selection);
+  };
+  Config config = configWith("");
+  const bool scenarioGiven = std::find(options.begin(), options.end(), "--scenario") != options.end();
+  const nlohmann::json& fallback = header.settings.value("replayScenario", nlohmann::json());
+  if(scenarioGiven || !fallback.is_string() || fallback.get<std::string>() == config.selection().scenario)
+    return config;
+  for(const std::string& platform : ModulesConfig::load(config).platform)
+    if(!contains(header.representations, platform))
+    {
+      if(note)
+        *note = "the log does not hold " + platform + ", which scenario " + config.selection().scenario +
+                " (recorded in) takes from its platform; replaying in scenario " + fallback.get<std::string>() +
+                ", as the log's header says";
+      return configWith(fallback);
+    }
+  return config;
+}
+
 LogReplay::LogReplay(const std::filesystem::path& log, Config config, const std::vector<std::string>& feed)
     : reader(log)
 {

@@ -18,6 +18,15 @@ namespace tessera
 ModulesConfig feedFromLog(ModulesConfig modules, const std::vector<std::string>& logged,
                           const std::vector<std::string>& feed, const std::string& logName);
 
+/**
+ * The configuration a replay of a log with `header` runs in: `options` (a command line's
+ * --config, --robot, --location and --scenario) over the robot, location and scenario the
+ * log was recorded with. Without a --scenario, a log that does not hold the platform of the
+ * scenario it was recorded in (a match's: no odometry) replays in the scenario its header
+ * names for that, "replayScenario"; `note` then says so.
+ */
+Config replayConfig(const LogHeader& header, const std::vector<std::string>& options, std::string* note = nullptr);
+
 class LogReplay
 {
 public:

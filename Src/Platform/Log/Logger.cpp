@@ -1,29 +1,52 @@
 #include "Platform/Log/Logger.h"
 
+#include "Framework/NonFinite.h"
+
 namespace tessera
 {
 namespace
 {
 LogHeader headerFor(const std::vector<std::string>& representations, const Config& config,
-                    const nlohmann::json& recordedWith)
+                    const nlohmann::json& recordedWith, const std::string& replayScenario = "")
 {
   LogHeader header;
   header.representations = representations;
   header.settings = {{"robot", config.selection().robot},
                      {"location", config.selection().location},
                      {"scenario", config.selection().scenario}};
+  if(!replayScenario.empty())
+    header.settings["replayScenario"] = replayScenario;
   header.recordedWith = recordedWith.is_null() ? nlohmann::json::object() : recordedWith;
   return header;
 }
 
 } // namespace
 
+void LoggerParameters::validate() const
+{
+  if(compressionLevel < 0 || compressionLevel > maxImageCompressionLevel)
+    throw ConfigError("compressionLevel: " + std::to_string(compressionLevel) + " is not in 0.." +
+                      std::to_string(maxImageCompressionLevel) + " (0: images raw)");
+  for(const std::string& name : representations)
+    if(name.empty())
+      throw ConfigError("representations: an empty name");
+}
+
 Logger::Logger(const Config& config, const std::filesystem::path& file, const nlohmann::json& recordedWith)
 {
   LoggerParameters parameters;
   config.loadInto("logger", parameters, &source);
+  try
+  {
+    parameters.validate();
+  }
+  catch(const ConfigError& e)
+  {
+    throw ConfigError(source + ": " + e.what());
+  }
   selected = parameters.representations;
-  writer_ = std::make_unique<LogWriter>(file, headerFor(selected, config, recordedWith));
+  writer_ = std::make_unique<LogWriter>(file, headerFor(selected, config, recordedWith, parameters.replayScenario),
+                                        parameters.compressionLevel);
 }
 
 Logger::Logger(const std::vector<std::string>& representations, const Config& config, const std::filesystem::path& file,
@@ -60,6 +83,10 @@ void applyLogFrame(const LogFrame& frame, const std::vector<std::string>& names,
     if(!blackboard.contains(name))
       throw LogError(logName + ": frame " + std::to_string(frame.frame) + ": unknown representation " + name +
                      " (no module of this configuration declares it)");
+    // A NaN from the log would pass through every module as if it were a value.
+    if(const std::string path = nonFinitePath(*it); !path.empty())
+      throw LogError(logName + ": frame " + std::to_string(frame.frame) + ": " + name + " holds a NaN or infinity at " +
+                     path);
     try
     {
       blackboard.entry(name).fromJson(*it);

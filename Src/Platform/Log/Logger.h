@@ -13,8 +13,15 @@ namespace tessera
 struct LoggerParameters
 {
   std::vector<std::string> representations = {"Image", "CameraInfo", "JointAngles", "FrameInfo"};
+  int compressionLevel = defaultImageCompressionLevel; // zstd level of the images, 1..19; 0: raw
+  // The scenario a replay of these logs runs in when the one recorded in is not replayable
+  // (its platform provides what the selection leaves out, e.g. odometry); "": none.
+  std::string replayScenario;
+
+  /** Throws ConfigError naming the key of a value out of range. */
+  void validate() const;
 };
-TESSERA_SERIALIZE(LoggerParameters, representations)
+TESSERA_SERIALIZE(LoggerParameters, representations, compressionLevel, replayScenario)
 
 class Logger
 {

@@ -1,4 +1,5 @@
 #include "Platform/Log/LogFile.h"
+#include "Libs/Mcap/Crc32.h"
 #include "Platform/Log/Logger.h"
 #include "Representations/Infrastructure/FrameInfo.h"
 #include "Representations/Infrastructure/Image.h"
@@ -139,7 +140,8 @@ TEST_F(LogFileTest, TruncatedLogKeepsTheWholeFramesBeforeTheCut)
   const LogReader cut(bytes, "cut.log");
   EXPECT_EQ(cut.frameCount(), 4u);
   EXPECT_THAT(cut.damage(), HasSubstr("cut.log: frame 4"));
-  EXPECT_THAT(cut.damage(), HasSubstr("is truncated; 4 whole frames before it"));
+  EXPECT_THAT(cut.damage(), HasSubstr("is truncated"));
+  EXPECT_THAT(cut.damage(), HasSubstr("; 4 whole frames before it"));
   EXPECT_EQ(cut.frame(3).representations, whole.frame(3).representations);
   EXPECT_THROW(cut.frame(4), LogError);
 }
@@ -169,7 +171,14 @@ TEST_F(LogFileTest, FrameOfTheWrongShapeIsCorrupted)
   {
     LogWriter writer(file, LogHeader{});
   }
-  std::ofstream(file, std::ios::binary | std::ios::app) << std::string("\x93\x01\x02\x03", 4); // [1, 2, 3]
+  // A whole record (its head: [crc, bin 32 of 4 bytes]) whose frame is [1, 2, 3].
+  const std::uint8_t payload[4] = {0x93, 0x01, 0x02, 0x03};
+  const std::uint32_t crc = crc32(payload, 4);
+  std::string record = {'\x92', '\xce'};
+  for(int i = 3; i >= 0; --i)
+    record += static_cast<char>(crc >> (8 * i));
+  record += std::string("\xc6\x00\x00\x00\x04", 5) + std::string(reinterpret_cast<const char*>(payload), 4);
+  std::ofstream(file, std::ios::binary | std::ios::app) << record;
   const LogReader reader(file);
   ASSERT_EQ(reader.frameCount(), 1u);
   try
@@ -185,11 +194,12 @@ TEST_F(LogFileTest, FrameOfTheWrongShapeIsCorrupted)
 
 TEST_F(LogFileTest, NewerFormatVersionIsRefused)
 {
-  LogHeader header;
-  header.version = logFormatVersion + 1;
   const std::filesystem::path file = dir / "future.log";
   {
-    LogWriter writer(file, header);
+    const auto header = nlohmann::json::to_msgpack(
+        {{"format", "tessera-log"}, {"version", logFormatVersion + 1}, {"representations", nlohmann::json::array()}});
+    std::ofstream(file, std::ios::binary)
+        .write(reinterpret_cast<const char*>(header.data()), static_cast<std::streamsize>(header.size()));
   }
   try
   {
@@ -199,7 +209,7 @@ TEST_F(LogFileTest, NewerFormatVersionIsRefused)
   catch(const LogError& e)
   {
     EXPECT_THAT(e.what(),
-                HasSubstr(file.string() + ": written in log format version 2, newer than this build reads (1)"));
+                HasSubstr(file.string() + ": written in log format version 3, newer than this build reads (2)"));
   }
 }
 
