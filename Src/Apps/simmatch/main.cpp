@@ -23,7 +23,7 @@ namespace
 const char* usage =
     "usage: simmatch [--scene SCENE.json] [--scenario NAME | --compare A,B,...] [--duration S] [--seed N]\n"
     "                [--matches K] [--jobs J] [--threads T] [--players N] [--out DIR] [--log] [--mcap]\n"
-    "                [--snapshot S] [--min-tiles N] [--ambiguity]\n"
+    "                [--snapshot S] [--min-tiles N] [--ambiguity] [--check-finite]\n"
     "                [--config DIR] [--robot R] [--location L]\n"
     "                [--set Module.key=value]... [--set-file FILE.json] [--shard I/N] [--resume] [--progress S]\n"
     "       simmatch --merge DIR... [--out DIR]\n"
@@ -47,6 +47,8 @@ const char* usage =
     "  --ambiguity  ambiguity events (mirror kidnaps, restarts, turned get-ups; Simulator/Referee.h): the scene's\n"
     "               match.ambiguity if it is enabled there, else the default mix of Simulator/MatchRules.h\n"
     "               (per robot and minute of PLAYING 1 kidnap, 0.5 restarts, 1 turned get-up, 15 s apart)\n"
+    "  --check-finite  each frame, every robot's blackboard is searched for NaN and infinite numbers; the first\n"
+    "               ends the match with an error naming robot, frame, representation and field (the soak's check)\n"
     "  --report-only  plays nothing: writes the reports again from DIR's match-*/match.json (same options)\n"
     "  --set        Module.key=value (repeatable; Module.group.key nests; value JSON or a bare word): a parameter\n"
     "               over what the module's file says, checked like a file; --set-file: {\"Module\": {...}}\n"
@@ -73,6 +75,7 @@ struct Options
   bool log = false;
   bool mcap = false;
   bool ambiguity = false;
+  bool checkFinite = false;
   bool reportOnly = false;
   double snapshot = -1.0;
   std::vector<std::string> settings, settingFiles; // --set, --set-file
@@ -128,6 +131,7 @@ Options parse(std::vector<std::string> args)
   o.log = line.flag("--log");
   o.mcap = line.flag("--mcap");
   o.ambiguity = line.flag("--ambiguity");
+  o.checkFinite = line.flag("--check-finite");
   o.reportOnly = line.flag("--report-only");
   o.snapshot = line.number("--snapshot", o.snapshot);
   o.statistics.minCompassTiles = line.count("--min-tiles", o.statistics.minCompassTiles, 1);
@@ -231,6 +235,7 @@ int simulate(CommandLine& line)
     PoolMatch match;
     match.setup = matchSetup(set, planned);
     match.setup.threads = o.threads;
+    match.setup.checkFinite = o.checkFinite;
     match.setup.parameterChanges = changes;
     match.directory = folder / planned.folder;
     match.log = o.log;
