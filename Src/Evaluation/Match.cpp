@@ -2,14 +2,20 @@
 
 #include "Evaluation/RobotRestart.h"
 #include "Framework/Cycle.h"
+#include "Modules/Infrastructure/GameControllerReceiver/GameControllerReceiver.h"
 #include "Platform/Log/Logger.h"
 #include "Platform/Sim/SimulatedRobot.h"
+#include "Representations/Communication/GameControllerInbox.h"
+#include "Representations/Communication/TeamMessageInbox.h"
+#include "Representations/Communication/TeamMessageOutbox.h"
 #include "Representations/Configuration/FieldDimensions.h"
 #include "Representations/Infrastructure/GroundTruthBall.h"
 #include "Representations/Infrastructure/GroundTruthRobotPose.h"
 #include "Representations/Modeling/RobotPose.h"
 #include "Representations/Modeling/SideConfidence.h"
 #include "Simulator/RendererPool.h"
+#include "Simulator/SimulatedGameController.h"
+#include "Simulator/TeamNetwork.h"
 
 #include <algorithm>
 #include <chrono>
@@ -166,6 +172,7 @@ MatchResult runMatch(const MatchSetup& setup)
   result.robotConfig = setup.robot;
   result.location = location;
   result.seed = setup.seed;
+  result.teamNetwork = setup.teamNetwork;
 
   World world(scene, dimensions);
   Referee referee(world, setup.seed);
@@ -174,11 +181,24 @@ MatchResult runMatch(const MatchSetup& setup)
   RendererPool renderers(result.threads, scene, dimensions);
   const ModulesConfig modules = ModulesConfig::load(config);
 
+  SimulatedGameController gameController(referee, world);
+  std::vector<int> teams;
+  for(const SimulatedNao& nao : world.robots())
+    teams.push_back(nao.team);
+  TeamNetwork network(setup.teamNetwork, teams, setup.seed);
+
   std::vector<Player> players;
   for(std::size_t i = 0; i < world.robots().size(); ++i)
   {
     Player p;
-    p.cycle = std::make_unique<Cycle>(config, modules);
+    // Who the robot is, as a robot's own configuration says at a competition.
+    Config playerConfig = config;
+    GameControllerReceiverParameters identity;
+    config.loadInto("gameControllerReceiver", identity);
+    identity.teamNumber = world.robots()[i].team;
+    identity.playerNumber = world.robots()[i].number;
+    playerConfig.setOverride("gameControllerReceiver", nlohmann::json(identity));
+    p.cycle = std::make_unique<Cycle>(playerConfig, modules);
     p.cycle->measureModuleTimes(true);
     const Blackboard& b = p.cycle->blackboard();
     if(const FieldDimensions* f = find<FieldDimensions>(b))
@@ -255,8 +275,27 @@ MatchResult runMatch(const MatchSetup& setup)
         p.cycle = restartedCycle(*p.cycle, modules, std::filesystem::temp_directory_path() / ring);
         p.cycle->measureModuleTimes(true);
       }
+    // What the GameController and the teammates sent, through the decoders a robot uses at a
+    // competition where its configuration has them; else the referee's word as it is.
+    const std::vector<std::uint8_t> packet = gameController.packet();
     for(std::size_t i = 0; i < players.size(); ++i)
-      players[i].cycle->blackboard().provide<GameState>() = referee.gameState(static_cast<int>(i));
+    {
+      Blackboard& b = players[i].cycle->blackboard();
+      if(b.contains(representationName<GameControllerInbox>()))
+        b.provide<GameControllerInbox>().datagrams = {Datagram{packet, "simulator"}};
+      else if(b.contains(representationName<GameState>()))
+        b.provide<GameState>() = referee.gameState(static_cast<int>(i));
+      if(b.contains(representationName<TeamMessageInbox>()))
+      {
+        std::vector<Datagram>& inbox = b.provide<TeamMessageInbox>().datagrams;
+        inbox.clear();
+        for(std::vector<std::uint8_t>& bytes : network.receive(static_cast<int>(i), world.time()))
+        {
+          inbox.push_back(Datagram{std::move(bytes), "simulator"});
+          ++gameController.count(world.robots()[i].team).delivered;
+        }
+      }
+    }
     const auto robots = Clock::now();
     renderers.run(players.size(), robotFrame);
     result.robotsTime += seconds(robots);
@@ -265,6 +304,12 @@ MatchResult runMatch(const MatchSetup& setup)
       Player& p = players[i];
       Blackboard& b = p.cycle->blackboard();
       p.body->applyRequests(b);
+      if(const TeamMessageOutbox* out = find<TeamMessageOutbox>(b); out && out->send)
+      {
+        const int team = world.robots()[i].team;
+        gameController.teamMessageSent(team, out->bytes.size());
+        gameController.count(team).lost += network.broadcast(static_cast<int>(i), out->bytes, world.time());
+      }
       if(p.logger)
         p.logger->record(b, frame);
       ++result.frames;
@@ -340,6 +385,8 @@ MatchResult runMatch(const MatchSetup& setup)
     result.score[team - 1] = referee.score(team);
     result.ownGoals[team - 1] = referee.ownGoals(team);
   }
+  for(int team = 1; team <= 2; ++team)
+    result.teamCommunication[static_cast<std::size_t>(team - 1)] = gameController.count(team);
   result.scene = scene;
   return result;
 }

@@ -20,7 +20,10 @@
 #include "Representations/Perception/TileHistograms.h"
 #include "Simulator/Referee.h"
 #include "Simulator/Scene.h"
+#include "Simulator/SimulatedGameController.h"
+#include "Simulator/TeamNetwork.h"
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -60,7 +63,8 @@ struct MatchSetup
   int threads = 0;                    // robots run side by side on this many threads; 0: one a core
   std::filesystem::path logDirectory; // not empty: a log per robot (Logger, logger.json's selection)
   StatisticsParameters statistics;
-  double snapshotTime = -1.0; // s, camera figure from the first good frame after it; < 0: mid-match
+  TeamNetworkParameters teamNetwork; // loss and delay of the teams' messages
+  double snapshotTime = -1.0;        // s, camera figure from the first good frame after it; < 0: mid-match
   // The viewer's camera samples (report.html): each robot's first frame at or after every multiple of
   // cameraSampleInterval s while it is not penalized (off the field it sees the side line), handed to cameraSample
   // as it is taken (none without one), so that the match keeps none.
@@ -95,6 +99,8 @@ struct MatchResult
   double renderTime = 0.0, cycleTime = 0.0, robotsTime = 0.0, physicsTime = 0.0;
   std::int64_t frames = 0;                    // robot cycles run
   std::vector<Cycle::ModuleTime> moduleTimes; // each module's wall time in its thread, summed over all robots' cycles
+  std::array<TeamBudgetCount, 2> teamCommunication; // team 1, team 2: messages, budget, losses
+  TeamNetworkParameters teamNetwork;                // as the setup gave it
   CameraSnapshot snapshot;
 };
 

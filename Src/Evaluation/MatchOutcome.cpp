@@ -2,6 +2,7 @@
 
 #include "Framework/Config.h"
 
+#include <algorithm>
 #include <limits>
 
 namespace tessera
@@ -34,6 +35,8 @@ MatchOutcome matchOutcome(const MatchResult& match, const StatisticsParameters& 
   o.simulatedTime = match.simulatedTime;
   o.score = {match.score[0], match.score[1]};
   o.ownGoals = {match.ownGoals[0], match.ownGoals[1]};
+  o.teamCommunication.assign(match.teamCommunication.begin(), match.teamCommunication.end());
+  o.teamNetwork = match.teamNetwork;
   // Own goals by a robot that believed in the wrong playing direction, per team against.
   // (A defender's deflection of a shot on target counts for the attackers but is no own goal.)
   int ownGoalsWhileFlipped[2] = {0, 0};
@@ -98,6 +101,9 @@ void to_json(nlohmann::json& j, const MatchOutcome& o)
   j["rules"] = rulesJson(o.rules);
   if(o.rules.ambiguity.enabled)
     j["ambiguity"] = o.ambiguity;
+  if(std::any_of(o.teamCommunication.begin(), o.teamCommunication.end(),
+                 [](const TeamBudgetCount& c) { return c.sent > 0; }))
+    j["teamCommunication"] = {{"network", o.teamNetwork}, {"teams", o.teamCommunication}};
 }
 
 nlohmann::json rulesJson(const MatchRules& rules)
@@ -130,6 +136,12 @@ void from_json(const nlohmann::json& j, MatchOutcome& o)
   read("all", o.all);
   read("events", o.events);
   read("ambiguity", o.ambiguity);
+  if(j.contains("teamCommunication"))
+  {
+    const nlohmann::json& c = j.at("teamCommunication");
+    c.at("network").get_to(o.teamNetwork);
+    c.at("teams").get_to(o.teamCommunication);
+  }
 }
 
 MatchOutcome readMatchOutcome(const std::filesystem::path& file)

@@ -64,9 +64,12 @@ struct MatchOutcome
   GroupOutcome all;
   std::vector<RefereeEvent> events;
   AmbiguityOutcome ambiguity; // only if rules.ambiguity.enabled
+  // Team messages per team and the network they went over; written only if a robot sent one.
+  std::vector<TeamBudgetCount> teamCommunication;
+  TeamNetworkParameters teamNetwork;
 };
-/** Without ambiguity events, neither the rules' ambiguity section nor `ambiguity` is written: such
- * a match's file is what it was before they existed. */
+/** Without ambiguity events, neither the rules' ambiguity section nor `ambiguity` is written, and
+ * without team messages no `teamCommunication`: such a match's file is what it was before they existed. */
 void to_json(nlohmann::json& j, const MatchOutcome& outcome);
 /** The rules as JSON, without the ambiguity section if it is off. */
 nlohmann::json rulesJson(const MatchRules& rules);

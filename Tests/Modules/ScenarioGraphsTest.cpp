@@ -71,16 +71,28 @@ TEST(ScenarioGraphs, DefaultIsTheWholeRobotOnWhatAPlatformDelivers)
 {
   const ModulesConfig modules = ModulesConfig::load(scenario("Default"));
   EXPECT_EQ(modules.source, (root / "Scenarios/Default/modules.json").string());
-  // No pose and no ground truth from the platform: the robot finds out where it is itself.
-  EXPECT_EQ(set(modules.platform), (std::set<std::string>{"Image", "CameraInfo", "JointAngles", "TorsoMatrix",
-                                                          "FrameInfo", "OdometryData", "GameState"}));
-  const std::map<std::string, std::string> expected = {
-      {"BackgroundTiles", "TileProjector"},    {"TileHistograms", "HistogramProvider"},
-      {"OrientationPDF", "BackgroundMatcher"}, {"BackgroundModel", "BackgroundMatcher"},
-      {"GoalPercept", "GoalPerceptor"},        {"LinePercept", "LinePerceptor"},
-      {"BallPercept", "BallPerceptor"},        {"RobotPose", "SelfLocator"},
-      {"SideConfidence", "SelfLocator"},       {"BallModel", "BallLocator"},
-      {"MotionRequest", "Behavior"},           {"HeadMotionRequest", "HeadControl"}};
+  // No pose and no ground truth from the platform: the robot finds out where it is itself. Nor
+  // the game state: the GameController's packets arrive as datagrams, as the teammates' messages.
+  EXPECT_EQ(set(modules.platform),
+            (std::set<std::string>{"Image", "CameraInfo", "JointAngles", "TorsoMatrix", "FrameInfo", "OdometryData",
+                                   "GameControllerInbox", "TeamMessageInbox"}));
+  const std::map<std::string, std::string> expected = {{"BackgroundTiles", "TileProjector"},
+                                                       {"TileHistograms", "HistogramProvider"},
+                                                       {"OrientationPDF", "BackgroundMatcher"},
+                                                       {"BackgroundModel", "BackgroundMatcher"},
+                                                       {"GoalPercept", "GoalPerceptor"},
+                                                       {"LinePercept", "LinePerceptor"},
+                                                       {"BallPercept", "BallPerceptor"},
+                                                       {"RobotPose", "SelfLocator"},
+                                                       {"SideConfidence", "SelfLocator"},
+                                                       {"BallModel", "BallLocator"},
+                                                       {"MotionRequest", "Behavior"},
+                                                       {"HeadMotionRequest", "HeadControl"},
+                                                       {"GameState", "GameControllerReceiver"},
+                                                       {"GameControllerStatus", "GameControllerReceiver"},
+                                                       {"GameControllerReturnPacket", "GameControllerReturnProvider"},
+                                                       {"TeamMessageOutbox", "TeamMessageSender"},
+                                                       {"Teammates", "TeamMessageReceiver"}};
   for(const auto& [representation, module] : expected)
     EXPECT_EQ(modules.providers.count(representation) ? modules.providers.at(representation) : "nothing", module)
         << representation;

@@ -3,6 +3,8 @@
 // falls counted, random calls at their rate.
 #include "Simulator/Referee.h"
 
+#include "RefereeSteps.h"
+
 #include "Framework/ConfigError.h"
 #include "Libs/Math/Angle.h"
 
@@ -15,27 +17,8 @@ namespace tessera
 {
 namespace
 {
-/** Lab2012 with the given robots (team, number, global pose) and default rules without stumbles or random calls. */
-Scene scene(const std::vector<SceneRobot>& robots)
-{
-  Scene s = loadScene(TESSERA_SOURCE_DIR "/Scenes/Lab2012.json");
-  s.robots = robots;
-  s.match = MatchRules{};
-  s.match.startPositions = "scene";
-  s.fall.fallProbability = 0.f;
-  return s;
-}
-
-/** Steps world and referee as the match runner does, until `time` (s) or the end. */
-void runUntil(World& world, Referee& referee, double time)
-{
-  while(world.time() < time - 1e-9 && !referee.finished())
-  {
-    referee.prepareStep();
-    world.step();
-    referee.update();
-  }
-}
+using refereeSteps::runUntil;
+using refereeSteps::scene;
 
 std::vector<RefereeEvent> eventsOf(const Referee& referee, RefereeEventType type)
 {

@@ -20,7 +20,7 @@ namespace
 const char* usage =
     "usage: simmatch [--scene SCENE.json] [--scenario NAME | --compare A,B,...] [--duration S] [--seed N]\n"
     "                [--matches K] [--jobs J] [--threads T] [--players N] [--out DIR] [--log] [--mcap]\n"
-    "                [--snapshot S] [--min-tiles N] [--ambiguity]\n"
+    "                [--snapshot S] [--min-tiles N] [--ambiguity] [--team-loss P] [--team-delay S]\n"
     "                [--config DIR] [--robot R] [--location L]\n"
     "Plays K matches of the scene (seeds N .. N+K-1) with each robot running the scenario's module\n"
     "graph, and writes report.json, report.md, timing.json and per match plots into DIR.\n"
@@ -41,6 +41,8 @@ const char* usage =
     "  --ambiguity  ambiguity events (mirror kidnaps, restarts, turned get-ups; Simulator/Referee.h): the scene's\n"
     "               match.ambiguity if it is enabled there, else the default mix of Simulator/MatchRules.h\n"
     "               (per robot and minute of PLAYING 1 kidnap, 0.5 restarts, 1 turned get-up, 15 s apart)\n"
+    "  --team-loss  probability (0..1) that a teammate's copy of a team message is lost (default 0)\n"
+    "  --team-delay s a team message takes to arrive (default 0.01; plus up to 0.02 s of jitter)\n"
     "  --report-only  plays nothing: writes the reports again from DIR's match-*/match.json (same options)\n"
     "A progress bar (simulated time, real-time factor) is drawn when stderr is a terminal.\n";
 
@@ -64,6 +66,7 @@ struct Options
   std::filesystem::path configRoot = "Config";
   std::string robot = "Default", location;
   StatisticsParameters statistics;
+  TeamNetworkParameters teamNetwork;
 };
 
 std::vector<std::string> split(const std::string& text, char separator)
@@ -112,6 +115,16 @@ Options parse(std::vector<std::string> args)
   o.reportOnly = line.flag("--report-only");
   o.snapshot = line.number("--snapshot", o.snapshot);
   o.statistics.minCompassTiles = line.count("--min-tiles", o.statistics.minCompassTiles, 1);
+  o.teamNetwork.loss = line.number("--team-loss", o.teamNetwork.loss);
+  o.teamNetwork.delay = line.number("--team-delay", o.teamNetwork.delay);
+  try
+  {
+    o.teamNetwork.validate();
+  }
+  catch(const std::invalid_argument& e)
+  {
+    throw std::invalid_argument(std::string("--team-loss/--team-delay: ") + e.what());
+  }
   o.configRoot = line.value("--config", o.configRoot.string());
   o.robot = line.value("--robot", o.robot);
   o.location = line.value("--location", o.location);
@@ -169,6 +182,7 @@ int simulate(CommandLine& line)
       setup.playersPerTeam = o.players;
       setup.threads = o.threads;
       setup.statistics = o.statistics;
+      setup.teamNetwork = o.teamNetwork;
       setup.snapshotTime = o.snapshot;
       match.directory = (o.compare ? o.out / scenario : o.out) / ("match-" + std::to_string(setup.seed));
       if(o.log)

@@ -3,19 +3,23 @@
 // through the same cycle (--replay), e.g. the cross-built binary on a desktop under qemu.
 #include "Framework/App.h"
 #include "Framework/Cycle.h"
+#include "Modules/Infrastructure/GameControllerReceiver/GameControllerReceiver.h"
 #include "Modules/Modeling/BackgroundMatcher/BackgroundMatcher.h"
 #include "Modules/Modeling/SelfLocator/SelfLocator.h"
 #include "Platform/Log/Expectations.h"
 #include "Platform/Log/LogReplay.h"
 #include "Platform/Log/Logger.h"
 #include "Platform/Nao/NaoRobot.h"
+#include "Platform/Nao/SplNetwork.h"
 #include "Representations/Infrastructure/FrameInfo.h"
+#include "Representations/Infrastructure/GameState.h"
 
 #include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <thread>
 
 using namespace tessera;
 
@@ -31,6 +35,11 @@ const char* usage = "usage: tessera [options]               run the cycle on the
                     "  --no-save-model  do not save the learned background model (saved by default on the robot)\n"
                     "  --pose X Y ROT   where the robot was placed (m, m, rad; own field frame): the SelfLocator\n"
                     "                   starts there, sure of the side, so the compass learns from the start\n"
+                    "  --no-camera      no cameras either: cycles paced by the clock at naoPlatform.json's frame rate\n"
+                    "                   (with --scenario GameController: the network alone, e.g. on a desktop)\n"
+                    "  --no-network     neither GameController nor team messages (else UDP as splNetwork.json says)\n"
+                    "  --gc-port N --gc-return-port N --team-port-base N   instead of splNetwork.json's ports\n"
+                    "                   (3838, 3939, 10000 + team number)\n"
                     "  --config DIR --robot R --location L --scenario S   the configuration; by default Config/\n"
                     "                   beside bin/, else ./Config; a replay defaults to the log's selection\n";
 
@@ -70,6 +79,11 @@ int runRobot(CommandLine& line)
   else
     options.cameras = {CameraId::upper, CameraId::lower};
   options.lola = !line.flag("--no-lola");
+  const bool withCameras = !line.flag("--no-camera");
+  const bool network = !line.flag("--no-network");
+  const int gcPort = line.count("--gc-port", 0, 1);
+  const int returnPort = line.count("--gc-return-port", 0, 1);
+  const int teamPortBase = line.count("--team-port-base", 0, 1);
   const bool saveModel = !line.flag("--no-save-model");
   std::optional<Pose2f> placedAt;
   if(const auto pose = line.numbers("--pose", 3))
@@ -150,24 +164,64 @@ int runRobot(CommandLine& line)
     robotConfig.setOverride("selfLocator", nlohmann::json(locator));
   }
   Cycle cycle(robotConfig);
+  Blackboard& blackboard = cycle.blackboard();
   NaoPlatformParameters parameters;
   config.loadInto("naoPlatform", parameters);
-  NaoRobot robot(parameters, cycle.blackboard().get<CameraIntrinsics>(), cycle.blackboard().get<RobotDimensions>(),
-                 options);
+  std::unique_ptr<NaoRobot> robot;
+  if(withCameras)
+    robot = std::make_unique<NaoRobot>(parameters, blackboard.get<CameraIntrinsics>(),
+                                       blackboard.get<RobotDimensions>(), options);
+  std::unique_ptr<SplNetwork> spl;
+  if(network)
+  {
+    SplNetworkParameters ports;
+    config.loadInto("splNetwork", ports);
+    ports.gameControllerPort = gcPort > 0 ? gcPort : ports.gameControllerPort;
+    ports.returnPort = returnPort > 0 ? returnPort : ports.returnPort;
+    ports.teamPortBase = teamPortBase > 0 ? teamPortBase : ports.teamPortBase;
+    GameControllerReceiverParameters identity;
+    config.loadInto("gameControllerReceiver", identity);
+    spl = std::make_unique<SplNetwork>(ports, identity.teamNumber);
+  }
   std::unique_ptr<Logger> logger;
   if(!recordFile.empty())
     logger = std::make_unique<Logger>(config, recordFile, nlohmann::json{{"app", "tessera"}});
   std::cout << "tessera: robot " << config.selection().robot << ", location " << config.selection().location
             << ", scenario " << config.selection().scenario << " (" << config.root().string() << "); "
-            << robot.describe()
+            << (robot ? robot->describe() : "no cameras, " + std::to_string(parameters.frameRate) + " cycles a second")
+            << "; " << (spl ? spl->describe() : "no network")
             << (saveModel ? "; the background model is saved" : "; the background model is not saved") << std::endl;
+  // Without cameras the clock paces the cycles and the platform writes only the time.
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  const auto period = std::chrono::duration<double>(1.0 / std::max(1, parameters.frameRate));
+  std::optional<std::pair<GamePhase, bool>> reported; // the phase and penalty last printed
   while(more())
   {
-    robot.writeFrame(cycle.blackboard());
+    if(robot)
+      robot->writeFrame(blackboard);
+    else
+    {
+      std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(period * cycles));
+      blackboard.provide<FrameInfo>() = FrameInfo{std::chrono::duration<double>(Clock::now() - start).count(), cycles};
+    }
+    if(spl)
+      spl->receive(blackboard);
     cycle.run();
     if(logger)
-      logger->record(cycle.blackboard(), cycle.blackboard().get<FrameInfo>().frame);
-    robot.applyRequests(cycle.blackboard());
+      logger->record(blackboard, blackboard.get<FrameInfo>().frame);
+    if(robot)
+      robot->applyRequests(blackboard);
+    if(spl)
+      spl->send(blackboard);
+    // What the GameController said, when it changes: the first sign on a robot that its packets arrive.
+    if(blackboard.contains(representationName<GameState>()))
+      if(const GameState& state = blackboard.get<GameState>(); reported != std::pair(state.phase, state.penalized))
+      {
+        reported = std::pair(state.phase, state.penalized);
+        std::cout << "tessera: game state " << phaseName(state.phase) << (state.penalized ? ", penalized" : "")
+                  << std::endl;
+      }
     ++cycles;
   }
   std::cout << "tessera: stopped after " << cycles << " cycles" << std::endl;
