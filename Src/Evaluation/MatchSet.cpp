@@ -59,6 +59,7 @@ MatchSetup matchSetup(const MatchSet& set, const PlannedMatch& match)
   setup.scenario = match.scenario;
   setup.duration = set.duration;
   setup.ambiguity = set.ambiguity;
+  setup.teamNetwork = set.teamNetwork;
   setup.seed = match.seed;
   setup.playersPerTeam = set.players;
   setup.statistics = set.statistics;

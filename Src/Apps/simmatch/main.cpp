@@ -23,7 +23,7 @@ namespace
 const char* usage =
     "usage: simmatch [--scene SCENE.json] [--scenario NAME | --compare A,B,...] [--duration S] [--seed N]\n"
     "                [--matches K] [--jobs J] [--threads T] [--players N] [--out DIR] [--log] [--mcap]\n"
-    "                [--snapshot S] [--min-tiles N] [--ambiguity] [--check-finite]\n"
+    "                [--snapshot S] [--min-tiles N] [--ambiguity] [--check-finite] [--team-loss P] [--team-delay S]\n"
     "                [--config DIR] [--robot R] [--location L]\n"
     "                [--set Module.key=value]... [--set-file FILE.json] [--shard I/N] [--resume] [--progress S]\n"
     "       simmatch --merge DIR... [--out DIR]\n"
@@ -49,6 +49,8 @@ const char* usage =
     "               (per robot and minute of PLAYING 1 kidnap, 0.5 restarts, 1 turned get-up, 15 s apart)\n"
     "  --check-finite  each frame, every robot's blackboard is searched for NaN and infinite numbers; the first\n"
     "               ends the match with an error naming robot, frame, representation and field (the soak's check)\n"
+    "  --team-loss  probability (0..1) that a teammate's copy of a team message is lost (default 0)\n"
+    "  --team-delay s a team message takes to arrive (default 0.01; plus up to 0.02 s of jitter)\n"
     "  --report-only  plays nothing: writes the reports again from DIR's match-*/match.json (same options)\n"
     "  --set        Module.key=value (repeatable; Module.group.key nests; value JSON or a bare word): a parameter\n"
     "               over what the module's file says, checked like a file; --set-file: {\"Module\": {...}}\n"
@@ -86,6 +88,7 @@ struct Options
   std::filesystem::path configRoot = "Config";
   std::string robot = "Default", location;
   StatisticsParameters statistics;
+  TeamNetworkParameters teamNetwork;
 };
 
 std::vector<std::string> split(const std::string& text, char separator)
@@ -135,6 +138,16 @@ Options parse(std::vector<std::string> args)
   o.reportOnly = line.flag("--report-only");
   o.snapshot = line.number("--snapshot", o.snapshot);
   o.statistics.minCompassTiles = line.count("--min-tiles", o.statistics.minCompassTiles, 1);
+  o.teamNetwork.loss = line.number("--team-loss", o.teamNetwork.loss);
+  o.teamNetwork.delay = line.number("--team-delay", o.teamNetwork.delay);
+  try
+  {
+    o.teamNetwork.validate();
+  }
+  catch(const std::invalid_argument& e)
+  {
+    throw std::invalid_argument(std::string("--team-loss/--team-delay: ") + e.what());
+  }
   o.configRoot = line.value("--config", o.configRoot.string());
   o.robot = line.value("--robot", o.robot);
   o.location = line.value("--location", o.location);
@@ -205,6 +218,7 @@ int simulate(CommandLine& line)
     set.playersPerTeam = std::max(set.playersPerTeam, o.players > 0 ? std::min(n, o.players) : n);
   }
   set.ambiguity = o.ambiguity;
+  set.teamNetwork = o.teamNetwork;
   set.firstSeed = o.seed;
   set.matches = o.matches;
   set.configRoot = o.configRoot.string();
