@@ -39,7 +39,7 @@ KindRecovery kindRecovery(std::span<const RecoveryOutcome> recoveries, std::span
     if(r.type != kind)
       continue;
     ++k.events;
-    const bool recovered = r.outcome == "recovered";
+    const bool recovered = r.outcome == Recovery::recovered;
     if(recovered)
       times.push_back(r.recoveryTime);
     for(std::size_t t = 0; t < recoveryLimits.size(); ++t)
@@ -70,7 +70,7 @@ KindRecovery pooledRecovery(std::span<const KindRecovery> kinds, std::span<const
   }
   std::vector<double> times;
   for(const RecoveryOutcome& r : recoveries)
-    if(r.type == pooled.kind && r.outcome == "recovered")
+    if(r.type == pooled.kind && r.outcome == Recovery::recovered)
       times.push_back(r.recoveryTime);
   complete(pooled, times);
   return pooled;

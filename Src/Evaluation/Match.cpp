@@ -146,7 +146,7 @@ MatchResult runMatch(const MatchSetup& setup)
     scene.match.ambiguity = AmbiguityRules();
     scene.match.ambiguity.enabled = true;
   }
-  scene.match.validate(setup.scene.string() + " (with the command line's options)");
+  validateLoaded(scene.match, setup.scene.string() + " (with the command line's options)", "match");
   keepPlayers(scene, setup.playersPerTeam);
   if(scene.robots.empty())
     throw std::invalid_argument(setup.scene.string() + ": has no robots to play a match with");
@@ -185,9 +185,9 @@ MatchResult runMatch(const MatchSetup& setup)
       if(std::abs(f->fieldLength - scene.field.fieldLength) > 1e-3f ||
          std::abs(f->fieldWidth - scene.field.fieldWidth) > 1e-3f || f->goalColour != scene.field.goalColour)
         throw ConfigError("location '" + location + "' configures a " + std::to_string(f->fieldLength) + " x " +
-                          std::to_string(f->fieldWidth) + " m field with " + f->goalColour + " goals, but " +
+                          std::to_string(f->fieldWidth) + " m field with " + enumName(f->goalColour) + " goals, but " +
                           setup.scene.string() + " has " + std::to_string(scene.field.fieldLength) + " x " +
-                          std::to_string(scene.field.fieldWidth) + " m with " + scene.field.goalColour +
+                          std::to_string(scene.field.fieldWidth) + " m with " + enumName(scene.field.goalColour) +
                           "; select a matching location (--location)");
     p.body =
         std::make_unique<SimulatedRobot>(world, renderers.renderer(), static_cast<int>(i), b.get<CameraIntrinsics>());

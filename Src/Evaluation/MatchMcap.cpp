@@ -85,7 +85,7 @@ json fieldEntity(const FieldDimensions& f)
 
   // Goals: posts, crossbar and the back of the net's frame.
   std::vector<Eigen::Vector3f> goals;
-  const Colour goalColour = f.goalColour == "yellow" ? Colour{1.f, 0.85f, 0.f, 1.f} : white;
+  const Colour goalColour = f.goalColour == GoalColour::yellow ? Colour{1.f, 0.85f, 0.f, 1.f} : white;
   for(const float side : {-1.f, 1.f})
   {
     const float x = side * f.halfLength(), back = side * (f.halfLength() + f.goalDepth), y = f.goalPostY();
@@ -106,8 +106,7 @@ std::string describe(const RefereeEvent& e)
   std::string text = json(e.type).get<std::string>();
   if(e.team > 0)
     text += " team " + std::to_string(e.team) + " #" + std::to_string(e.number);
-  if(!e.what.empty())
-    text += ": " + e.what;
+  text += ": " + detailText(e);
   if((e.type == RefereeEventType::penalty || e.type == RefereeEventType::fall) && e.end >= 0.0)
     text += " (until " + std::to_string(e.end) + " s)";
   return text;

@@ -38,7 +38,7 @@ MatchOutcome matchOutcome(const MatchResult& match, const StatisticsParameters& 
   // (A defender's deflection of a shot on target counts for the attackers but is no own goal.)
   int ownGoalsWhileFlipped[2] = {0, 0};
   for(const RefereeEvent& e : match.events)
-    if(e.type == RefereeEventType::goal && e.what == "own goal" && e.robot >= 0)
+    if(e.type == RefereeEventType::goal && e.what == RefereeDetail::ownGoal && e.robot >= 0)
     {
       const MatchRobot& toucher = match.robots[static_cast<std::size_t>(e.robot)];
       if(flippedAt(toucher.track, e.time, parameters.metresPerRadian))

@@ -80,7 +80,7 @@ void drawField(const MatchResult& match, const StatisticsParameters& parameters,
   {
     const float inner = side * (hl - f.penaltyAreaLength);
     cv::rectangle(img, px({side * hl, 0.5f * f.penaltyAreaWidth}), px({inner, -0.5f * f.penaltyAreaWidth}), white, lw);
-    const cv::Scalar goal = f.goalColour == "yellow" ? cv::Scalar(0, 220, 240) : white;
+    const cv::Scalar goal = f.goalColour == GoalColour::yellow ? cv::Scalar(0, 220, 240) : white;
     const float x = side * f.halfLength(), back = side * (f.halfLength() + f.goalDepth), y = f.goalPostY();
     cv::line(img, px({x, y}), px({back, y}), goal, 2);
     cv::line(img, px({back, y}), px({back, -y}), goal, 2);
@@ -174,7 +174,7 @@ void drawTimeline(const MatchResult& match, const StatisticsParameters& paramete
   for(const RefereeEvent& e : match.events)
     if(e.type == RefereeEventType::phase)
     {
-      const bool nowPlaying = e.what == "playing";
+      const bool nowPlaying = e.what == RefereeDetail::playing;
       if(nowPlaying && !playing)
         notPlaying.push_back({since, e.time});
       if(!nowPlaying && playing)
@@ -383,13 +383,12 @@ void writeTracks(const MatchResult& match, const StatisticsParameters& parameter
   out << std::setprecision(6);
   for(const MatchRobot& robot : match.robots)
     for(const RobotFrame& f : robot.track.frames)
-      out << robot.team << ',' << robot.number << ',' << f.time << ',' << phaseName(f.phase) << ',' << f.penalized
-          << ',' << f.upright << ',' << f.truth.translation.x() << ',' << f.truth.translation.y() << ','
-          << f.truth.rotation << ',' << f.estimate.translation.x() << ',' << f.estimate.translation.y() << ','
-          << f.estimate.rotation << ',' << f.estimateValid << ','
-          << isFlipped(f.estimate, f.truth, parameters.metresPerRadian) << ',' << f.sideConfidence << ','
-          << f.compassValid << ',' << f.compassTiles << ',' << f.compassPeak << ',' << f.compassTrueMass << ','
-          << f.ball.x() << ',' << f.ball.y() << '\n';
+      out << robot.team << ',' << robot.number << ',' << f.time << ',' << enumName(f.phase) << ',' << f.penalized << ','
+          << f.upright << ',' << f.truth.translation.x() << ',' << f.truth.translation.y() << ',' << f.truth.rotation
+          << ',' << f.estimate.translation.x() << ',' << f.estimate.translation.y() << ',' << f.estimate.rotation << ','
+          << f.estimateValid << ',' << isFlipped(f.estimate, f.truth, parameters.metresPerRadian) << ','
+          << f.sideConfidence << ',' << f.compassValid << ',' << f.compassTiles << ',' << f.compassPeak << ','
+          << f.compassTrueMass << ',' << f.ball.x() << ',' << f.ball.y() << '\n';
   if(!out)
     throw std::runtime_error(file.string() + ": cannot be written");
 }

@@ -1,5 +1,6 @@
 #include "Evaluation/MatchStatistics.h"
 
+#include "Framework/Validation.h"
 #include "Libs/Math/Angle.h"
 
 #include <algorithm>
@@ -9,6 +10,14 @@
 
 namespace tessera
 {
+void StatisticsParameters::validate() const
+{
+  checkPositive("metresPerRadian", metresPerRadian);
+  checkAtLeast("minCompassTiles", minCompassTiles, 1);
+  checkPositive("recoveryHold", recoveryHold);
+  checkPositive("maxRecoveryTime", maxRecoveryTime);
+}
+
 double quantile(std::vector<double> values, double q)
 {
   if(values.empty())
@@ -112,7 +121,7 @@ RecoveryOutcome recovery(const RobotTrack& track, const std::vector<double>& dur
   const double lastTime = frames.empty() ? 0.0 : frames.back().time + durations.back();
   if(d.end < 0.0)
   {
-    r.outcome = "interrupted";
+    r.outcome = Recovery::interrupted;
     r.flippedAtEnd = true;
     return r;
   }
@@ -142,13 +151,13 @@ RecoveryOutcome recovery(const RobotTrack& track, const std::vector<double>& dur
       runStart = f.time;
     if(std::min(f.time + durations[i], windowEnd) - runStart >= p.recoveryHold - 1e-9)
     {
-      r.outcome = "recovered";
+      r.outcome = Recovery::recovered;
       r.recoveryTime = runStart - d.end;
       return r;
     }
   }
   const bool cutShort = windowEnd < d.end + p.maxRecoveryTime + p.recoveryHold - 1e-9;
-  r.outcome = cutShort ? "interrupted" : "not recovered";
+  r.outcome = cutShort ? Recovery::interrupted : Recovery::notRecovered;
   r.flippedAtEnd = !lastCorrect;
   return r;
 }
@@ -195,12 +204,12 @@ DirectionStatistics computeStatistics(std::span<const RobotTrack> tracks, const 
       s.penalties += d.type == DisturbanceType::penalty ? 1 : 0;
       s.placements += d.type == DisturbanceType::placement ? 1 : 0;
       RecoveryOutcome r = recovery(track, durations, k, p);
-      if(r.outcome == "recovered")
+      if(r.outcome == Recovery::recovered)
       {
         ++s.recovered;
         recoveryTimes.push_back(r.recoveryTime);
       }
-      else if(r.outcome == "not recovered")
+      else if(r.outcome == Recovery::notRecovered)
         ++s.notRecovered;
       else
         ++s.interrupted;

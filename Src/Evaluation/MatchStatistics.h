@@ -42,6 +42,9 @@ struct StatisticsParameters
   int minCompassTiles = 4;      // frames with fewer observed tiles say nothing about the compass
   float recoveryHold = 2.f;     // s of correct direction without a break that count as recovered
   float maxRecoveryTime = 30.f; // s after a disturbance within which that stretch must begin
+
+  /** A weight and times > 0, at least one tile. */
+  void validate() const;
 };
 TESSERA_SERIALIZE(StatisticsParameters, metresPerRadian, minCompassTiles, recoveryHold, maxRecoveryTime)
 
@@ -72,12 +75,9 @@ enum class DisturbanceType
   restart,
   turnedGetUp
 };
-NLOHMANN_JSON_SERIALIZE_ENUM(DisturbanceType, {{DisturbanceType::fall, "fall"},
-                                               {DisturbanceType::penalty, "penalty"},
-                                               {DisturbanceType::placement, "placement"},
-                                               {DisturbanceType::mirrorKidnap, "mirrorKidnap"},
-                                               {DisturbanceType::restart, "restart"},
-                                               {DisturbanceType::turnedGetUp, "turnedGetUp"}})
+TESSERA_ENUM(DisturbanceType, {DisturbanceType::fall, "fall"}, {DisturbanceType::penalty, "penalty"},
+             {DisturbanceType::placement, "placement"}, {DisturbanceType::mirrorKidnap, "mirrorKidnap"},
+             {DisturbanceType::restart, "restart"}, {DisturbanceType::turnedGetUp, "turnedGetUp"})
 
 /** Something that knocks a robot's localization: from `start` until `end` (s; end < 0: never over). */
 struct Disturbance
@@ -108,13 +108,23 @@ TESSERA_SERIALIZE(Quantiles, count, median, p95, mean)
 double quantile(std::vector<double> values, double q);
 Quantiles quantiles(const std::vector<double>& values);
 
+/** How a robot's belief in the playing direction came through a disturbance. */
+enum class Recovery
+{
+  recovered,    // correct for recoveryHold within maxRecoveryTime after it
+  notRecovered, // not in that time
+  interrupted   // the next disturbance, or the match's end, came first
+};
+TESSERA_ENUM(Recovery, {Recovery::recovered, "recovered"}, {Recovery::notRecovered, "not recovered"},
+             {Recovery::interrupted, "interrupted"})
+
 struct RecoveryOutcome
 {
   DisturbanceType type = DisturbanceType::fall;
   double start = 0.0;
   double end = 0.0;           // when the disturbance was over
   bool flippedBefore = false; // the last frame before it was flipped
-  std::string outcome;        // "recovered", "not recovered", "interrupted"
+  Recovery outcome = Recovery::interrupted;
   double recoveryTime = -1.0; // s, if recovered
   bool flippedAtEnd = false;  // interrupted while flipped (or unknown)
 };

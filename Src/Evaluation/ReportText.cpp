@@ -147,7 +147,7 @@ std::string eventText(const RefereeEvent& e)
   {
     // Whom it counts for and who touched it last: of an own goal, they are different teams.
     // (Match files written before goals named the credited team gave it as the toucher's.)
-    const bool own = e.what == "own goal", older = e.credited == 0;
+    const bool own = e.what == RefereeDetail::ownGoal, older = e.credited == 0;
     const int toucherTeam = older && own ? 3 - e.team : e.team;
     text += " for team " + std::to_string(older ? e.team : e.credited) + " (" +
             (own           ? "own goal, "
@@ -164,7 +164,7 @@ std::string eventText(const RefereeEvent& e)
     text += " team " + std::to_string(e.team) + " #" + std::to_string(e.number);
   else if(e.team > 0)
     text += " for team " + std::to_string(e.team);
-  return text + " (" + e.what + ")";
+  return text + " (" + detailText(e) + ")";
 }
 
 namespace

@@ -117,7 +117,7 @@ nlohmann::json parseJson(const std::string& text, const std::string& origin)
   // Duplicate keys would silently keep the last value; in a config that hides mistakes
   // (e.g. two providers for one representation), so they are an error.
   std::vector<std::set<std::string>> keysOfOpenObjects;
-  std::string duplicate;
+  std::string duplicate, lastKey;
   auto noteKeys = [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed)
   {
     using Event = nlohmann::json::parse_event_t;
@@ -125,9 +125,12 @@ nlohmann::json parseJson(const std::string& text, const std::string& origin)
       keysOfOpenObjects.emplace_back();
     else if(event == Event::object_end && !keysOfOpenObjects.empty())
       keysOfOpenObjects.pop_back();
-    else if(event == Event::key && !keysOfOpenObjects.empty() &&
-            !keysOfOpenObjects.back().insert(parsed.get<std::string>()).second && duplicate.empty())
-      duplicate = parsed.get<std::string>();
+    else if(event == Event::key && !keysOfOpenObjects.empty())
+    {
+      lastKey = parsed.get<std::string>();
+      if(!keysOfOpenObjects.back().insert(lastKey).second && duplicate.empty())
+        duplicate = lastKey;
+    }
     return true;
   };
   nlohmann::json result;
@@ -143,6 +146,17 @@ nlohmann::json parseJson(const std::string& text, const std::string& origin)
        colon != std::string::npos && what.find("parse error") != std::string::npos)
       what = what.substr(colon + 2);
     throw ConfigError(origin + ":" + lineAndColumn(text, e.byte) + ": malformed JSON: " + what);
+  }
+  catch(const nlohmann::json::out_of_range& e)
+  {
+    // A number beyond a double (1e999): nlohmann says neither where nor under which key.
+    const std::string what = e.what();
+    const std::size_t open = what.find('\''), close = what.rfind('\'');
+    const std::string number = open < close ? what.substr(open + 1, close - open - 1) : "";
+    const std::size_t at = number.empty() ? std::string::npos : text.find(number);
+    throw ConfigError(origin + (at == std::string::npos ? "" : ":" + lineAndColumn(text, at + 1)) +
+                      (lastKey.empty() ? "" : ": key '" + lastKey + "'") + ": the number " + number +
+                      " is too large for a double");
   }
   if(!duplicate.empty())
     throw ConfigError(origin + lineOfDuplicate(text, duplicate) + ": duplicate key '" + duplicate + "'");

@@ -2,11 +2,13 @@
 //   Robots/<robot>/, Locations/<location>/, Scenarios/<scenario>/,
 //   Robots/Default/, Locations/Default/, Scenarios/Default/, then Config/ itself,
 // JSON files with comments, and strict loading of a struct from one of them: a malformed
-// file is an error with file and line; an unknown key or a value of the wrong type is an
-// error with file and key. In-memory overrides (tests, experiments) come before all files.
+// file is an error with file and line; an unknown key, a value of the wrong type or one
+// its struct's validate() rejects is an error with file and key. In-memory overrides
+// (tests, experiments) come before all files.
 #pragma once
 
 #include "Framework/ConfigError.h"
+#include "Framework/Validation.h"
 
 #include <filesystem>
 #include <map>
@@ -92,14 +94,19 @@ public:
    */
   nlohmann::json load(const std::string& baseName, const nlohmann::json& defaults, std::string* source = nullptr) const;
 
-  /** Loads `<baseName>.json` into `value`, whose current contents are the defaults. */
-  template <typename T> void loadInto(const std::string& baseName, T& value, std::string* source = nullptr) const
+  /**
+   * Loads `<baseName>.json` into `value`, whose current contents are the defaults, and
+   * validates it (T::validate(), see Validation.h): a bad value names the file and the key.
+   */
+  template <Validated T> void loadInto(const std::string& baseName, T& value, std::string* source = nullptr) const
   {
     std::string origin;
     const nlohmann::json merged = load(baseName, nlohmann::json(value), &origin);
     try
     {
-      value = merged.get<T>();
+      T loaded = merged.get<T>();
+      validateValue(loaded);
+      value = std::move(loaded);
     }
     catch(const std::exception& e)
     {

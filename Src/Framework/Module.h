@@ -2,13 +2,14 @@
 //   Requires<CameraMatrix> cameraMatrix{this};   read this frame; its provider runs first
 //   Uses<RobotPose> robotPose{this};             read, possibly last frame's value; no ordering
 //   Provides<BackgroundTiles> tiles{this};       written by update()
-//   Parameters<TileProjectorParameters> parameters{this};  from tileProjector.json
+//   Parameters<TileProjectorParameters> parameters{this};  from tileProjector.json, validated
 // and, in its source file, MAKE_MODULE(TileProjector) inside namespace tessera. Nothing
 // else needs editing to add a module but a line in a modules.json.
 #pragma once
 
 #include "Framework/Blackboard.h"
 #include "Framework/Config.h"
+#include "Framework/Validation.h"
 
 #include <functional>
 #include <map>
@@ -59,10 +60,9 @@ public:
   const Config& config() const { return *config_; }
 
 private:
-  template <typename T> friend class Requires;
-  template <typename T> friend class Uses;
+  template <typename T, DependencyKind kind> friend class Input;
   template <typename T> friend class Provides;
-  template <typename P> friend class Parameters;
+  template <Validated P> friend class Parameters;
   friend class Cycle;
 
   void declare(DependencyKind kind, RepresentationType type, std::function<void(AnyRepresentation&)> bind)
@@ -75,12 +75,13 @@ private:
   const Config* config_ = nullptr;
 };
 
-template <typename T> class Requires
+/** What Requires and Uses have in common: a read-only view of a representation on the blackboard. */
+template <typename T, DependencyKind kind> class Input
 {
 public:
-  explicit Requires(Module* module)
+  explicit Input(Module* module)
   {
-    module->declare(DependencyKind::requires_, representationType<T>(),
+    module->declare(kind, representationType<T>(),
                     [this](AnyRepresentation& entry) { value = static_cast<const T*>(entry.data()); });
   }
   const T& operator*() const { return *value; }
@@ -90,20 +91,10 @@ private:
   const T* value = nullptr;
 };
 
-template <typename T> class Uses
-{
-public:
-  explicit Uses(Module* module)
-  {
-    module->declare(DependencyKind::uses, representationType<T>(),
-                    [this](AnyRepresentation& entry) { value = static_cast<const T*>(entry.data()); });
-  }
-  const T& operator*() const { return *value; }
-  const T* operator->() const { return value; }
-
-private:
-  const T* value = nullptr;
-};
+/** Read this frame: the provider runs before the module. */
+template <typename T> using Requires = Input<T, DependencyKind::requires_>;
+/** Read, possibly last frame's value: no ordering (for feedback loops). */
+template <typename T> using Uses = Input<T, DependencyKind::uses>;
 
 template <typename T> class Provides
 {
@@ -120,12 +111,21 @@ private:
   T* value = nullptr;
 };
 
-template <typename P> class Parameters
+/**
+ * A module's parameters: read from the file once, before initialize(), and validated there
+ * (P::validate(), see Validation.h); a bad value is an error naming the file and the key.
+ */
+template <Validated P> class Parameters
 {
 public:
   explicit Parameters(Module* module)
   {
-    module->parameters_ = ParameterSlot{nlohmann::json(P{}), [this](const nlohmann::json& j) { value = j.get<P>(); }};
+    module->parameters_ = ParameterSlot{nlohmann::json(P{}), [this](const nlohmann::json& j)
+                                        {
+                                          P loaded = j.get<P>();
+                                          validateValue(loaded);
+                                          value = std::move(loaded);
+                                        }};
   }
   const P& operator*() const { return value; }
   const P* operator->() const { return &value; }

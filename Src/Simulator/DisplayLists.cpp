@@ -80,7 +80,7 @@ GLuint compileGoals(const FieldDimensions& f)
         {
           const float x = side * goalPostX(f), y = f.goalPostY(), r = f.goalPostRadius;
           const float top = f.goalHeight + 2.f * r, back = x + side * f.goalDepth;
-          colour(f.goalColour == "yellow" ? goalYellow : goalWhite);
+          colour(f.goalColour == GoalColour::yellow ? goalYellow : goalWhite);
           cylinder({x, -y, 0.f}, {x, -y, top}, r, 16);
           cylinder({x, y, 0.f}, {x, y, top}, r, 16);
           cylinder({x, -y - r, f.goalHeight + r}, {x, y + r, f.goalHeight + r}, r, 16);
@@ -116,7 +116,7 @@ GLuint compileBall(const FieldDimensions& f)
   return compileList(
       [&]
       {
-        if(f.ballColour == "orange")
+        if(f.ballColour == BallColour::orange)
           sphere(f.ballRadius, 20, 12, [](const Eigen::Vector3f&) { return ballOrange; });
         else
         {

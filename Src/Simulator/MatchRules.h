@@ -8,11 +8,18 @@
 #include "Framework/Representation.h"
 
 #include <array>
-#include <string>
 #include <vector>
 
 namespace tessera
 {
+/** Where robots stand in INITIAL. */
+enum class StartPositions
+{
+  sideLines, // the SPL's: on the side lines of the own half, facing the field, two by two by number
+  scene      // the scene's robot poses
+};
+TESSERA_ENUM(StartPositions, {StartPositions::sideLines, "sideLines"}, {StartPositions::scene, "scene"})
+
 struct PenaltyRules
 {
   float removalTime = 30.f; // s a penalized robot stays off the field (the SPL's standard removal penalty)
@@ -21,6 +28,9 @@ struct PenaltyRules
   float leavingMargin = 0.15f; // m beyond the outer edge of a side or goal line
   bool illegalDefender = true; // penalize a field player (number > 1) standing in its own penalty area while PLAYING
   float illegalRate = 0.f; // random further penalties ("pushing", "ball holding": the referee's judgement) per minute
+
+  /** Checks ranges (see Validation.h). */
+  void validate() const;
 };
 TESSERA_SERIALIZE(PenaltyRules, removalTime, leavingTheField, leavingMargin, illegalDefender, illegalRate)
 
@@ -37,6 +47,9 @@ struct AmbiguityRules
   float minInterval = 15.f;    // s from one of a robot's events to its next
   float minTurn = 0.f;         // rad, a turned get-up's turn: its size uniform in [minTurn, maxTurn], either way
   float maxTurn = 3.1415927f;
+
+  /** Checks ranges (see Validation.h). */
+  void validate() const;
 };
 TESSERA_SERIALIZE(AmbiguityRules, enabled, kidnapRate, restartRate, turnedGetUpRate, minInterval, minTurn, maxTurn)
 
@@ -47,9 +60,7 @@ struct MatchRules
   float readyTime = 45.f;  // s at most in READY (SPL); it ends earlier once every robot stands at a legal position
   float settledTime = 1.f; // s a robot must stand still at a legal position to count as placed in READY
   float setTime = 5.f;     // s in SET
-  // Where robots stand in INITIAL: "sideLines" (the SPL's: on the side lines of the own half,
-  // facing the field, two by two by number) or "scene" (the scene's robot poses).
-  std::string startPositions = "sideLines";
+  StartPositions startPositions = StartPositions::sideLines;
   int kickOffTeam = 1;         // kicks off first; after a goal the team that conceded it
   bool manualPlacement = true; // at SET the referee places robots standing at illegal positions
   // Where manual placement puts a robot, by player number (1 is the keeper): [x, y, rotation]
@@ -65,8 +76,8 @@ struct MatchRules
   PenaltyRules penalties;
   AmbiguityRules ambiguity;
 
-  /** Checks ranges and sizes; throws ConfigError naming `origin` and the key. */
-  void validate(const std::string& origin) const;
+  /** Checks ranges and sizes (see Validation.h). */
+  void validate() const;
 };
 TESSERA_SERIALIZE(MatchRules, duration, initialTime, readyTime, settledTime, setTime, startPositions, kickOffTeam,
                   manualPlacement, kickOffPlacement, defendingPlacement, ballOutBack, ballOutInset, randomFallRate,

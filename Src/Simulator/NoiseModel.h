@@ -12,7 +12,6 @@
 
 #include <cstdint>
 #include <random>
-#include <string>
 
 namespace tessera
 {
@@ -65,8 +64,8 @@ struct NoiseModel
   CameraMountError cameraMount;
   ImageNoiseLevels image;
 
-  /** Checks ranges; throws ConfigError naming `origin` and the key. */
-  void validate(const std::string& origin) const;
+  /** Checks ranges (see Validation.h). */
+  void validate() const;
 };
 TESSERA_SERIALIZE(NoiseModel, enabled, sway, inertial, headJoints, cameraMount, image)
 

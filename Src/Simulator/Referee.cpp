@@ -1,5 +1,6 @@
 #include "Simulator/Referee.h"
 
+#include "Framework/Validation.h"
 #include "Libs/Math/Angle.h"
 
 #include <algorithm>
@@ -14,7 +15,81 @@ float attackSign(int team)
 {
   return team == 1 ? 1.f : -1.f;
 }
+
+/** A phase event's detail: the phase entered. */
+RefereeDetail entered(GamePhase phase)
+{
+  switch(phase)
+  {
+  case GamePhase::initial:
+    return RefereeDetail::initial;
+  case GamePhase::ready:
+    return RefereeDetail::ready;
+  case GamePhase::set:
+    return RefereeDetail::set;
+  case GamePhase::playing:
+    return RefereeDetail::playing;
+  default:
+    return RefereeDetail::finished;
+  }
+}
+
+constexpr std::string_view turnedBy = "turned by ", degrees = " degrees";
 } // namespace
+
+std::string detailText(const RefereeEvent& event)
+{
+  if(event.what == RefereeDetail::turned)
+    return std::string(turnedBy) + std::to_string(event.turnDegrees) + std::string(degrees);
+  return enumName(event.what);
+}
+
+void to_json(nlohmann::json& j, const RefereeEvent& e)
+{
+  j = {{"type", e.type},        {"time", e.time},          {"end", e.end},
+       {"robot", e.robot},      {"team", e.team},          {"number", e.number},
+       {"what", detailText(e)}, {"credited", e.credited},  {"touched", e.touched},
+       {"kicked", e.kicked},    {"deflected", e.deflected}};
+}
+
+void from_json(const nlohmann::json& j, RefereeEvent& e)
+{
+  const RefereeEvent defaults;
+  readKey(j, "type", e.type, defaults.type);
+  readKey(j, "time", e.time, defaults.time);
+  readKey(j, "end", e.end, defaults.end);
+  readKey(j, "robot", e.robot, defaults.robot);
+  readKey(j, "team", e.team, defaults.team);
+  readKey(j, "number", e.number, defaults.number);
+  readKey(j, "credited", e.credited, defaults.credited);
+  readKey(j, "touched", e.touched, defaults.touched);
+  readKey(j, "kicked", e.kicked, defaults.kicked);
+  readKey(j, "deflected", e.deflected, defaults.deflected);
+  e.what = defaults.what;
+  e.turnDegrees = 0;
+  const auto what = j.find("what");
+  if(what == j.end())
+    return;
+  const std::string* text = what->get_ptr<const std::string*>();
+  if(text && text->starts_with(turnedBy) && text->ends_with(degrees))
+  {
+    const std::string number = text->substr(turnedBy.size(), text->size() - turnedBy.size() - degrees.size());
+    std::size_t used = 0;
+    try
+    {
+      e.turnDegrees = std::stoi(number, &used);
+    }
+    catch(const std::exception&)
+    {
+      used = 0;
+    }
+    if(used == 0 || used != number.size())
+      throw ValueError("what", "expected \"turned by <integer> degrees\", got " + what->dump());
+    e.what = RefereeDetail::turned;
+    return;
+  }
+  readKey(j, "what", e.what, defaults.what);
+}
 
 Referee::Referee(World& world, std::uint32_t seed) : Referee(world, world.scene().match, seed) {}
 
@@ -22,14 +97,14 @@ Referee::Referee(World& world, const MatchRules& rules, std::uint32_t seed)
     : world(world), rules_(rules), random(seed ^ 0x5eedu), kickOffTeam_(rules.kickOffTeam),
       robots(world.robots().size())
 {
-  rules_.validate("match rules");
+  validateLoaded(rules_, "match rules", "match");
   for(std::size_t i = 0; i < robots.size(); ++i)
   {
     robots[i].falls = world.robots()[i].falls;
-    if(rules_.startPositions == "sideLines")
+    if(rules_.startPositions == StartPositions::sideLines)
       world.placeRobot(static_cast<int>(i), sideLinePose(static_cast<int>(i)));
   }
-  events_.push_back({RefereeEventType::phase, now(), now(), -1, 0, 0, phaseName(phase_)});
+  events_.push_back({RefereeEventType::phase, now(), now(), -1, 0, 0, entered(phase_)});
 }
 
 GameState Referee::gameState(int index) const
@@ -125,7 +200,7 @@ void Referee::setPhase(GamePhase phase)
 {
   phase_ = phase;
   phaseStart = now();
-  events_.push_back({RefereeEventType::phase, now(), now(), -1, 0, 0, phaseName(phase)});
+  events_.push_back({RefereeEventType::phase, now(), now(), -1, 0, 0, entered(phase)});
   if(phase == GamePhase::ready)
   {
     centreBall();
@@ -164,8 +239,8 @@ void Referee::trackFalls()
       if(r.openFall < 0)
       {
         r.openFall = static_cast<int>(events_.size());
-        events_.push_back(
-            {RefereeEventType::fall, now(), -1.0, static_cast<int>(i), robot.team, robot.number, "collision"});
+        events_.push_back({RefereeEventType::fall, now(), -1.0, static_cast<int>(i), robot.team, robot.number,
+                           RefereeDetail::collision});
       }
     }
     if(r.openFall >= 0 && robot.posture == NaoPosture::upright)
@@ -210,8 +285,8 @@ bool Referee::checkGoal()
     ownGoals_[defending - 1]++;
   const SimulatedNao* toucher = lastTouch_ >= 0 ? &world.robots()[static_cast<std::size_t>(lastTouch_)] : nullptr;
   events_.push_back({RefereeEventType::goal, now(), now(), lastTouch_, toucher ? toucher->team : 0,
-                     toucher ? toucher->number : 0, own ? "own goal" : "goal", credited, toucher ? lastTouchTime : -1.0,
-                     toucher && lastTouchKicked, deflected});
+                     toucher ? toucher->number : 0, own ? RefereeDetail::ownGoal : RefereeDetail::goal, credited,
+                     toucher ? lastTouchTime : -1.0, toucher && lastTouchKicked, deflected});
   lastTouch_ = -1;
   kickOffTeam_ = defending;
   setPhase(GamePhase::ready);
@@ -238,8 +313,8 @@ void Referee::checkBallOut()
   const float y = (ball.y() >= 0.f ? 1.f : -1.f) * (f.halfWidth() - rules_.ballOutInset);
   world.setBall({x, y});
   events_.push_back({RefereeEventType::ballOut, now(), now(), lastTouch_, toucherTeam, 0,
-                     overSide ? "side line" : "goal line", 0, lastTouch_ >= 0 ? lastTouchTime : -1.0,
-                     lastTouch_ >= 0 && lastTouchKicked});
+                     overSide ? RefereeDetail::sideLine : RefereeDetail::goalLine, 0,
+                     lastTouch_ >= 0 ? lastTouchTime : -1.0, lastTouch_ >= 0 && lastTouchKicked});
   lastTouch_ = -1;
 }
 
@@ -257,18 +332,18 @@ void Referee::callPenalties()
     const float x = pose.translation.x(), y = pose.translation.y();
     if(p.leavingTheField &&
        (std::abs(x) > f.halfLength() + p.leavingMargin || std::abs(y) > f.halfWidth() + p.leavingMargin))
-      penalize(static_cast<int>(i), "leaving the field");
+      penalize(static_cast<int>(i), RefereeDetail::leavingTheField);
     else if(phase_ != GamePhase::playing)
       continue;
     else if(p.illegalDefender && robot.number > 1 && x < -f.halfLength() + f.penaltyAreaLength &&
             std::abs(y) < 0.5f * f.penaltyAreaWidth)
-      penalize(static_cast<int>(i), "illegal defender");
+      penalize(static_cast<int>(i), RefereeDetail::illegalDefender);
     else if(p.illegalRate > 0.f && std::uniform_real_distribution<double>(0.0, 1.0)(random) < p.illegalRate / 60.0 * dt)
-      penalize(static_cast<int>(i), "illegal (random)");
+      penalize(static_cast<int>(i), RefereeDetail::illegalRandom);
   }
 }
 
-void Referee::penalize(int index, const std::string& reason)
+void Referee::penalize(int index, RefereeDetail reason)
 {
   RobotState& r = robots.at(static_cast<std::size_t>(index));
   if(r.penalizedUntil >= 0.0)
@@ -314,11 +389,11 @@ void Referee::stumble()
       continue;
     if(std::uniform_real_distribution<double>(0.0, 1.0)(random) >= rules_.randomFallRate / 60.0 * World::stepSize)
       continue;
-    knockDown(i, "stumble");
+    knockDown(i, RefereeDetail::stumble);
   }
 }
 
-void Referee::knockDown(std::size_t index, const char* what)
+void Referee::knockDown(std::size_t index, RefereeDetail cause)
 {
   SimulatedNao& robot = world.robots()[index];
   RobotState& r = robots[index];
@@ -336,7 +411,7 @@ void Referee::knockDown(std::size_t index, const char* what)
   if(r.openFall < 0)
   {
     r.openFall = static_cast<int>(events_.size());
-    events_.push_back({RefereeEventType::fall, now(), -1.0, static_cast<int>(index), robot.team, robot.number, what});
+    events_.push_back({RefereeEventType::fall, now(), -1.0, static_cast<int>(index), robot.team, robot.number, cause});
   }
 }
 
@@ -390,7 +465,7 @@ void Referee::placeForKickOff()
       robots[i].openFall = -1;
     }
     events_.push_back({RefereeEventType::placement, now(), now(), static_cast<int>(i), robot.team, robot.number,
-                       "illegal position at SET"});
+                       RefereeDetail::illegalPosition});
   }
 }
 

@@ -58,27 +58,70 @@ namespace tessera
 {
 enum class RefereeEventType
 {
-  phase,     // the game phase changed (what: its name)
-  goal,      // what: "goal" or "own goal"; credited: the team it counts for; robot: the last toucher, if any (touched,
+  phase,     // the game phase changed (what: the phase entered)
+  goal,      // what: goal or ownGoal; credited: the team it counts for; robot: the last toucher, if any (touched,
              // kicked: how)
-  ballOut,   // the ball was put back
+  ballOut,   // the ball was put back; what: the line it crossed
   penalty,   // robot penalized at time, returned at end; what: the reason
-  fall,      // robot fell at time, upright again at end; what: "collision", "stumble" or "pushed"
-  placement, // robot put at its placement position at SET
+  fall,      // robot fell at time, upright again at end; what: collision, stumble or pushed
+  placement, // robot put at its placement position at SET; what: illegalPosition
   // Ambiguity events (MatchRules::ambiguity), all while PLAYING:
-  mirrorKidnap, // robot set down at the mirror image of its pose, its software told nothing
-  restart,      // robot's software restarted without a belief, the robot at a random pose (what: "crash")
-  turnedGetUp   // robot stood up from a fall ("pushed" or any other) turned; what: by how much
+  mirrorKidnap, // robot set down at the mirror image of its pose, its software told nothing (what: mirrorImage)
+  restart,      // robot's software restarted without a belief, the robot at a random pose (what: crash)
+  turnedGetUp   // robot stood up from a fall (pushed or any other) turned (what: turned, by turnDegrees)
 };
-NLOHMANN_JSON_SERIALIZE_ENUM(RefereeEventType, {{RefereeEventType::phase, "phase"},
-                                                {RefereeEventType::goal, "goal"},
-                                                {RefereeEventType::ballOut, "ballOut"},
-                                                {RefereeEventType::penalty, "penalty"},
-                                                {RefereeEventType::fall, "fall"},
-                                                {RefereeEventType::placement, "placement"},
-                                                {RefereeEventType::mirrorKidnap, "mirrorKidnap"},
-                                                {RefereeEventType::restart, "restart"},
-                                                {RefereeEventType::turnedGetUp, "turnedGetUp"}})
+TESSERA_ENUM(RefereeEventType, {RefereeEventType::phase, "phase"}, {RefereeEventType::goal, "goal"},
+             {RefereeEventType::ballOut, "ballOut"}, {RefereeEventType::penalty, "penalty"},
+             {RefereeEventType::fall, "fall"}, {RefereeEventType::placement, "placement"},
+             {RefereeEventType::mirrorKidnap, "mirrorKidnap"}, {RefereeEventType::restart, "restart"},
+             {RefereeEventType::turnedGetUp, "turnedGetUp"})
+
+/** What an event was, within its type. Its names are what the match report shows. */
+enum class RefereeDetail
+{
+  // phase: the phase entered
+  initial,
+  ready,
+  set,
+  playing,
+  finished,
+
+  // goal
+  goal,
+  ownGoal,
+
+  // ballOut: the line the ball crossed
+  sideLine,
+  goalLine,
+
+  // penalty: the reason
+  leavingTheField,
+  illegalDefender,
+  illegalRandom, // the referee's judgement ("pushing", "ball holding"), called at random
+
+  // fall: the cause
+  collision,
+  stumble,
+  pushed, // knocked over for a turned get-up
+
+  // placement
+  illegalPosition, // standing at an illegal position at SET
+
+  // the ambiguity events
+  mirrorImage, // mirrorKidnap
+  crash,       // restart
+  turned       // turnedGetUp; in JSON "turned by <turnDegrees> degrees"
+};
+TESSERA_ENUM(RefereeDetail, {RefereeDetail::initial, "initial"}, {RefereeDetail::ready, "ready"},
+             {RefereeDetail::set, "set"}, {RefereeDetail::playing, "playing"}, {RefereeDetail::finished, "finished"},
+             {RefereeDetail::goal, "goal"}, {RefereeDetail::ownGoal, "own goal"},
+             {RefereeDetail::sideLine, "side line"}, {RefereeDetail::goalLine, "goal line"},
+             {RefereeDetail::leavingTheField, "leaving the field"},
+             {RefereeDetail::illegalDefender, "illegal defender"}, {RefereeDetail::illegalRandom, "illegal (random)"},
+             {RefereeDetail::collision, "collision"}, {RefereeDetail::stumble, "stumble"},
+             {RefereeDetail::pushed, "pushed"}, {RefereeDetail::illegalPosition, "illegal position at SET"},
+             {RefereeDetail::mirrorImage, "mirror image"}, {RefereeDetail::crash, "crash"},
+             {RefereeDetail::turned, "turned"})
 
 struct RefereeEvent
 {
@@ -88,13 +131,18 @@ struct RefereeEvent
   int robot = -1;    // index into World::robots(), -1: none
   int team = 0;      // the robot's team, or 0
   int number = 0;    // the robot's player number, or 0
-  std::string what;
+  RefereeDetail what = RefereeDetail::initial;
   int credited = 0;       // goals: the team the goal counts for (of an own goal, not the robot's team); else 0
   double touched = -1.0;  // goals and balls out: s when the last toucher touched the ball last, negative: nobody
   bool kicked = false;    // ... and whether by its kick (else by a contact of its body)
   bool deflected = false; // goals: the last touch, a defender's contact, met a ball already on its way in
+  int turnDegrees = 0;    // turned get-ups: by how much (degrees, signed), part of `what` in JSON
 };
-TESSERA_SERIALIZE(RefereeEvent, type, time, end, robot, team, number, what, credited, touched, kicked, deflected)
+/** What the report shows of `what`: its name, or of a turned get-up "turned by N degrees". */
+std::string detailText(const RefereeEvent& event);
+// By hand, for the turn inside `what`; otherwise as TESSERA_SERIALIZE would (unknown details are errors).
+void to_json(nlohmann::json& j, const RefereeEvent& event);
+void from_json(const nlohmann::json& j, RefereeEvent& event);
 
 /**
  * Whether a ball rolling on from `ball` (slowed by `deceleration` m/s^2 along its path)
@@ -127,7 +175,7 @@ public:
   const MatchRules& rules() const { return rules_; }
 
   /** Calls a penalty on robot `index` now (takes it off the field); `reason` goes into the event. */
-  void penalize(int index, const std::string& reason);
+  void penalize(int index, RefereeDetail reason);
 
   /** Robot pose in its team's field frame <-> global frame (team 2 sees the field turned by pi). */
   static Pose2f toTeam(int team, const Pose2f& global) { return team == 2 ? global.mirrored() : global; }
@@ -153,8 +201,8 @@ private:
   void callPenalties();
   void returnPenalized();
   void stumble();
-  /** Falls robot `index` over as World falls a robot (forwards or backwards); `what` goes into the event. */
-  void knockDown(std::size_t index, const char* what);
+  /** Falls robot `index` over as World falls a robot (forwards or backwards); `cause` goes into the event. */
+  void knockDown(std::size_t index, RefereeDetail cause);
   void ambiguityEvents();
   void mirrorKidnap(std::size_t index);
   void restart(std::size_t index);

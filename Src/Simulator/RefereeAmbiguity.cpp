@@ -33,7 +33,7 @@ void Referee::ambiguityEvents()
       restart(i);
     else
     {
-      knockDown(i, "pushed");
+      knockDown(i, RefereeDetail::pushed);
       r.turnFall = r.openFall;
     }
   }
@@ -46,7 +46,7 @@ void Referee::mirrorKidnap(std::size_t index)
     lastTouch_ = -1;
   world.placeRobot(static_cast<int>(index), robot.pose.mirrored());
   events_.push_back({RefereeEventType::mirrorKidnap, now(), now(), static_cast<int>(index), robot.team, robot.number,
-                     "mirror image"});
+                     RefereeDetail::mirrorImage});
 }
 
 void Referee::restart(std::size_t index)
@@ -59,8 +59,8 @@ void Referee::restart(std::size_t index)
   if(lastTouch_ == static_cast<int>(index))
     lastTouch_ = -1;
   world.placeRobot(static_cast<int>(index), Pose2f(normalizeAngle(rotation), x, y));
-  events_.push_back(
-      {RefereeEventType::restart, now(), now(), static_cast<int>(index), robot.team, robot.number, "crash"});
+  events_.push_back({RefereeEventType::restart, now(), now(), static_cast<int>(index), robot.team, robot.number,
+                     RefereeDetail::crash});
 }
 
 void Referee::getUp(std::size_t index)
@@ -74,7 +74,9 @@ void Referee::getUp(std::size_t index)
   const float angle = std::uniform_int_distribution<int>(0, 1)(random) == 1 ? size : -size;
   world.turnRobot(static_cast<int>(index), angle);
   const SimulatedNao& robot = world.robots()[index];
-  events_.push_back({RefereeEventType::turnedGetUp, now(), now(), static_cast<int>(index), robot.team, robot.number,
-                     "turned by " + std::to_string(std::lround(angle * 180.f / pi)) + " degrees"});
+  RefereeEvent event{RefereeEventType::turnedGetUp, now(), now(), static_cast<int>(index), robot.team, robot.number,
+                     RefereeDetail::turned};
+  event.turnDegrees = static_cast<int>(std::lround(angle * 180.f / pi));
+  events_.push_back(event);
 }
 } // namespace tessera

@@ -2,7 +2,10 @@
 
 #include "Framework/Config.h"
 #include "Framework/ConfigError.h"
+#include "Framework/JsonIntegers.h"
+#include "Framework/Validation.h"
 
+#include <cmath>
 #include <set>
 
 namespace tessera
@@ -11,6 +14,38 @@ TESSERA_SERIALIZE(WalkModel, maxForward, maxBackward, maxSideways, maxTurn, acce
                   noiseTime, odometryNoise, standHipHeight)
 TESSERA_SERIALIZE(FallModel, fallSpeed, fallProbability, lyingTime, standUpTime, headingNoise)
 TESSERA_SERIALIZE(KickModel, speed, directionNoise, speedNoise, reach, duration)
+
+void WalkModel::validate() const
+{
+  checkNonNegative("maxForward", maxForward);
+  checkNonNegative("maxBackward", maxBackward);
+  checkNonNegative("maxSideways", maxSideways);
+  checkNonNegative("maxTurn", maxTurn);
+  checkNonNegative("acceleration", acceleration);
+  checkNonNegative("turnAcceleration", turnAcceleration);
+  checkNonNegative("speedNoise", speedNoise);
+  checkNonNegative("noiseTime", noiseTime);
+  checkNonNegative("odometryNoise", odometryNoise);
+  checkPositive("standHipHeight", standHipHeight);
+}
+
+void FallModel::validate() const
+{
+  checkNonNegative("fallSpeed", fallSpeed);
+  checkRange("fallProbability", fallProbability, 0.f, 1.f);
+  checkNonNegative("lyingTime", lyingTime);
+  checkNonNegative("standUpTime", standUpTime);
+  checkNonNegative("headingNoise", headingNoise);
+}
+
+void KickModel::validate() const
+{
+  checkNonNegative("speed", speed);
+  checkNonNegative("directionNoise", directionNoise);
+  checkNonNegative("speedNoise", speedNoise);
+  checkPositive("reach", reach);
+  checkNonNegative("duration", duration);
+}
 
 namespace
 {
@@ -29,6 +64,12 @@ public:
   {
     throw ConfigError(file + ": key '" + keyPath(key) + "': " + message);
   }
+  /** A bad value found below `key` (e.g. an unknown enum name), named by its whole key path. */
+  [[noreturn]] void fail(const std::string& key, const ValueError& e) const
+  {
+    const ValueError inside = e.within(key);
+    fail(inside.key(), inside.problem());
+  }
   std::string keyPath(const std::string& key) const
   {
     return path.empty() ? key : key.empty() ? path : path + "." + key;
@@ -45,11 +86,26 @@ public:
       return fallback;
     try
     {
-      return j.at(key).get<T>();
+      // Integers must fit and numbers be finite: a float read from 1e39 is infinite.
+      if constexpr(std::integral<T> && !std::same_as<T, bool>)
+        return integerFromJson<T>(j.at(key));
+      else if constexpr(std::floating_point<T>)
+      {
+        const T value = j.at(key).get<T>();
+        if(!std::isfinite(value))
+          fail(key, "must be a finite number, got " + j.at(key).dump());
+        return value;
+      }
+      else
+        return j.at(key).get<T>();
     }
     catch(const nlohmann::json::exception&)
     {
       fail(key, "expected " + std::string(typeName<T>()) + ", got " + j.at(key).dump());
+    }
+    catch(const ValueError& e)
+    {
+      fail(key, e);
     }
   }
   template <typename T> T require(const std::string& key)
@@ -69,11 +125,14 @@ public:
     has(key);
     return j.at(key);
   }
-  /** Strictly merges the object under `key` over `value`'s current contents. */
-  template <typename T> void into(const std::string& key, T& value)
+  /** Strictly merges the object under `key` over `value`'s current contents and validates the result. */
+  template <Validated T> void into(const std::string& key, T& value)
   {
     if(!has(key))
+    {
+      validateLoaded(value, file, keyPath(key));
       return;
+    }
     try
     {
       value = mergeStrict(nlohmann::json(value), j.at(key), file + ": key '" + keyPath(key) + "'").template get<T>();
@@ -82,6 +141,11 @@ public:
     {
       fail(key, e.what());
     }
+    catch(const ValueError& e)
+    {
+      fail(key, e);
+    }
+    validateLoaded(value, file, keyPath(key));
   }
   void finish() const
   {
@@ -131,7 +195,10 @@ Eigen::Vector2f vector2(Reader& r, const std::string& key, Eigen::Vector2f fallb
   const nlohmann::json& v = r.raw(key);
   if(!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
     r.fail(key, "expected [x, y] in metres, got " + v.dump());
-  return {v[0].get<float>(), v[1].get<float>()};
+  const Eigen::Vector2f value(v[0].get<float>(), v[1].get<float>());
+  if(!value.allFinite())
+    r.fail(key, "expected finite [x, y] in metres, got " + v.dump());
+  return value;
 }
 /** A rectangle of walls (keys 'size' [length, width] and 'height', m) that encloses the carpet. */
 RoomWalls roomWalls(Reader& r, const FieldDimensions& field)
@@ -171,14 +238,7 @@ Scene loadScene(const std::filesystem::path& file, const std::filesystem::path& 
     if(scene.location.empty() || !std::filesystem::is_directory(root / "Locations" / scene.location))
       r.fail("location", "no folder " + (root / "Locations" / scene.location).string() +
                              " (available: " + folderNames(root / "Locations") + ")");
-    std::string source;
-    Config::fromRoot(root, {"Default", scene.location, "Default"}).loadInto("fieldDimensions", scene.field, &source);
-    if(scene.field.goalColour != "yellow" && scene.field.goalColour != "white")
-      throw ConfigError(source + ": key 'goalColour': expected \"yellow\" or \"white\", got \"" +
-                        scene.field.goalColour + "\"");
-    if(scene.field.ballColour != "orange" && scene.field.ballColour != "blackWhite")
-      throw ConfigError(source + ": key 'ballColour': expected \"orange\" or \"blackWhite\", got \"" +
-                        scene.field.ballColour + "\"");
+    Config::fromRoot(root, {"Default", scene.location, "Default"}).loadInto("fieldDimensions", scene.field);
   }
 
   const std::filesystem::path photos =
@@ -188,15 +248,7 @@ Scene loadScene(const std::filesystem::path& file, const std::filesystem::path& 
     BackdropSpec& spec = scene.backdrop;
     spec.photo = b.require<std::string>("photo");
     spec.file = photoFile(b, "photo", spec.photo, photos);
-    const std::string shape = b.get<std::string>("shape", "sphere");
-    if(shape == "sphere")
-      spec.shape = BackdropShape::sphere;
-    else if(shape == "cylinder")
-      spec.shape = BackdropShape::cylinder;
-    else if(shape == "box")
-      spec.shape = BackdropShape::box;
-    else
-      b.fail("shape", "expected \"sphere\", \"cylinder\" or \"box\", got \"" + shape + "\"");
+    spec.shape = b.get<BackdropShape>("shape", spec.shape);
     if(spec.shape == BackdropShape::box)
     {
       if(b.has("radius"))
@@ -208,7 +260,7 @@ Scene loadScene(const std::filesystem::path& file, const std::filesystem::path& 
     {
       for(const char* key : {"size", "height"})
         if(b.has(key))
-          b.fail(key, "only a box backdrop has a size and height (walls around a " + shape +
+          b.fail(key, "only a box backdrop has a size and height (walls around a " + std::string(enumName(spec.shape)) +
                           " backdrop are the scene's 'walls')");
       spec.radius = b.get<float>("radius", spec.radius);
       if(!(spec.radius > scene.field.carpetHalfLength()))
@@ -312,7 +364,7 @@ Scene loadScene(const std::filesystem::path& file, const std::filesystem::path& 
   {
     Reader ball = r.child("ball");
     scene.ball = vector2(ball, "position", scene.ball);
-    scene.ballMass = ball.get<float>("mass", scene.field.ballColour == "orange" ? 0.055f : 0.045f);
+    scene.ballMass = ball.get<float>("mass", scene.field.ballColour == BallColour::orange ? 0.055f : 0.045f);
     if(!(scene.ballMass > 0.f))
       ball.fail("mass", "must be positive");
     scene.ballDeceleration = ball.get<float>("deceleration", scene.ballDeceleration);
@@ -325,9 +377,7 @@ Scene loadScene(const std::filesystem::path& file, const std::filesystem::path& 
   r.into("fall", scene.fall);
   r.into("kick", scene.kick);
   r.into("noise", scene.noise);
-  scene.noise.validate(origin);
   r.into("match", scene.match);
-  scene.match.validate(origin);
   r.finish();
   return scene;
 }

@@ -34,6 +34,8 @@ enum class BackdropShape
   box       // a rectangular room: its walls, floor and ceiling are flat photos, each the panorama as seen
             // from its centre through that face (a gnomonic crop, as a cube map's face)
 };
+TESSERA_ENUM(BackdropShape, {BackdropShape::sphere, "sphere"}, {BackdropShape::cylinder, "cylinder"},
+             {BackdropShape::box, "box"})
 
 /** Walls around the field: a rectangle centred on the field centre that stops the ball and the robots. */
 struct RoomWalls
@@ -96,6 +98,8 @@ struct WalkModel
   float noiseTime = 1.0f;        // s, correlation time of that deviation
   float odometryNoise = 0.02f;   // relative std dev per step of the reported motion
   float standHipHeight = 0.235f; // m, hip centre above the ground while walking
+
+  void validate() const; // speeds, accelerations and noises >= 0, the hip height > 0
 };
 
 struct FallModel
@@ -105,6 +109,8 @@ struct FallModel
   float lyingTime = 3.f;        // s on the ground
   float standUpTime = 2.f;      // s to get up
   float headingNoise = 0.4f;    // rad, std dev of the heading change when it is up again
+
+  void validate() const; // times and noises >= 0, a probability in [0, 1]
 };
 
 struct KickModel
@@ -114,6 +120,8 @@ struct KickModel
   float speedNoise = 0.1f;      // relative
   float reach = 0.28f;          // m from the hip centre forward within which the ball is hit
   float duration = 0.8f;        // s the kick takes; the ball is hit half-way
+
+  void validate() const; // all >= 0, the reach > 0
 };
 
 struct Scene

@@ -125,6 +125,40 @@ TEST_F(Apps, ABadValueExitsTwoNamingTheOptionOrArgument)
   EXPECT_EQ(first.err, "replay: --first wants a whole number of at least 0, not '-3'\n");
 }
 
+TEST_F(Apps, ANumberThatMeansNothingExitsTwoBeforeAnyWork)
+{
+  // --duration 0 once played the scene's whole 600 s.
+  const Result zero = run("simmatch", "--duration 0 --out " + (folder / "zero").string());
+  EXPECT_EQ(zero.status, 2);
+  EXPECT_EQ(zero.err, "simmatch: --duration wants a number of seconds > 0, not '0'\n");
+  EXPECT_FALSE(std::filesystem::exists(folder / "zero"));
+#ifdef TESSERA_WITH_SIMULATOR
+  const Result pose = run("simshot", "Scenes/Lab2012.json --pose nan 0 0 --out " + (folder / "shot").string());
+  EXPECT_EQ(pose.status, 2);
+  EXPECT_EQ(pose.err, "simshot: --pose wants a number, not 'nan'\n");
+#endif
+}
+
+TEST_F(Apps, OutputsThatCannotBeWrittenAreErrorsBeforeTheWork)
+{
+  const Result dot = run("tessera-graph", "--dot /proc/x.dot");
+  EXPECT_EQ(dot.status, 2);
+  EXPECT_NE(dot.err.find("/proc/x.dot: cannot be written"), std::string::npos) << dot.err;
+#ifdef TESSERA_WITH_SIMULATOR
+  // A folder nobody may write: simmatch once played the whole match before it failed (or,
+  // run as root, wrote into it regardless).
+  const std::filesystem::path frozen = folder / "frozen";
+  std::filesystem::create_directories(frozen);
+  std::filesystem::permissions(frozen, std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
+  const Result match = run("simmatch", "--duration 30 --players 1 --out " + frozen.string());
+  std::filesystem::permissions(frozen, std::filesystem::perms::owner_all);
+  EXPECT_EQ(match.status, 2);
+  EXPECT_EQ(match.err,
+            "simmatch: " + frozen.string() + ": read-only (no write permission), nothing can be saved there\n");
+  EXPECT_FALSE(std::filesystem::exists(frozen / "match-1"));
+#endif
+}
+
 TEST_F(Apps, AnUnreadableInputExitsTwo)
 {
   for(const char* app : {"replay", "logtool info"})

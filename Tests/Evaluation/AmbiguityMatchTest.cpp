@@ -52,7 +52,7 @@ TEST(AmbiguityMatch, WithTheCompassTheKidnappedRobotsRecoverAndTheSeedDecides)
   for(const RecoveryOutcome& r : o.all.statistics.recoveries)
   {
     if(r.type == DisturbanceType::mirrorKidnap)
-      EXPECT_EQ(r.outcome, "recovered") << "kidnap at " << r.start << " s";
+      EXPECT_EQ(r.outcome, Recovery::recovered) << "kidnap at " << r.start << " s";
   }
   const std::string report = reportJson(m);
   EXPECT_NE(report.find("\"mirrorKidnap\""), std::string::npos);

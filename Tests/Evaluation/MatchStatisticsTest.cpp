@@ -207,16 +207,16 @@ TEST(MatchStatistics, RecoveryAfterFallsPenaltiesAndPlacements)
 
   const DirectionStatistics s = computeStatistics(std::span<const RobotTrack>(&track, 1), p);
   ASSERT_EQ(s.recoveries.size(), 5u);
-  EXPECT_EQ(s.recoveries[0].outcome, "recovered");
+  EXPECT_EQ(s.recoveries[0].outcome, Recovery::recovered);
   EXPECT_NEAR(s.recoveries[0].recoveryTime, 3.0, 1e-9);
   EXPECT_FALSE(s.recoveries[0].flippedBefore);
-  EXPECT_EQ(s.recoveries[1].outcome, "recovered");
+  EXPECT_EQ(s.recoveries[1].outcome, Recovery::recovered);
   EXPECT_NEAR(s.recoveries[1].recoveryTime, 0.0, 1e-9);
-  EXPECT_EQ(s.recoveries[2].outcome, "not recovered");
+  EXPECT_EQ(s.recoveries[2].outcome, Recovery::notRecovered);
   EXPECT_TRUE(s.recoveries[2].flippedAtEnd);
-  EXPECT_EQ(s.recoveries[3].outcome, "interrupted");
+  EXPECT_EQ(s.recoveries[3].outcome, Recovery::interrupted);
   EXPECT_FALSE(s.recoveries[3].flippedAtEnd);
-  EXPECT_EQ(s.recoveries[4].outcome, "recovered");
+  EXPECT_EQ(s.recoveries[4].outcome, Recovery::recovered);
   EXPECT_NEAR(s.recoveries[4].recoveryTime, 2.1, 1e-9);
   EXPECT_FALSE(s.recoveries[4].flippedBefore); // correct again at 78.9 s
   EXPECT_EQ(s.falls, 3);
@@ -270,8 +270,8 @@ TEST(MatchStatistics, OwnGoalsWhileFlippedAreThoseOfARobotWithAFlippedEstimate)
   {
     const int team = toucher >= 0 ? match.robots[static_cast<std::size_t>(toucher)].team : 0;
     const bool own = toucher >= 0 && team != credited && !deflected;
-    RefereeEvent e{RefereeEventType::goal,    time,    time, toucher, team, toucher >= 0 ? 1 : 0,
-                   own ? "own goal" : "goal", credited};
+    const RefereeDetail what = own ? RefereeDetail::ownGoal : RefereeDetail::goal;
+    RefereeEvent e{RefereeEventType::goal, time, time, toucher, team, toucher >= 0 ? 1 : 0, what, credited};
     e.deflected = deflected;
     return e;
   };
@@ -323,10 +323,10 @@ TEST(AmbiguityStatistics, WithinALimitCountsARecoveryOfExactlyThatLength)
   std::vector<RecoveryOutcome> r(4);
   for(RecoveryOutcome& o : r)
     o.type = DisturbanceType::turnedGetUp;
-  r[0].outcome = "recovered", r[0].recoveryTime = 3.0;
-  r[1].outcome = "recovered", r[1].recoveryTime = 5.0; // at the limit: within 5 s
-  r[2].outcome = "recovered", r[2].recoveryTime = 12.0;
-  r[3].outcome = "not recovered";
+  r[0].outcome = Recovery::recovered, r[0].recoveryTime = 3.0;
+  r[1].outcome = Recovery::recovered, r[1].recoveryTime = 5.0; // at the limit: within 5 s
+  r[2].outcome = Recovery::recovered, r[2].recoveryTime = 12.0;
+  r[3].outcome = Recovery::notRecovered;
   const std::vector<double> watched = {40.0, 40.0, 40.0, 40.0};
   const StatisticsParameters p; // recoveryHold 2 s
   const KindRecovery k = kindRecovery(r, watched, DisturbanceType::turnedGetUp, p);
@@ -340,7 +340,7 @@ TEST(AmbiguityStatistics, WithinALimitCountsARecoveryOfExactlyThatLength)
   EXPECT_NEAR(k.timeP90, 5.0 + 0.8 * 7.0, 1e-12); // position 0.9 * 2 = 1.8 between 5 and 12
   // Not recovered, interrupted 8 s after its end: known not to have recovered within 5 s (8 >= 5 + 2),
   // not known for 10 s.
-  r[3].outcome = "interrupted";
+  r[3].outcome = Recovery::interrupted;
   const std::vector<double> interrupted = {40.0, 40.0, 40.0, 8.0};
   const KindRecovery cut = kindRecovery(r, interrupted, DisturbanceType::turnedGetUp, p);
   EXPECT_EQ(cut.judged, (std::array<int, 3>{4, 3, 3}));

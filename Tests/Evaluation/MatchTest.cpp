@@ -224,9 +224,9 @@ TEST(Match, GoalEventsNameTheCreditedTeamAndTheLastToucher)
   MatchResult m;
   m.scene = loadScene(TESSERA_SOURCE_DIR "/Scenes/Lab2012.json");
   m.robots = {{1, 2, {}}, {2, 2, {}}};
-  RefereeEvent own{RefereeEventType::goal, 48.0, 48.0, 0, 1, 2, "own goal", 2, 47.5, false};
-  RefereeEvent plain{RefereeEventType::goal, 90.0, 90.0, 1, 2, 2, "goal", 2, 88.8, true};
-  RefereeEvent untouched{RefereeEventType::goal, 120.0, 120.0, -1, 0, 0, "goal", 1};
+  RefereeEvent own{RefereeEventType::goal, 48.0, 48.0, 0, 1, 2, RefereeDetail::ownGoal, 2, 47.5, false};
+  RefereeEvent plain{RefereeEventType::goal, 90.0, 90.0, 1, 2, 2, RefereeDetail::goal, 2, 88.8, true};
+  RefereeEvent untouched{RefereeEventType::goal, 120.0, 120.0, -1, 0, 0, RefereeDetail::goal, 1};
   m.events = {own, plain, untouched};
   const std::string md = reportMarkdown(makeReport({}, {matchOutcome(m, {})}, {}), {});
   EXPECT_NE(md.find("48.0 s goal for team 2 (own goal, last touched by team 1 #2) by contact 0.5 s before"),

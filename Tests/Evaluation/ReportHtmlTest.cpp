@@ -46,7 +46,7 @@ MatchResult tinyMatch()
                                          : frame(t, Pose2f(0.f, 2.f, -1.f), Pose2f(pi, -2.f, 1.f)));
     m.robots.push_back(r);
   }
-  RefereeEvent goal{RefereeEventType::goal, 0.3, 0.3, 0, 1, 1, "goal", 1};
+  RefereeEvent goal{RefereeEventType::goal, 0.3, 0.3, 0, 1, 1, RefereeDetail::goal, 1};
   m.events = {goal};
   m.score[0] = 1;
   return m;

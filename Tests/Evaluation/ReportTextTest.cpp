@@ -45,9 +45,9 @@ MatchOutcome match(std::uint32_t seed, double correct1, int goals1, int goals2)
   }
   m.all.goals = goals1 + goals2;
   m.all.statistics = statistics(0.5 * (correct1 + 1.0));
-  RefereeEvent goal{RefereeEventType::goal, 12.34, 12.34, 0, 1, 1, "goal", 1, 11.5, true};
-  RefereeEvent fall{RefereeEventType::fall, 20.0, 22.0, 1, 2, 1, "stumble"};
-  RefereeEvent phase{RefereeEventType::phase, 30.0, 30.0, -1, 0, 0, "finished"};
+  RefereeEvent goal{RefereeEventType::goal, 12.34, 12.34, 0, 1, 1, RefereeDetail::goal, 1, 11.5, true};
+  RefereeEvent fall{RefereeEventType::fall, 20.0, 22.0, 1, 2, 1, RefereeDetail::stumble};
+  RefereeEvent phase{RefereeEventType::phase, 30.0, 30.0, -1, 0, 0, RefereeDetail::finished};
   m.events = {goal, fall, phase};
   return m;
 }

@@ -112,6 +112,15 @@ TEST(Config, MalformedFileNamesFileAndLine)
               HasSubstr(file.string() + ":3:13: malformed JSON"));
 }
 
+TEST(Config, ANumberBeyondADoubleNamesFileLineAndKey)
+{
+  // nlohmann's own message ("number overflow parsing '1e999'") says neither where nor which key.
+  TempConfig dir;
+  const auto file = dir.write("testEstimator.json", "{\n  \"window\": 2,\n  \"gain\": 1e999\n}\n");
+  EXPECT_EQ(errorOf([&] { loadEstimator(Config::fromRoot(dir.root)); }),
+            file.string() + ":3:11: key 'gain': the number 1e999 is too large for a double");
+}
+
 TEST(Config, UnterminatedFileNamesFile)
 {
   TempConfig dir;

@@ -49,6 +49,12 @@ struct EstimatorParameters
     float low = -1.f;
     float high = 1.f;
   } limits;
+
+  void validate() const
+  {
+    checkAtLeast("window", window, 1);
+    checkNotBelow("limits.high", limits.high, "limits.low", limits.low);
+  }
 };
 TESSERA_SERIALIZE(EstimatorParameters::Limits, low, high)
 TESSERA_SERIALIZE(EstimatorParameters, gain, window, mode, limits)

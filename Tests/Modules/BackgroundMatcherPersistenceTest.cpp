@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -263,4 +264,75 @@ TEST(BackgroundPersistence, SaveReplacesTheFileWholeAndNamesItOnFailure)
   {
     EXPECT_NE(std::string(e.what()).find("blocked"), std::string::npos) << e.what();
   }
+}
+
+TEST(BackgroundPersistence, AModelWithNumbersThatAreNotFiniteIsNotSaved)
+{
+  // learningRate 1e9 once learned NaN and saved it as null over a good model.
+  TemporaryConfig config;
+  const BackgroundWall wall = circularWall(8, 1);
+  const BackgroundModel good = learnedModel(wall, randomBackground(wall, 3));
+  saveBackgroundModel(good, config.modelFile());
+  const std::string before = contents(config.modelFile());
+  BackgroundModel broken = good;
+  broken.tiles[5].histogram.bins[2] = std::nanf("");
+  try
+  {
+    saveBackgroundModel(broken, config.modelFile());
+    FAIL() << "expected an error";
+  }
+  catch(const std::runtime_error& e)
+  {
+    EXPECT_EQ(std::string(e.what()), config.modelFile().string() +
+                                         ": not saved, the model's tiles[5].histogram.bins[2] is not a finite number "
+                                         "(the old file is kept)");
+  }
+  EXPECT_EQ(contents(config.modelFile()), before);
+  EXPECT_EQ(filesIn(config.modelFile().parent_path()), 1);
+  // Nor can such a rate be configured.
+  EXPECT_THROW(Robot(config.root, wall, {{"learningRate", 1e9}}), ConfigError);
+}
+
+TEST(BackgroundPersistence, AReadOnlyModelIsLoadedNeverReplacedAndSaidSo)
+{
+  TemporaryConfig config;
+  const BackgroundWall wall = circularWall(8, 1);
+  saveBackgroundModel(learnedModel(wall, randomBackground(wall, 3)), config.modelFile());
+  std::filesystem::permissions(config.modelFile(), std::filesystem::perms::owner_read |
+                                                       std::filesystem::perms::group_read |
+                                                       std::filesystem::perms::others_read);
+  const std::string before = contents(config.modelFile());
+  const BackgroundModelFile file = BackgroundModelFile::load(config.modelFile());
+  EXPECT_EQ(file.status, BackgroundModelFile::Status::loaded);
+  EXPECT_TRUE(file.readOnly);
+  EXPECT_FALSE(file.mayOverwrite());
+  EXPECT_NE(file.message.find("read-only"), std::string::npos) << file.message;
+  // A robot learning on it (with saving on) keeps the file as it was, even run as root.
+  testing::internal::CaptureStderr();
+  {
+    Robot robot(config.root, wall, {{"saveInterval", 0.0}});
+    robot.turn(randomBackground(wall, 4), 60);
+  }
+  const std::string said = testing::internal::GetCapturedStderr();
+  EXPECT_NE(said.find(config.modelFile().string() + ": read-only"), std::string::npos) << said;
+  EXPECT_EQ(contents(config.modelFile()), before);
+  EXPECT_THROW(saveBackgroundModel(file.model, config.modelFile()), std::runtime_error);
+  EXPECT_EQ(contents(config.modelFile()), before);
+}
+
+TEST(BackgroundPersistence, ASymbolicLinkStaysALinkAndItsFileIsReplaced)
+{
+  TemporaryConfig config;
+  const BackgroundWall wall = circularWall(8, 1);
+  const std::filesystem::path kept = config.root / "models" / "lab.json";
+  std::filesystem::create_directories(kept.parent_path());
+  saveBackgroundModel(learnedModel(wall, randomBackground(wall, 3)), kept);
+  std::filesystem::create_symlink("../../models/lab.json", config.modelFile());
+  const BackgroundModel second = learnedModel(wall, randomBackground(wall, 4));
+  saveBackgroundModel(second, config.modelFile());
+  EXPECT_TRUE(std::filesystem::is_symlink(config.modelFile()));
+  EXPECT_EQ(std::filesystem::read_symlink(config.modelFile()), "../../models/lab.json");
+  expectSameModel(BackgroundModelFile::load(kept).model, second);
+  EXPECT_EQ(filesIn(kept.parent_path()), 1);
+  EXPECT_EQ(filesIn(config.modelFile().parent_path()), 1);
 }

@@ -140,9 +140,9 @@ TEST(BackgroundWallProvider, RejectsWallsThatWouldShowTheField)
   EXPECT_NE(message(rectangle(0.f, 1.f)).find("'offset'"), std::string::npos);
   BackgroundWallProviderParameters p = rectangle(0.3f, 1.f);
   p.rows = {WallRow{0.5f, 1.5f}, WallRow{1.f, 1.f}};
-  EXPECT_NE(message(p).find("'rows[1]'"), std::string::npos);
+  EXPECT_NE(message(p).find("'rows[1].top'"), std::string::npos);
   p.rows = {WallRow{-0.1f, 1.f}};
-  EXPECT_NE(message(p).find("'rows[0]'"), std::string::npos);
+  EXPECT_NE(message(p).find("'rows[0].bottom'"), std::string::npos);
   p = rectangle(0.3f, 0.f);
   EXPECT_NE(message(p).find("'tileWidth'"), std::string::npos);
   // The 2012 carpet's corners are hypot(3.7, 2.7) = 4.58 m out: a circle of 4.5 m cuts it.
@@ -151,6 +151,28 @@ TEST(BackgroundWallProvider, RejectsWallsThatWouldShowTheField)
   p.radius = 4.5f;
   EXPECT_NE(message(p).find("'radius'"), std::string::npos);
   EXPECT_NE(message(p).find("backgroundWallProvider.json"), std::string::npos);
+}
+
+TEST(BackgroundWallProvider, TilesTooNarrowForMemoryAreAnError)
+{
+  // 1e-9 m tiles would cut the 2012 wall (7.4 + 1 m by 5.4 + 1 m) into billions of tiles a side.
+  BackgroundWallProviderParameters p = rectangle(0.5f, 1e-9f);
+  std::string e;
+  try
+  {
+    makeBackgroundWall(p, FieldDimensions{}, "backgroundWallProvider.json");
+  }
+  catch(const ConfigError& error)
+  {
+    e = error.what();
+  }
+  EXPECT_EQ(e, "backgroundWallProvider.json: 'tileWidth' 1e-09 m: cuts the wall into more than 1000 tiles along a "
+               "side (or half the circle)");
+  p.shape = WallShape::circle;
+  EXPECT_THROW(makeBackgroundWall(p, FieldDimensions{}), ConfigError);
+  // 1 cm tiles: 840 along the length, 640 along the width, within the bound.
+  p = rectangle(0.5f, 0.01f);
+  EXPECT_EQ(makeBackgroundWall(p, FieldDimensions{}).columns, 2 * (840 + 640));
 }
 
 TEST(BackgroundWallProvider, ThroughACycleWithParametersFromConfig)
@@ -181,7 +203,7 @@ TEST(BackgroundWallProvider, DefaultWallAroundTheCurrentField)
                                      {"BackgroundWall", "BackgroundWallProvider"}}});
   cycle.run();
   EXPECT_FLOAT_EQ(cycle.blackboard().get<FieldDimensions>().carpetHalfLength(), 5.2f);
-  EXPECT_EQ(cycle.blackboard().get<FieldDimensions>().goalColour, "white");
+  EXPECT_EQ(cycle.blackboard().get<FieldDimensions>().goalColour, GoalColour::white);
   EXPECT_EQ(cycle.blackboard().get<BackgroundWall>().columns, 80);
   EXPECT_EQ(cycle.blackboard().get<BackgroundWall>().rows, 1);
 }

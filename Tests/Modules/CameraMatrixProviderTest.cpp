@@ -1,6 +1,7 @@
 // CameraMatrixProvider through a Cycle: camera heights and ground points worked out by
 // hand for the head straight, pitched and yawed, upper against lower camera, an invalid
-// torso, and the round trip point -> pixel -> ground point with the provided matrix.
+// torso, joint angles that are no numbers, the round trip point -> pixel -> ground point with
+// the provided matrix, and the camera sizes cameraIntrinsics.json may give.
 // Default RobotDimensions (NAO V4/V5): hipToNeck 0.2115, upper camera (0.05871, 0.06364,
 // tilt 1.2 deg), lower camera (0.05071, 0.01774, tilt 39.7 deg); torso 0.3 m up.
 #include "Modules/Perception/CameraMatrixProvider/CameraMatrixProvider.h"
@@ -9,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 #include <tuple>
 
@@ -137,4 +140,37 @@ TEST(CameraConfiguration, ShippedRobotFiles)
     EXPECT_EQ(nlohmann::json(cycle.blackboard().get<RobotDimensions>()), nlohmann::json(RobotDimensions{}));
     EXPECT_EQ(nlohmann::json(cycle.blackboard().get<CameraCalibration>()), nlohmann::json(CameraCalibration{}));
   }
+}
+
+TEST_F(CameraMatrixProviderTest, JointAnglesThatAreNoNumbersGiveNoValidMatrix)
+{
+  // As a corrupt log or a broken sensor would deliver them: the matrix is NaN, and invalid.
+  EXPECT_FALSE(run(std::nanf(""), 0.f).isValid);
+  EXPECT_FALSE(run(0.f, std::numeric_limits<float>::infinity()).isValid);
+  EXPECT_TRUE(run(0.f, 0.f).isValid);
+}
+
+TEST(CameraIntrinsicsFile, ASizeWithoutPixelsOrBeyondAnyCameraNamesFileAndKey)
+{
+  const auto message = [](const nlohmann::json& upper)
+  {
+    Config config = Config::fromRoot(TESSERA_SOURCE_DIR "/Config");
+    config.setOverride("cameraIntrinsics", {{"upper", upper}});
+    CameraIntrinsics intrinsics;
+    try
+    {
+      config.loadInto("cameraIntrinsics", intrinsics);
+    }
+    catch(const ConfigError& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // Width 0 reached OpenCV as an empty image (its assertion !_src.empty()).
+  EXPECT_NE(message({{"width", 0}}).find("cameraIntrinsics.json: key 'upper.width': must be an integer in [2, 4096]"),
+            std::string::npos)
+      << message({{"width", 0}});
+  EXPECT_NE(message({{"height", 100000}}).find("key 'upper.height'"), std::string::npos);
+  EXPECT_EQ(message({{"width", 320}, {"height", 240}}), "no error");
 }

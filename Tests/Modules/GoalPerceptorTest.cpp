@@ -7,6 +7,7 @@
 
 #include "Representations/Perception/GoalPercept.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 namespace tessera
@@ -101,10 +102,18 @@ TEST(GoalPerceptor, BackdropAndMisshapenBlobsAreNoPosts)
   EXPECT_TRUE(perceive(cycle, paint).posts.empty());
 }
 
-TEST(GoalPerceptor, UnknownGoalColourIsAnError)
+TEST(GoalPerceptor, UnknownGoalColourIsAnErrorWhenTheFieldIsLoaded)
 {
-  PerceptionCycle cycle(Providers{{"FieldBoundary", "FieldBoundaryProvider"}, {"GoalPercept", "GoalPerceptor"}},
-                        {{"fieldDimensions", {{"goalColour", "blue"}}}});
-  EXPECT_THROW(cycle.run(postScene(312).image), std::runtime_error);
+  try
+  {
+    PerceptionCycle cycle(Providers{{"FieldBoundary", "FieldBoundaryProvider"}, {"GoalPercept", "GoalPerceptor"}},
+                          {{"fieldDimensions", {{"goalColour", "blue"}}}});
+    FAIL() << "expected a ConfigError";
+  }
+  catch(const ConfigError& e)
+  {
+    EXPECT_THAT(e.what(), testing::HasSubstr("override of fieldDimensions.json: key 'goalColour': expected one of "
+                                             "\"yellow\", \"white\", got \"blue\""));
+  }
 }
 } // namespace tessera

@@ -117,3 +117,44 @@ TEST(HistogramProvider, BadParametersNameTheParameter)
   EXPECT_NE(message({{"thresholds", {{"middleLayerMinY", 200}, {"lightLayerMinY", 100}}}}).find("lightLayerMinY"),
             std::string::npos);
 }
+
+TEST(HistogramProvider, AStepThatDoesNotFitOrSamplesNothingIsAnError)
+{
+  const auto message = [](const nlohmann::json& parameters)
+  {
+    try
+    {
+      makeCycle(parameters);
+    }
+    catch(const ConfigError& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // 2^32 + 1 would wrap to a step of 1 in an int; 1e9 would leave every tile empty.
+  EXPECT_NE(message({{"pixelStep", 4294967297u}}).find("key 'pixelStep': expected an integer in"), std::string::npos)
+      << message({{"pixelStep", 4294967297u}});
+  EXPECT_NE(message({{"pixelStep", 1e9}}).find("key 'pixelStep': must be an integer in [1, 64]"), std::string::npos)
+      << message({{"pixelStep", 1e9}});
+  EXPECT_NE(message({{"pixelStep", 2.5}}).find("'pixelStep'"), std::string::npos);
+}
+
+TEST(HistogramProvider, TilesOfWhichNoPixelWasSampledAreNoMeasurement)
+{
+  // Step 64 samples rows and columns 0, 64, ..: tile 7 ([16, 48) x [0, 10)) holds no sampled
+  // column, tile 8 ([0, 20) x [20, 40)) no sampled row.
+  Cycle cycle = makeCycle({{"pixelStep", 64}});
+  setInputs(cycle);
+  cycle.run();
+  const TileHistograms& h = cycle.blackboard().get<TileHistograms>();
+  ASSERT_EQ(h.histograms.size(), 2u);
+  EXPECT_EQ(h.histograms[0].pixelCount, 0.f);
+  EXPECT_EQ(h.histograms[1].pixelCount, 0.f);
+  EXPECT_FALSE(h.isValid);
+  // A tile at the origin has pixel (0, 0): one sample, and the histograms are a measurement.
+  cycle.blackboard().provide<BackgroundTiles>().tiles.push_back(rectangleTile(9, 0.f, 0.f, 8.f, 8.f));
+  cycle.run();
+  EXPECT_TRUE(cycle.blackboard().get<TileHistograms>().isValid);
+  EXPECT_EQ(cycle.blackboard().get<TileHistograms>().histograms[2].pixelCount, 1.f);
+}

@@ -1,6 +1,7 @@
 // Every scenario's module graph, as shipped in Config/, builds with the modules linked
 // into the robot code: no missing provider, no unknown module, no cycle, and every
-// module's parameter file loads strictly. Default is the whole robot on what a platform
+// module's parameter file loads strictly and validates, for every robot, location and
+// scenario. Default is the whole robot on what a platform
 // delivers; Compass and NoCompass are Default but for the SelfLocator's parameters; Oracle
 // and Replay are the compass alone, on the pose from ground truth and from a log.
 #include "Framework/Cycle.h"
@@ -42,6 +43,16 @@ std::size_t positionOf(const std::vector<std::string>& order, const std::string&
   return static_cast<std::size_t>(std::find(order.begin(), order.end(), module) - order.begin());
 }
 
+std::vector<std::string> foldersIn(const std::filesystem::path& folder)
+{
+  std::vector<std::string> names;
+  for(const auto& entry : std::filesystem::directory_iterator(folder))
+    if(entry.is_directory())
+      names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 /** `providers` without the entries for `representations`. */
 std::map<std::string, std::string> without(std::map<std::string, std::string> providers,
                                            const std::vector<std::string>& representations)
@@ -65,6 +76,17 @@ TEST(ScenarioGraphs, EveryShippedScenarioBuildsAndLoadsItsParameters)
     EXPECT_NO_THROW({ Cycle cycle(Config::fromCommandLine(args)); });
   }
   EXPECT_GE(scenarios, 5);
+}
+
+TEST(ScenarioGraphs, EveryShippedRobotLocationAndScenarioValidates)
+{
+  for(const std::string& robot : foldersIn(root / "Robots"))
+    for(const std::string& location : foldersIn(root / "Locations"))
+      for(const std::string& scenario : foldersIn(root / "Scenarios"))
+      {
+        SCOPED_TRACE(robot + ", " + location + ", " + scenario);
+        EXPECT_NO_THROW({ Cycle cycle(Config::fromRoot(root, {robot, location, scenario})); });
+      }
 }
 
 TEST(ScenarioGraphs, DefaultIsTheWholeRobotOnWhatAPlatformDelivers)

@@ -456,3 +456,22 @@ TEST(SelfLocator, BadParametersAreNamed)
   unknownKey.selfLocator = {{"particle", 100}};
   EXPECT_THROW(LocalizationScenario{unknownKey}, ConfigError);
 }
+
+TEST(SelfLocator, ParticlesBeyondWhatMemoryAndTimeAllowAreAnError)
+{
+  // 1e9 particles ran past 3 GiB into bad_alloc; 2^32 + 1 would have been one particle.
+  for(const nlohmann::json& particles : {nlohmann::json(1e9), nlohmann::json(4294967297u)})
+  {
+    ScenarioSettings settings;
+    settings.selfLocator = {{"particles", particles}};
+    try
+    {
+      LocalizationScenario scenario(settings);
+      ADD_FAILURE() << "no error for " << particles.dump();
+    }
+    catch(const ConfigError& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("key 'particles'"), std::string::npos) << e.what();
+    }
+  }
+}

@@ -21,7 +21,7 @@ Scene scene(const AmbiguityRules& ambiguity)
   Scene s = loadScene(TESSERA_SOURCE_DIR "/Scenes/Lab2012.json");
   s.robots = {{1, 1, start}};
   s.match = MatchRules{};
-  s.match.startPositions = "scene";
+  s.match.startPositions = StartPositions::scene;
   s.match.ambiguity = ambiguity;
   s.fall.fallProbability = 0.f;
   s.fall.headingNoise = 0.f;
@@ -97,7 +97,7 @@ TEST(AmbiguityEvents, ATurnedGetUpTurnsTheTruePoseOnlyWhenTheRobotIsUp)
   ASSERT_EQ(referee.events().size(), before + 1);
   const RefereeEvent fall = referee.events().back();
   EXPECT_EQ(fall.type, RefereeEventType::fall);
-  EXPECT_EQ(fall.what, "pushed");
+  EXPECT_EQ(fall.what, RefereeDetail::pushed);
   while(referee.events().size() < before + 2 && world.time() < fall.time + 20.0)
     step(world, referee);
   ASSERT_EQ(referee.events().size(), before + 2);
@@ -109,7 +109,16 @@ TEST(AmbiguityEvents, ATurnedGetUpTurnsTheTruePoseOnlyWhenTheRobotIsUp)
   EXPECT_EQ(robot.posture, NaoPosture::upright);
   const float turn = normalizeAngle(robot.pose.rotation - pose.rotation);
   EXPECT_NEAR(std::abs(turn), 0.5f * pi, 1e-5);
-  EXPECT_EQ(turned.what, turn > 0.f ? "turned by 90 degrees" : "turned by -90 degrees");
+  EXPECT_EQ(turned.what, RefereeDetail::turned);
+  EXPECT_EQ(turned.turnDegrees, turn > 0.f ? 90 : -90);
+  EXPECT_EQ(detailText(turned), turn > 0.f ? "turned by 90 degrees" : "turned by -90 degrees");
+  // In JSON as the report shows it, and read back.
+  const nlohmann::json j = turned;
+  EXPECT_EQ(j.at("what"), detailText(turned));
+  const RefereeEvent back = j.get<RefereeEvent>();
+  EXPECT_EQ(back.what, RefereeDetail::turned);
+  EXPECT_EQ(back.turnDegrees, turned.turnDegrees);
+  EXPECT_EQ(nlohmann::json(back), j);
   EXPECT_NEAR((robot.pose.translation - pose.translation).norm(), 0.f, 1e-6);
   // The odometry saw nothing: neither the fall nor the turn.
   EXPECT_EQ(robot.odometry.translation, odometry.translation);

@@ -21,7 +21,7 @@ Scene scene(const std::vector<SceneRobot>& robots)
   Scene s = loadScene(TESSERA_SOURCE_DIR "/Scenes/Lab2012.json");
   s.robots = robots;
   s.match = MatchRules{};
-  s.match.startPositions = "scene";
+  s.match.startPositions = StartPositions::scene;
   s.fall.fallProbability = 0.f;
   return s;
 }
@@ -86,13 +86,16 @@ TEST(Referee, PhasesFollowTheRulesTimes)
   // Standing robots at legal positions: READY ends once they stood settledTime, then SET, PLAYING, FINISHED.
   const std::vector<RefereeEvent> phases = eventsOf(referee, RefereeEventType::phase);
   ASSERT_EQ(phases.size(), 5u);
-  const std::vector<std::pair<std::string, double>> expected = {
-      {"initial", 0.0}, {"ready", 2.0}, {"set", 3.0}, {"playing", 6.0}, {"finished", 20.0}};
+  const std::vector<std::pair<RefereeDetail, double>> expected = {{RefereeDetail::initial, 0.0},
+                                                                  {RefereeDetail::ready, 2.0},
+                                                                  {RefereeDetail::set, 3.0},
+                                                                  {RefereeDetail::playing, 6.0},
+                                                                  {RefereeDetail::finished, 20.0}};
   for(std::size_t i = 0; i < phases.size(); ++i)
   {
     EXPECT_EQ(phases[i].what, expected[i].first);
     // A transition happens at the first step at or after its time.
-    EXPECT_NEAR(phases[i].time, expected[i].second, World::stepSize + 1e-6) << phases[i].what;
+    EXPECT_NEAR(phases[i].time, expected[i].second, World::stepSize + 1e-6) << enumName(phases[i].what);
   }
   EXPECT_TRUE(referee.finished());
   const GameState g = referee.gameState(1);
@@ -121,7 +124,7 @@ TEST(Referee, ReadyLastsReadyTimeWhileSomeoneWalks)
   }
   const std::vector<RefereeEvent> phases = eventsOf(referee, RefereeEventType::phase);
   ASSERT_GE(phases.size(), 3u);
-  EXPECT_EQ(phases[2].what, "set");
+  EXPECT_EQ(phases[2].what, RefereeDetail::set);
   EXPECT_NEAR(phases[2].time, 4.0, World::stepSize + 1e-6);
   // In SET nobody may walk: the referee holds the turning robot.
   const float heading = world.robots()[0].pose.rotation;
@@ -151,7 +154,7 @@ TEST(Referee, GoalCountsForTheAttackersAndRestartsWithKickOffForTheConceders)
   const std::vector<RefereeEvent> goals = eventsOf(referee, RefereeEventType::goal);
   ASSERT_EQ(goals.size(), 1u);
   EXPECT_EQ(goals[0].credited, 1);
-  EXPECT_EQ(goals[0].what, "goal");
+  EXPECT_EQ(goals[0].what, RefereeDetail::goal);
   EXPECT_EQ(goals[0].robot, -1); // nobody touched it: no robot, team or number
   EXPECT_EQ(goals[0].team, 0);
   // Ball x at the goal: beyond the goal line's outer edge by its radius (3.0 + 0.0325 m), at 1.5 m/s
@@ -183,7 +186,7 @@ TEST(Referee, OwnGoalWhenTheLastToucherDefendsThatGoal)
   EXPECT_EQ(referee.ownGoals(1), 0);
   const std::vector<RefereeEvent> goals = eventsOf(referee, RefereeEventType::goal);
   ASSERT_EQ(goals.size(), 1u);
-  EXPECT_EQ(goals[0].what, "own goal");
+  EXPECT_EQ(goals[0].what, RefereeDetail::ownGoal);
   EXPECT_EQ(goals[0].robot, defender);
   // It counts for team 1; the event names the toucher by its own team and number, team 2 #2.
   EXPECT_EQ(goals[0].credited, 1);
@@ -244,7 +247,7 @@ TEST(Referee, OwnGoalByAKeeperDeflectingAShotThatWouldHaveMissed)
   EXPECT_NEAR(deflected.contact.y(), -0.5675f, 0.025f);
   EXPECT_NEAR(deflected.crossing.y(), -0.41f, 0.15f);
   ASSERT_EQ(deflected.goals.size(), 1u);
-  EXPECT_EQ(deflected.goals[0].what, "own goal");
+  EXPECT_EQ(deflected.goals[0].what, RefereeDetail::ownGoal);
   EXPECT_EQ(deflected.goals[0].robot, deflected.keeper);
   EXPECT_EQ(deflected.goals[0].team, 2);
   EXPECT_EQ(deflected.goals[0].credited, 1);
@@ -258,7 +261,7 @@ TEST(Referee, OwnGoalByAKeeperDeflectingAShotThatWouldHaveMissed)
   EXPECT_TRUE(std::isnan(missed.contact.x()));
   EXPECT_TRUE(missed.goals.empty());
   ASSERT_EQ(missed.outs.size(), 1u);
-  EXPECT_EQ(missed.outs[0].what, "goal line");
+  EXPECT_EQ(missed.outs[0].what, RefereeDetail::goalLine);
   EXPECT_LT(missed.crossing.y(), -0.8f);
 }
 
@@ -302,7 +305,7 @@ TEST(Referee, ABallRollingPastADefenderIntoItsGoalIsNoOwnGoal)
   runUntil(world, referee, world.time() + 2.0);
   const std::vector<RefereeEvent> goals = eventsOf(referee, RefereeEventType::goal);
   ASSERT_EQ(goals.size(), 1u);
-  EXPECT_EQ(goals[0].what, "goal");
+  EXPECT_EQ(goals[0].what, RefereeDetail::goal);
   EXPECT_EQ(goals[0].robot, -1);
   EXPECT_EQ(goals[0].credited, 1);
   EXPECT_EQ(referee.ownGoals(2), 0);
@@ -336,7 +339,7 @@ TEST(Referee, AKickIsATouchThoughTheKickingFootReachesBeyondTheLegs)
   runUntil(world, referee, world.time() + 2.0);
   const std::vector<RefereeEvent> goals = eventsOf(referee, RefereeEventType::goal);
   ASSERT_EQ(goals.size(), 1u);
-  EXPECT_EQ(goals[0].what, "goal");
+  EXPECT_EQ(goals[0].what, RefereeDetail::goal);
   EXPECT_EQ(goals[0].credited, 1);
   EXPECT_EQ(goals[0].robot, striker);
   EXPECT_TRUE(goals[0].kicked);
@@ -355,7 +358,7 @@ TEST(Referee, NoGoalOverTheCrossbarOrBesideThePosts)
   EXPECT_EQ(referee.score(1), 0);
   const std::vector<RefereeEvent> outs = eventsOf(referee, RefereeEventType::ballOut);
   ASSERT_EQ(outs.size(), 1u);
-  EXPECT_EQ(outs[0].what, "goal line");
+  EXPECT_EQ(outs[0].what, RefereeDetail::goalLine);
   // No one touched it: no shift along the line; x clamped to ballOutInset inside the goal line.
   const Eigen::Vector3f ball = world.ball().position;
   EXPECT_NEAR(ball.x(), 3.0f - 0.2f, 0.05f);
@@ -377,7 +380,7 @@ TEST(Referee, OutOverTheSideLineGoesBackTowardsTheTouchersGoal)
   runUntil(world, referee, world.time() + 0.5);
   const std::vector<RefereeEvent> outs = eventsOf(referee, RefereeEventType::ballOut);
   ASSERT_EQ(outs.size(), 1u);
-  EXPECT_EQ(outs[0].what, "side line");
+  EXPECT_EQ(outs[0].what, RefereeDetail::sideLine);
   EXPECT_EQ(outs[0].team, 1);
   // Left at x = 1.0 m (+ the little it rolled while crossing); team 1 attacks +x: 1 m back to about 0.
   EXPECT_NEAR(world.ball().position.x(), 0.0f, 0.05f);
@@ -417,7 +420,7 @@ TEST(Referee, LeavingTheFieldIsARemovalPenaltyEndingAtTheSideLine)
   EXPECT_FALSE(referee.penalized(striker));
   const std::vector<RefereeEvent> penalties = eventsOf(referee, RefereeEventType::penalty);
   ASSERT_EQ(penalties.size(), 1u);
-  EXPECT_EQ(penalties[0].what, "leaving the field");
+  EXPECT_EQ(penalties[0].what, RefereeDetail::leavingTheField);
   EXPECT_NEAR(penalties[0].end - penalties[0].time, 5.0, World::stepSize + 1e-6);
   // Back at the side line at the height of the own penalty mark (-3 + 1.8 m), away from the ball, facing in.
   const Pose2f& back = world.robots()[static_cast<std::size_t>(striker)].pose;
@@ -436,7 +439,7 @@ TEST(Referee, TeamTwoReturnsOnItsOwnHalf)
   startPlaying(world, referee);
   const int striker = world.findRobot(2, 2);
   world.setBall({0.f, -1.0f}); // global y < 0: in team 2's frame on the left, so it returns on its right (global +y)
-  referee.penalize(striker, "test");
+  referee.penalize(striker, RefereeDetail::illegalRandom);
   runUntil(world, referee, world.time() + 1.02);
   const Pose2f& back = world.robots()[static_cast<std::size_t>(striker)].pose;
   EXPECT_NEAR(back.translation.x(), 1.2f, 1e-3f);
@@ -459,7 +462,7 @@ TEST(Referee, IllegalDefenderIsCalledOnFieldPlayersOnly)
   referee.update();
   EXPECT_FALSE(referee.penalized(keeper));
   EXPECT_TRUE(referee.penalized(striker));
-  EXPECT_EQ(eventsOf(referee, RefereeEventType::penalty).at(0).what, "illegal defender");
+  EXPECT_EQ(eventsOf(referee, RefereeEventType::penalty).at(0).what, RefereeDetail::illegalDefender);
 }
 
 TEST(Referee, RobotsAtIllegalPositionsArePlacedAtSet)
@@ -506,7 +509,7 @@ TEST(Referee, FallsFromCollisionsAreCountedUntilTheRobotIsUp)
   ASSERT_GE(falls.size(), 2u);
   for(const RefereeEvent& e : falls)
   {
-    EXPECT_EQ(e.what, "collision");
+    EXPECT_EQ(e.what, RefereeDetail::collision);
     EXPECT_EQ(e.number, 2);
     // Down for the fall model's lying and standing-up times.
     if(e.end >= 0.0)
@@ -543,7 +546,7 @@ TEST(Referee, RandomCallsAndStumblesComeAtTheirRates)
   double down = 0.0;
   for(const RefereeEvent& e : stumbles)
   {
-    EXPECT_EQ(e.what, "stumble");
+    EXPECT_EQ(e.what, RefereeDetail::stumble);
     down += e.end - e.time;
   }
   // Stumbles: only while upright. Calls: in any posture (not while penalized, which takes no time).
@@ -565,7 +568,7 @@ TEST(Referee, RandomCallsAndStumblesComeAtTheirRates)
 TEST(Referee, InitialOnTheSideLinesOfTheOwnHalf)
 {
   Scene s = scene({keeper1, keeper2, {1, 2, Pose2f(0.f, -1.f, 0.f)}, {2, 4, Pose2f(pi, 1.f, 0.f)}});
-  s.match.startPositions = "sideLines";
+  s.match.startPositions = StartPositions::sideLines;
   World world(s);
   Referee referee(world, 1);
   // 6 x 4 m field: half length 3 m; pairs at -3 + 0.75 k, odd numbers on the left (y = +2) facing right.

@@ -62,10 +62,10 @@ TEST(Scene, ShippedScenesLoad)
   const Scene lab = loadScene(TESSERA_SOURCE_DIR "/Scenes/Lab2012.json");
   EXPECT_EQ(lab.backdrop.photo, "lab");
   EXPECT_FLOAT_EQ(lab.field.fieldLength, 6.f);
-  EXPECT_EQ(lab.field.goalColour, "yellow");
+  EXPECT_EQ(lab.field.goalColour, GoalColour::yellow);
   const Scene hall = loadScene(TESSERA_SOURCE_DIR "/Scenes/Hall2024.json");
   EXPECT_FLOAT_EQ(hall.field.fieldLength, 9.f);
-  EXPECT_EQ(hall.field.goalColour, "white");
+  EXPECT_EQ(hall.field.goalColour, GoalColour::white);
   // Their robots are imperfect as real ones are: sway, sensor errors, camera mount errors, image noise.
   EXPECT_TRUE(lab.noise.enabled);
   EXPECT_FLOAT_EQ(lab.noise.sway.stepDuration, 0.25f);
@@ -113,7 +113,7 @@ TEST_F(SceneFile, FieldIsTheLocations)
   EXPECT_EQ(tiny.location, "Tiny");
   EXPECT_FLOAT_EQ(tiny.field.fieldLength, 5.f);
   EXPECT_FLOAT_EQ(tiny.field.fieldWidth, 3.5f);
-  EXPECT_EQ(tiny.field.goalColour, "white");
+  EXPECT_EQ(tiny.field.goalColour, GoalColour::white);
   EXPECT_FLOAT_EQ(tiny.field.goalInnerWidth, FieldDimensions{}.goalInnerWidth); // not in the file
   // The shipped scenes' fields are what their locations' files say, key by key.
   for(const auto& [scene, file] : {std::pair{"Hall2024", "Hall2024"}, std::pair{"Lab2012", "Default"}})
@@ -142,7 +142,8 @@ TEST_F(SceneFile, FieldIsTheLocations)
     e = error.what();
   }
   EXPECT_NE(e.find((root / "Locations" / "Tiny" / "fieldDimensions.json").string()), std::string::npos) << e;
-  EXPECT_NE(e.find("goalColour"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'goalColour'"), std::string::npos) << e;
+  EXPECT_NE(e.find(R"(expected one of "yellow", "white", got "blue")"), std::string::npos) << e;
 }
 
 TEST_F(SceneFile, ErrorsNameFileAndKey)
@@ -207,8 +208,55 @@ TEST_F(SceneFile, ErrorsNameFileAndKey)
   e = errorOf(R"({"backdrop": {"photo": "plain"}, "walls": {"size": [14, 10], "height": 1}})");
   EXPECT_NE(e.find("walls.size"), std::string::npos) << e;
 
+  e = errorOf(R"({"backdrop": {"photo": "plain", "shape": "hexagon"}})");
+  EXPECT_NE(e.find("key 'backdrop.shape'"), std::string::npos) << e;
+  EXPECT_NE(e.find(R"(expected one of "sphere", "cylinder", "box", got "hexagon")"), std::string::npos) << e;
+  e = errorOf(R"({"backdrop": {"photo": "plain"}, "match": {"startPositions": "bench"}})");
+  EXPECT_NE(e.find(file + ": key 'match.startPositions': expected one of \"sideLines\", \"scene\""), std::string::npos)
+      << e;
+  e = errorOf(R"({"backdrop": {"photo": "plain"}, "kick": {"reach": -0.1}})");
+  EXPECT_NE(e.find(file + ": key 'kick.reach': must be a finite number > 0, got -0.1"), std::string::npos) << e;
+
   e = errorOf(R"({"backdrop": {"photo": "plain"},)");
   EXPECT_NE(e.find(file), std::string::npos) << e;
+}
+
+TEST_F(SceneFile, AFieldThePhysicsOrTheMemoryCannotTakeIsAnErrorNamingFileAndKey)
+{
+  // ballRadius 0 and goalHeight -1 reached ODE's dMassCheck (SIGABRT); a 1e9 m field the
+  // overview and plots, which ran out of memory.
+  const std::filesystem::path root = dir / "Config", fieldFile = root / "Locations" / "Odd" / "fieldDimensions.json";
+  std::filesystem::create_directories(fieldFile.parent_path());
+  for(const auto& [given, expected] :
+      {std::pair{R"({"ballRadius": 0})", "key 'ballRadius': must be a finite number > 0, got 0"},
+       std::pair{R"({"goalHeight": -1})", "key 'goalHeight': must be a finite number > 0, got -1"},
+       std::pair{R"({"fieldLength": 1e9})", "key 'fieldLength': must lie in [0, 100], got 1e+09"}})
+  {
+    std::ofstream(fieldFile) << given;
+    std::string e;
+    try
+    {
+      loadScene(write(R"({"location": "Odd", "backdrop": {"photo": "plain"}})"), dir, root);
+    }
+    catch(const ConfigError& error)
+    {
+      e = error.what();
+    }
+    EXPECT_EQ(e, fieldFile.string() + ": " + expected);
+  }
+}
+
+TEST_F(SceneFile, NumbersMustBeFiniteAndIntegersFit)
+{
+  const std::string file = (dir / "scene.json").string();
+  // 1e39 is a double JSON reads, but no float: it became inf.
+  EXPECT_EQ(errorOf(R"({"backdrop": {"photo": "plain", "radius": 1e39}})"),
+            file + ": key 'backdrop.radius': must be a finite number, got 1e+39");
+  EXPECT_EQ(errorOf(R"({"backdrop": {"photo": "plain"}, "ball": {"position": [1e39, 0]}})"),
+            file + ": key 'ball.position': expected finite [x, y] in metres, got [1e+39,0]");
+  // 2^32 + 1 read as an int was team 1.
+  const std::string e = errorOf(R"({"backdrop": {"photo": "plain"}, "robots": [{"team": 4294967297, "number": 1}]})");
+  EXPECT_NE(e.find("key 'robots[0].team': expected an integer in"), std::string::npos) << e;
 }
 
 TEST_F(SceneFile, MissingPhotoSaysToRunSetup)

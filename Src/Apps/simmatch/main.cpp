@@ -7,6 +7,7 @@
 #include "Evaluation/ReportText.h"
 #include "Framework/App.h"
 #include "Framework/Config.h"
+#include "Framework/FileAccess.h"
 #include "Simulator/Scene.h"
 
 #include <iostream>
@@ -94,10 +95,12 @@ Options parse(std::vector<std::string> args)
       throw std::invalid_argument("--scenario and --compare: give one of them");
     o.scenarios = {*scenario};
   }
-  if(const double duration = line.number("--duration", 0.0); duration != 0.0)
+  if(const std::optional<std::string> text = line.option("--duration"))
   {
-    if(duration < 0.0)
-      throw std::invalid_argument("--duration: must be positive");
+    // 0 is no duration (it once meant "the scene's", which plays 600 s unasked).
+    const double duration = toNumber("--duration", *text);
+    if(!(duration > 0.0))
+      throw CommandLineError("--duration wants a number of seconds > 0, not '" + *text + "'");
     o.duration = static_cast<float>(duration);
   }
   o.seed = static_cast<std::uint32_t>(line.count("--seed", static_cast<int>(o.seed), 0));
@@ -112,6 +115,7 @@ Options parse(std::vector<std::string> args)
   o.reportOnly = line.flag("--report-only");
   o.snapshot = line.number("--snapshot", o.snapshot);
   o.statistics.minCompassTiles = line.count("--min-tiles", o.statistics.minCompassTiles, 1);
+  validateLoaded(o.statistics, "the command line");
   o.configRoot = line.value("--config", o.configRoot.string());
   o.robot = line.value("--robot", o.robot);
   o.location = line.value("--location", o.location);
@@ -140,7 +144,7 @@ int simulate(CommandLine& line)
     Scene check = scene;
     if(o.duration)
       check.match.duration = *o.duration;
-    check.match.validate(o.scene.string());
+    validateLoaded(check.match, o.scene.string(), "match");
   }
   const float duration = o.duration.value_or(scene.match.duration);
   int perTeam = 0;
@@ -177,6 +181,7 @@ int simulate(CommandLine& line)
       matches.push_back(match);
     }
   std::filesystem::create_directories(o.out);
+  requireWritableFolder(o.out); // before the matches, not after them
   const PoolRun run = o.reportOnly ? PoolRun() : playMatches(matches, o.jobs, duration);
   if(!run.succeeded)
     return exitError; // the failed matches are named above

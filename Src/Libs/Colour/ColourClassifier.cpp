@@ -1,8 +1,8 @@
 #include "Libs/Colour/ColourClassifier.h"
 
+#include "Framework/Validation.h"
+
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
 namespace tessera
 {
@@ -23,19 +23,18 @@ std::uint8_t colourClass(int cb, int cr)
 }
 } // namespace
 
+void ColourThresholds::validate() const
+{
+  checkNonNegative("chromaRadius", chromaRadius);
+  checkRange("whiteMinY", whiteMinY, 0, 256);
+  checkRange("middleLayerMinY", middleLayerMinY, 0, 256);
+  checkRange("lightLayerMinY", lightLayerMinY, 0, 256);
+  checkNotBelow("lightLayerMinY", lightLayerMinY, "middleLayerMinY", middleLayerMinY);
+}
+
 ColourClassifier::ColourClassifier(const ColourThresholds& thresholds) : thresholds_(thresholds), chromaCodes_(65536)
 {
-  const auto check = [](bool ok, const std::string& what)
-  {
-    if(!ok)
-      throw std::invalid_argument("ColourThresholds: " + what);
-  };
-  check(std::isfinite(thresholds.chromaRadius) && thresholds.chromaRadius >= 0.f, "chromaRadius must be >= 0");
-  check(thresholds.whiteMinY >= 0 && thresholds.whiteMinY <= 256, "whiteMinY must be in [0, 256]");
-  check(thresholds.middleLayerMinY >= 0 && thresholds.middleLayerMinY <= 256, "middleLayerMinY must be in [0, 256]");
-  check(thresholds.lightLayerMinY >= thresholds.middleLayerMinY && thresholds.lightLayerMinY <= 256,
-        "lightLayerMinY must be in [middleLayerMinY, 256]");
-
+  thresholds.validate();
   for(int cb = 0; cb < 256; ++cb)
     for(int cr = 0; cr < 256; ++cr)
       chromaCodes_[static_cast<std::size_t>(cb << 8 | cr)] =

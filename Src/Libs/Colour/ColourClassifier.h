@@ -21,13 +21,16 @@ struct ColourThresholds
   int whiteMinY = 128;      // achromatic pixels at or above this Y are white
   int middleLayerMinY = 86; // chromatic pixels at or above this Y are at least in the middle layer
   int lightLayerMinY = 171; // ... and at or above this one in the light layer
+
+  /** A chroma radius >= 0; Y thresholds in [0, 256], the light layer's not below the middle one's. */
+  void validate() const;
 };
 TESSERA_SERIALIZE(ColourThresholds, chromaRadius, whiteMinY, middleLayerMinY, lightLayerMinY)
 
 class ColourClassifier
 {
 public:
-  /** Throws std::invalid_argument naming the threshold if the thresholds are inconsistent. */
+  /** Inconsistent thresholds (see ColourThresholds::validate) are a ValueError naming the threshold. */
   explicit ColourClassifier(const ColourThresholds& thresholds = {});
 
   /** The bin of a pixel, straight from the definition (no tables); what the tables hold. */

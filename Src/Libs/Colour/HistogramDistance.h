@@ -7,9 +7,8 @@
 // non-empty one, and at distance 0 from another empty one.
 #pragma once
 
+#include "Framework/EnumNames.h"
 #include "Libs/Colour/ColourHistogram.h"
-
-#include <nlohmann/json.hpp>
 
 namespace tessera
 {
@@ -20,10 +19,9 @@ enum class HistogramDistance
   intersection,
   l1
 };
-NLOHMANN_JSON_SERIALIZE_ENUM(HistogramDistance, {{HistogramDistance::chiSquare, "chiSquare"},
-                                                 {HistogramDistance::bhattacharyya, "bhattacharyya"},
-                                                 {HistogramDistance::intersection, "intersection"},
-                                                 {HistogramDistance::l1, "l1"}})
+TESSERA_ENUM(HistogramDistance, {HistogramDistance::chiSquare, "chiSquare"},
+             {HistogramDistance::bhattacharyya, "bhattacharyya"}, {HistogramDistance::intersection, "intersection"},
+             {HistogramDistance::l1, "l1"})
 
 float chiSquareDistance(const ColourHistogram& a, const ColourHistogram& b);
 float bhattacharyyaDistance(const ColourHistogram& a, const ColourHistogram& b);

@@ -13,6 +13,8 @@ namespace tessera
 struct LoggerParameters
 {
   std::vector<std::string> representations = {"Image", "CameraInfo", "JointAngles", "FrameInfo"};
+
+  void validate() const {} // the names are checked against the blackboard when a frame is recorded
 };
 TESSERA_SERIALIZE(LoggerParameters, representations)
 

@@ -12,6 +12,16 @@
 
 namespace tessera
 {
+void NaoPlatformParameters::validate() const
+{
+  checkAtLeast("frameRate", frameRate, 1);
+  checkAtLeast("cameraBuffers", cameraBuffers, 1);
+  checkAtLeast("cameraTimeout", cameraTimeout, 1);
+  checkRange("headStiffness", headStiffness, 0.f, 1.f);
+  checkRange("bodyStiffness", bodyStiffness, 0.f, 1.f);
+  checkPositive("fallenAngle", fallenAngle);
+}
+
 namespace
 {
 double now()

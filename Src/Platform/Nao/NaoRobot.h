@@ -35,6 +35,9 @@ struct NaoPlatformParameters
   float headStiffness = 0.6f;
   float bodyStiffness = 0.f; // no motion engine yet: the body stays limp
   float fallenAngle = 0.8f;  // rad of torso roll or pitch beyond which the robot is down
+
+  /** Rates, buffers and the timeout >= 1, stiffnesses in [0, 1], the fallen angle > 0. */
+  void validate() const;
 };
 TESSERA_SERIALIZE(NaoPlatformParameters, upperCameraDevice, lowerCameraDevice, frameRate, cameraBuffers,
                   flipUpperCamera, flipLowerCamera, cameraTimeout, lolaSocket, headStiffness, bodyStiffness,

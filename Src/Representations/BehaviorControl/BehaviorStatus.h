@@ -15,11 +15,8 @@ enum class Role
   defender,
   supporter
 };
-NLOHMANN_JSON_SERIALIZE_ENUM(Role, {{Role::none, "none"},
-                                    {Role::keeper, "keeper"},
-                                    {Role::striker, "striker"},
-                                    {Role::defender, "defender"},
-                                    {Role::supporter, "supporter"}})
+TESSERA_ENUM(Role, {Role::none, "none"}, {Role::keeper, "keeper"}, {Role::striker, "striker"},
+             {Role::defender, "defender"}, {Role::supporter, "supporter"})
 
 enum class Activity
 {
@@ -34,16 +31,11 @@ enum class Activity
   guardingGoal,      // keeper: on the line between the ball and the own goal
   blocking           // keeper: in the path of a ball rolling at the own goal
 };
-NLOHMANN_JSON_SERIALIZE_ENUM(Activity, {{Activity::standing, "standing"},
-                                        {Activity::localizing, "localizing"},
-                                        {Activity::searchingBall, "searchingBall"},
-                                        {Activity::walkingToPosition, "walkingToPosition"},
-                                        {Activity::goingAroundBall, "goingAroundBall"},
-                                        {Activity::approachingBall, "approachingBall"},
-                                        {Activity::kicking, "kicking"},
-                                        {Activity::dribbling, "dribbling"},
-                                        {Activity::guardingGoal, "guardingGoal"},
-                                        {Activity::blocking, "blocking"}})
+TESSERA_ENUM(Activity, {Activity::standing, "standing"}, {Activity::localizing, "localizing"},
+             {Activity::searchingBall, "searchingBall"}, {Activity::walkingToPosition, "walkingToPosition"},
+             {Activity::goingAroundBall, "goingAroundBall"}, {Activity::approachingBall, "approachingBall"},
+             {Activity::kicking, "kicking"}, {Activity::dribbling, "dribbling"},
+             {Activity::guardingGoal, "guardingGoal"}, {Activity::blocking, "blocking"})
 
 struct BehaviorStatus
 {

@@ -22,6 +22,8 @@ struct CameraCalibration
   float bodyTiltCorrection = 0.f;
 
   const CameraCorrection& camera(bool upper) const { return upper ? upperCamera : lowerCamera; }
+
+  void validate() const {} // any (finite) corrections: calibration may find large ones
 };
 TESSERA_REPRESENTATION(CameraCalibration, upperCamera, lowerCamera, bodyRollCorrection, bodyTiltCorrection)
 } // namespace tessera

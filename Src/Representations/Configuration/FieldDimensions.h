@@ -5,10 +5,22 @@
 
 #include "Framework/Representation.h"
 
-#include <string>
-
 namespace tessera
 {
+enum class GoalColour
+{
+  yellow, // SPL 2012
+  white   // the current rules
+};
+TESSERA_ENUM(GoalColour, {GoalColour::yellow, "yellow"}, {GoalColour::white, "white"})
+
+enum class BallColour
+{
+  orange,    // SPL 2012
+  blackWhite // the current rules
+};
+TESSERA_ENUM(BallColour, {BallColour::orange, "orange"}, {BallColour::blackWhite, "blackWhite"})
+
 struct FieldDimensions
 {
   float fieldLength = 6.0f;      // between the goal lines' outer edges
@@ -25,9 +37,9 @@ struct FieldDimensions
   float goalHeight = 0.8f;          // to the crossbar's underside
   float goalDepth = 0.4f;
   float goalPostRadius = 0.05f;
-  std::string goalColour = "yellow"; // "yellow" (2012) or "white"
+  GoalColour goalColour = GoalColour::yellow;
   float ballRadius = 0.0325f;
-  std::string ballColour = "orange"; // "orange" (2012) or "blackWhite"
+  BallColour ballColour = BallColour::orange;
 
   float halfLength() const { return 0.5f * fieldLength; }
   float halfWidth() const { return 0.5f * fieldWidth; }
@@ -35,6 +47,9 @@ struct FieldDimensions
   float carpetHalfWidth() const { return halfWidth() + borderStripWidth; }
   /** y of a goal post's centre: posts stand on the goal line, inner faces goalInnerWidth apart. */
   float goalPostY() const { return 0.5f * goalInnerWidth + goalPostRadius; }
+
+  /** Lengths are finite and positive (the border strip and a goal area may be 0). */
+  void validate() const;
 };
 TESSERA_REPRESENTATION(FieldDimensions, fieldLength, fieldWidth, borderStripWidth, lineWidth, centreCircleRadius,
                        penaltyAreaLength, penaltyAreaWidth, goalAreaLength, goalAreaWidth, penaltyMarkDistance,

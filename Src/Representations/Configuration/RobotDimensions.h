@@ -3,6 +3,7 @@
 #pragma once
 
 #include "Framework/Representation.h"
+#include "Framework/Validation.h"
 
 namespace tessera
 {
@@ -25,6 +26,16 @@ struct RobotDimensions
   float footHeight = 0.04519f;
 
   const CameraMount& camera(bool upper) const { return upper ? upperCamera : lowerCamera; }
+
+  /** The links' lengths > 0, the hip offset >= 0 (the camera mounts may lie anywhere). */
+  void validate() const
+  {
+    checkPositive("hipToNeckLength", hipToNeckLength);
+    checkNonNegative("yHipOffset", yHipOffset);
+    checkPositive("upperLegLength", upperLegLength);
+    checkPositive("lowerLegLength", lowerLegLength);
+    checkPositive("footHeight", footHeight);
+  }
 };
 TESSERA_REPRESENTATION(RobotDimensions, hipToNeckLength, upperCamera, lowerCamera, yHipOffset, upperLegLength,
                        lowerLegLength, footHeight)

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "Framework/Representation.h"
+#include "Framework/Validation.h"
 
 #include <Eigen/Core>
 #include <cmath>
@@ -15,7 +16,7 @@ enum class CameraId
   upper,
   lower
 };
-NLOHMANN_JSON_SERIALIZE_ENUM(CameraId, {{CameraId::upper, "upper"}, {CameraId::lower, "lower"}})
+TESSERA_ENUM(CameraId, {CameraId::upper, "upper"}, {CameraId::lower, "lower"})
 
 struct CameraInfo
 {
@@ -34,6 +35,24 @@ struct CameraInfo
   {
     return {0.5f * static_cast<float>(width), 0.5f * static_cast<float>(height)};
   }
+
+  /**
+   * A size of at least a pixel pair by a row (YUV422 pairs pixels) and at most maxSide
+   * pixels a side (an image is allocated and rendered at it), opening angles in (0, pi).
+   */
+  void validate() const
+  {
+    checkCount("width", width, 2, maxSide);
+    if(width % 2 != 0)
+      throw ValueError("width", "must be even (YUV422 pairs pixels), got " + std::to_string(width));
+    checkCount("height", height, 1, maxSide);
+    checkPositive("openingAngleWidth", openingAngleWidth);
+    checkRange("openingAngleWidth", openingAngleWidth, 0.f, 3.14159f);
+    checkPositive("openingAngleHeight", openingAngleHeight);
+    checkRange("openingAngleHeight", openingAngleHeight, 0.f, 3.14159f);
+  }
+
+  static constexpr int maxSide = 4096; // the NAO V6's cameras give at most 1280 x 960
 };
 TESSERA_REPRESENTATION(CameraInfo, camera, width, height, openingAngleWidth, openingAngleHeight)
 
@@ -44,6 +63,12 @@ struct CameraIntrinsics
   CameraInfo lower{CameraId::lower, 320, 240, 1.06412f, 0.83147f};
 
   const CameraInfo& operator[](CameraId id) const { return id == CameraId::upper ? upper : lower; }
+
+  void validate() const
+  {
+    checkPart("upper", upper);
+    checkPart("lower", lower);
+  }
 };
 TESSERA_REPRESENTATION(CameraIntrinsics, upper, lower)
 } // namespace tessera

@@ -4,8 +4,6 @@
 
 #include "Framework/Representation.h"
 
-#include <string>
-
 namespace tessera
 {
 enum class GamePhase
@@ -16,17 +14,8 @@ enum class GamePhase
   playing,
   finished
 };
-NLOHMANN_JSON_SERIALIZE_ENUM(GamePhase, {{GamePhase::initial, "initial"},
-                                         {GamePhase::ready, "ready"},
-                                         {GamePhase::set, "set"},
-                                         {GamePhase::playing, "playing"},
-                                         {GamePhase::finished, "finished"}})
-
-/** The phase's name, as in JSON. */
-inline std::string phaseName(GamePhase phase)
-{
-  return nlohmann::json(phase).get<std::string>();
-}
+TESSERA_ENUM(GamePhase, {GamePhase::initial, "initial"}, {GamePhase::ready, "ready"}, {GamePhase::set, "set"},
+             {GamePhase::playing, "playing"}, {GamePhase::finished, "finished"})
 
 struct GameState
 {

@@ -1,28 +1,35 @@
 #include "Representations/Perception/ColourTable.h"
 
+#include "Framework/Validation.h"
 #include "Libs/Math/Angle.h"
 
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
 namespace tessera
 {
-namespace
+void ChromaticClass::validate() const
 {
-void check(const ChromaticClass& c, const std::string& name)
-{
-  auto fail = [&](const std::string& what)
-  { throw std::invalid_argument("ColourClassDefinitions." + name + ": " + what); };
-  if(!std::isfinite(c.minHue) || !std::isfinite(c.maxHue) || c.minHue < -180.f || c.minHue > 180.f ||
-     c.maxHue < -180.f || c.maxHue > 180.f)
-    fail("minHue and maxHue must be degrees in [-180, 180]");
-  if(!std::isfinite(c.minChroma) || c.minChroma < 0.f)
-    fail("minChroma must be >= 0");
-  if(c.minY < 0 || c.maxY > 255 || c.minY > c.maxY)
-    fail("need 0 <= minY <= maxY <= 255");
+  checkRange("minHue", minHue, -180.f, 180.f);
+  checkRange("maxHue", maxHue, -180.f, 180.f);
+  checkNonNegative("minChroma", minChroma);
+  checkRange("minY", minY, 0, 255);
+  checkRange("maxY", maxY, 0, 255);
+  checkNotBelow("maxY", maxY, "minY", minY);
 }
 
+void ColourClassDefinitions::validate() const
+{
+  checkPart("green", green);
+  checkPart("yellow", yellow);
+  checkPart("orange", orange);
+  checkNonNegative("achromaticChroma", achromaticChroma);
+  checkRange("whiteMinY", whiteMinY, 0, 256);
+  checkRange("blackMaxY", blackMaxY, -1, 255);
+  checkAbove("whiteMinY", whiteMinY, "blackMaxY", blackMaxY);
+}
+
+namespace
+{
 /** Is hue (degrees) inside the sector from `from` counter-clockwise to `to`? */
 bool inSector(float hue, float from, float to)
 {
@@ -34,13 +41,7 @@ bool inSector(float hue, float from, float to)
 void buildColourTable(ColourTable& table)
 {
   const ColourClassDefinitions& d = table.definitions;
-  check(d.green, "green");
-  check(d.yellow, "yellow");
-  check(d.orange, "orange");
-  if(!std::isfinite(d.achromaticChroma) || d.achromaticChroma < 0.f)
-    throw std::invalid_argument("ColourClassDefinitions.achromaticChroma must be >= 0");
-  if(d.whiteMinY < 0 || d.whiteMinY > 256 || d.blackMaxY < -1 || d.blackMaxY >= d.whiteMinY)
-    throw std::invalid_argument("ColourClassDefinitions: need -1 <= blackMaxY < whiteMinY <= 256");
+  d.validate();
 
   // Sector order is precedence: a (Cb, Cr) pair in two sectors belongs to the first.
   const ChromaticClass* chromatic[] = {&d.green, &d.yellow, &d.orange};

@@ -21,12 +21,8 @@ enum class ColourClass : std::uint8_t
   yellow, // 2012 goals
   orange  // 2012 ball
 };
-NLOHMANN_JSON_SERIALIZE_ENUM(ColourClass, {{ColourClass::none, "none"},
-                                           {ColourClass::green, "green"},
-                                           {ColourClass::white, "white"},
-                                           {ColourClass::black, "black"},
-                                           {ColourClass::yellow, "yellow"},
-                                           {ColourClass::orange, "orange"}})
+TESSERA_ENUM(ColourClass, {ColourClass::none, "none"}, {ColourClass::green, "green"}, {ColourClass::white, "white"},
+             {ColourClass::black, "black"}, {ColourClass::yellow, "yellow"}, {ColourClass::orange, "orange"})
 
 /**
  * A coloured class: the hue sector (degrees of atan2(Cr - 128, Cb - 128), from minHue
@@ -40,6 +36,9 @@ struct ChromaticClass
   float minChroma = 0.f;
   int minY = 0;
   int maxY = 255;
+
+  /** Hues in [-180, 180] degrees, a chroma >= 0, 0 <= minY <= maxY <= 255. */
+  void validate() const;
 };
 TESSERA_SERIALIZE(ChromaticClass, minHue, maxHue, minChroma, minY, maxY)
 
@@ -56,6 +55,9 @@ struct ColourClassDefinitions
   float achromaticChroma = 16.f; // below this chroma radius a pixel is white, black or none
   int whiteMinY = 150;           // achromatic and at least this bright: white
   int blackMaxY = 60;            // achromatic and at most this bright: black
+
+  /** Each class valid, a chroma >= 0, -1 <= blackMaxY < whiteMinY <= 256. */
+  void validate() const;
 };
 TESSERA_SERIALIZE(ColourClassDefinitions, green, yellow, orange, achromaticChroma, whiteMinY, blackMaxY)
 
@@ -82,6 +84,6 @@ inline void to_json(nlohmann::json& j, const ColourTable& table)
 void from_json(const nlohmann::json& j, ColourTable& table);
 TESSERA_REPRESENTATION_NAME(ColourTable)
 
-/** Fills the table from table.definitions; throws std::invalid_argument naming a bad value. */
+/** Fills the table from table.definitions; bad definitions are a ValueError naming the value. */
 void buildColourTable(ColourTable& table);
 } // namespace tessera

@@ -16,8 +16,7 @@ enum class PostSide
   left, // the left post of its goal, seen from the field
   right
 };
-NLOHMANN_JSON_SERIALIZE_ENUM(PostSide,
-                             {{PostSide::unknown, "unknown"}, {PostSide::left, "left"}, {PostSide::right, "right"}})
+TESSERA_ENUM(PostSide, {PostSide::unknown, "unknown"}, {PostSide::left, "left"}, {PostSide::right, "right"})
 
 struct GoalPost
 {

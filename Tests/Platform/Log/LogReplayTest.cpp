@@ -26,6 +26,8 @@ TESSERA_REPRESENTATION(ReplaySum, value, frames)
 struct ReplaySquarerParameters
 {
   double scale = 1.0;
+
+  void validate() const {} // any (finite) scale
 };
 TESSERA_SERIALIZE(ReplaySquarerParameters, scale)
 

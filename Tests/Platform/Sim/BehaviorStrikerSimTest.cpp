@@ -60,7 +60,7 @@ Match play(bool mirrored, const Pose2f& start, const Eigen::Vector2f& ball, doub
   // referee only puts out balls back in, so that a kick wide of a goal does not end the game.
   MatchRules rules = scene.match;
   rules.duration = static_cast<float>(seconds) + 1.f;
-  rules.startPositions = "scene";
+  rules.startPositions = StartPositions::scene;
   rules.initialTime = rules.readyTime = rules.setTime = 0.f;
   rules.manualPlacement = false;
   rules.randomFallRate = 0.f;

@@ -5,6 +5,11 @@
 
 namespace tessera
 {
+void BehaviorParameters::validate() const
+{
+  checkNumbersNonNegative(nlohmann::json(*this));
+}
+
 namespace
 {
 float angleOf(const Eigen::Vector2f& v)

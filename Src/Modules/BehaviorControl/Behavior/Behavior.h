@@ -96,6 +96,9 @@ struct BehaviorParameters
   float beyondLines = 0.05f;         // m a target may lie beyond the field lines (the rules penalize 0.15 m)
   float penaltyAreaMargin = 0.2f;    // m a field player's target keeps off its own penalty area (illegal defender)
   float clearMargin = 0.2f;          // m beyond the own penalty area within which the keeper still clears the ball
+
+  /** Each number is a distance, speed, gain, angle or time: none is negative. */
+  void validate() const;
 };
 TESSERA_SERIALIZE(BehaviorParameters, roles, maxForward, maxBackward, maxSideways, maxTurn, translationGain,
                   rotationGain, farDistance, positionTolerance, angleTolerance, searchTurnSpeed, backOffDistance,

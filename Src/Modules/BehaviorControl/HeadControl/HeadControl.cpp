@@ -5,6 +5,21 @@
 
 namespace tessera
 {
+void HeadControlParameters::validate() const
+{
+  checkNonNegative("sweepYaw", sweepYaw);
+  checkFinite("sweepPitch", sweepPitch);
+  checkFinite("searchPitch", searchPitch);
+  checkPositive("sweepSpeed", sweepSpeed);
+  checkPositive("moveSpeed", moveSpeed);
+  checkNonNegative("ballLookTime", ballLookTime);
+  checkNonNegative("sweepTimeBetweenLooks", sweepTimeBetweenLooks);
+  checkNonNegative("lostBallLookTime", lostBallLookTime);
+  checkNonNegative("maxBallYaw", maxBallYaw);
+  checkFinite("minPitch", minPitch);
+  checkNotBelow("maxPitch", maxPitch, "minPitch", minPitch);
+}
+
 namespace
 {
 /** Where in its period (0 .. 2 passes) the sweep is: at 0 at the right end, at one pass at the left. */

@@ -33,6 +33,9 @@ struct HeadControlParameters
   float maxBallYaw = 2.f;            // rad: a ball further to the side is looked at from this yaw
   float minPitch = -0.672f;          // rad, the NAO's head pitch limits (up)
   float maxPitch = 0.5149f;          // (down)
+
+  /** Angles finite, speeds > 0, times >= 0, minPitch <= maxPitch. */
+  void validate() const;
 };
 TESSERA_SERIALIZE(HeadControlParameters, sweepYaw, sweepPitch, searchPitch, sweepSpeed, moveSpeed, ballLookTime,
                   sweepTimeBetweenLooks, lostBallLookTime, maxBallYaw, minPitch, maxPitch)

@@ -8,6 +8,36 @@
 
 namespace tessera
 {
+void WallRow::validate() const
+{
+  checkNonNegative("bottom", bottom);
+  checkAbove("top", top, "bottom", bottom);
+}
+
+void CeilingRow::validate() const
+{
+  checkPositive("bottom", bottom);
+  checkNotBelow("top", top, "bottom", bottom);
+  checkRange("innerScale", innerScale, 0.f, 1.f);
+  if(innerScale == 1.f)
+    throw ValueError("innerScale", "must be below 1");
+}
+
+void BackgroundWallProviderParameters::validate() const
+{
+  if(shape == WallShape::rectangle)
+    checkPositive("offset", offset); // so that the wall stands outside the carpet
+  else
+    checkPositive("radius", radius);
+  checkPositive("tileWidth", tileWidth);
+  if(rows.empty() && !ceiling.enabled)
+    throw ValueError("rows", "is empty and there is no ceiling: the wall has no tiles");
+  for(std::size_t r = 0; r < rows.size(); ++r)
+    checkPart("rows[" + std::to_string(r) + "]", rows[r]);
+  if(ceiling.enabled)
+    checkPart("ceiling", ceiling);
+}
+
 namespace
 {
 /** The wall's outline: columns + 1 points counter-clockwise (the last repeats the first). */
@@ -15,12 +45,26 @@ std::vector<Eigen::Vector2f> outline(const BackgroundWallProviderParameters& p, 
                                      const std::string& origin)
 {
   const auto fail = [&](const std::string& what) { throw ConfigError(origin + ": " + what); };
+  // Tiles along `length` (m); a tile width that cuts the wall into more columns than any
+  // camera could tell apart would only exhaust memory and time.
+  const auto tilesAlong = [&](float length)
+  {
+    const float tiles = length / p.tileWidth;
+    if(!(tiles <= static_cast<float>(BackgroundWallProviderParameters::maxTilesAlongASide)))
+    {
+      std::ostringstream s;
+      s << "'tileWidth' " << p.tileWidth << " m: cuts the wall into more than "
+        << BackgroundWallProviderParameters::maxTilesAlongASide << " tiles along a side (or half the circle)";
+      fail(s.str());
+    }
+    return static_cast<int>(std::lround(tiles));
+  };
   std::vector<Eigen::Vector2f> points;
   if(p.shape == WallShape::circle)
   {
     const float carpetCorner = std::hypot(field.carpetHalfLength(), field.carpetHalfWidth());
     // An even number of chords, centred on the +x axis so that the ring is symmetric.
-    const int half = std::max(2, static_cast<int>(std::lround(pi * p.radius / p.tileWidth)));
+    const int half = std::max(2, tilesAlong(pi * p.radius));
     const int columns = 2 * half;
     // Each tile is a flat chord; its middle must still be beyond the carpet's corner.
     if(p.radius * std::cos(pi / static_cast<float>(columns)) <= carpetCorner)
@@ -37,14 +81,12 @@ std::vector<Eigen::Vector2f> outline(const BackgroundWallProviderParameters& p, 
     }
     return points;
   }
-  if(!(p.offset > 0.f))
-    fail("'offset' must be > 0 so that the wall stands outside the carpet, is " + std::to_string(p.offset));
   const float a = field.carpetHalfLength() + p.offset;
   const float b = field.carpetHalfWidth() + p.offset;
   // The four sides counter-clockwise from the +x side's right end; opposite sides get the
   // same number of tiles, so the outline is point-symmetric.
-  const int alongWidth = std::max(1, static_cast<int>(std::lround(2.f * b / p.tileWidth)));
-  const int alongLength = std::max(1, static_cast<int>(std::lround(2.f * a / p.tileWidth)));
+  const int alongWidth = std::max(1, tilesAlong(2.f * b));
+  const int alongLength = std::max(1, tilesAlong(2.f * a));
   const Eigen::Vector2f corners[4] = {{a, -b}, {a, b}, {-a, b}, {-a, -b}};
   const int counts[4] = {alongWidth, alongLength, alongWidth, alongLength};
   for(int side = 0; side < 4; ++side)
@@ -66,26 +108,7 @@ Eigen::Vector3f at(const Eigen::Vector2f& p, float z)
 BackgroundWall makeBackgroundWall(const BackgroundWallProviderParameters& p, const FieldDimensions& field,
                                   const std::string& origin)
 {
-  const auto fail = [&](const std::string& what) { throw ConfigError(origin + ": " + what); };
-  if(!(p.tileWidth > 0.f))
-    fail("'tileWidth' must be > 0, is " + std::to_string(p.tileWidth));
-  if(p.rows.empty() && !p.ceiling.enabled)
-    fail("'rows' is empty and there is no ceiling: the wall has no tiles");
-  for(std::size_t r = 0; r < p.rows.size(); ++r)
-  {
-    const std::string key = "'rows[" + std::to_string(r) + "]'";
-    if(!(p.rows[r].bottom >= 0.f))
-      fail(key + ": 'bottom' must be >= 0 (tiles below the ground would show the field)");
-    if(!(p.rows[r].top > p.rows[r].bottom))
-      fail(key + ": 'top' must be above 'bottom'");
-  }
-  if(p.ceiling.enabled)
-  {
-    if(!(p.ceiling.bottom > 0.f) || p.ceiling.top < p.ceiling.bottom)
-      fail("'ceiling': need 0 < 'bottom' <= 'top'");
-    if(!(p.ceiling.innerScale >= 0.f && p.ceiling.innerScale < 1.f))
-      fail("'ceiling.innerScale' must be in [0, 1)");
-  }
+  validateLoaded(p, origin);
 
   const std::vector<Eigen::Vector2f> points = outline(p, field, origin);
   BackgroundWall wall;

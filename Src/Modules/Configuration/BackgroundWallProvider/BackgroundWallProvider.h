@@ -21,12 +21,15 @@ enum class WallShape
   rectangle,
   circle
 };
-NLOHMANN_JSON_SERIALIZE_ENUM(WallShape, {{WallShape::rectangle, "rectangle"}, {WallShape::circle, "circle"}})
+TESSERA_ENUM(WallShape, {WallShape::rectangle, "rectangle"}, {WallShape::circle, "circle"})
 
 struct WallRow
 {
   float bottom = 0.2f; // m above the ground
   float top = 1.2f;
+
+  /** At or above the ground (tiles below it would show the field), the top above the bottom. */
+  void validate() const;
 };
 TESSERA_SERIALIZE(WallRow, bottom, top)
 
@@ -41,6 +44,9 @@ struct CeilingRow
   float bottom = 2.5f;
   float top = 3.5f;
   float innerScale = 0.6f;
+
+  /** 0 < bottom <= top, innerScale in [0, 1). */
+  void validate() const;
 };
 TESSERA_SERIALIZE(CeilingRow, enabled, bottom, top, innerScale)
 
@@ -52,12 +58,19 @@ struct BackgroundWallProviderParameters
   float tileWidth = 0.5f; // wanted width; each side (or the circle) gets a whole number of tiles
   std::vector<WallRow> rows = std::vector<WallRow>(1); // one row of WallRow{} by default
   CeilingRow ceiling;
+
+  /** The shape's size > 0, tiles > 0 wide, some rows or a ceiling, each valid. */
+  void validate() const;
+
+  // Along one side of the rectangle or half the circle (a 9 x 6 m field in 0.5 m tiles: about 25).
+  static constexpr int maxTilesAlongASide = 1000;
 };
 TESSERA_SERIALIZE(BackgroundWallProviderParameters, shape, offset, radius, tileWidth, rows, ceiling)
 
 /**
  * The wall for these parameters around this field. Throws ConfigError naming `origin`
- * and the parameter if the wall would not stand outside the carpet or is malformed.
+ * and the parameter if the parameters are not valid or the wall would not stand outside
+ * the carpet.
  */
 BackgroundWall makeBackgroundWall(const BackgroundWallProviderParameters& parameters,
                                   const FieldDimensions& fieldDimensions,

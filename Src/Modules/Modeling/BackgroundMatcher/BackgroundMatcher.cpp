@@ -12,6 +12,26 @@
 
 namespace tessera
 {
+void BackgroundMatcherParameters::validate() const
+{
+  checkNonNegative("occlusionPenalty", occlusionPenalty);
+  checkNonNegative("ringSkipPenalty", ringSkipPenalty);
+  checkAtLeast("maxShift", maxShift, 0);
+  checkPositive("temperature", temperature);
+  checkAtLeast("minTiles", minTiles, 0);
+  checkAtLeast("coarseFactor", coarseFactor, 1);
+  checkAtLeast("coarseCandidates", coarseCandidates, 1);
+  checkNonNegative("mirrorWindow", mirrorWindow);
+  checkRange("learningRate", learningRate, 0.f, 1.f);
+  checkAtLeast("learnedAfter", learnedAfter, 0);
+  checkRange("minPoseValidity", minPoseValidity, 0.f, 1.f);
+  checkRange("minSideConfidence", minSideConfidence, 0.f, 1.f);
+  checkNonNegative("minInformativeness", minInformativeness);
+  checkRange("maxMirroredProbability", maxMirroredProbability, 0.f, 1.f);
+  checkNonNegative("maxPeakDeviation", maxPeakDeviation);
+  checkNonNegative("saveInterval", saveInterval);
+}
+
 namespace
 {
 bool isEmpty(const ColourHistogram& histogram)
@@ -242,8 +262,6 @@ OrientationPDF matchBackground(const BackgroundModel& model, const BackgroundWal
     throw std::invalid_argument("matchBackground: the model (" + std::to_string(model.rows) + " x " +
                                 std::to_string(model.columns) + " tiles) was not learned on this wall (" +
                                 std::to_string(wall.rows) + " x " + std::to_string(wall.columns) + ")");
-  if(!(parameters.temperature > 0.f) || parameters.coarseFactor < 1)
-    throw std::invalid_argument("backgroundMatcher: temperature must be > 0 and coarseFactor >= 1");
 
   Ring ring;
   ring.columns = wall.columns;
@@ -352,7 +370,8 @@ void BackgroundMatcher::initialize()
   // Read even when not loading: a bad file must not be overwritten either way.
   loaded = BackgroundModelFile::load(file);
   mayOverwrite = loaded.mayOverwrite();
-  if(!mayOverwrite)
+  // A read-only good model matters only to a robot that would save.
+  if(!mayOverwrite && (parameters->saveModel || loaded.status != BackgroundModelFile::Status::loaded))
     report(loaded.message);
   if(!parameters->loadModel)
     loaded.status = BackgroundModelFile::Status::missing;

@@ -62,6 +62,9 @@ struct BackgroundMatcherParameters
   bool loadModel = true;
   bool saveModel = false;    // on the robot: true; in simulations and tests the source tree stays clean
   float saveInterval = 30.f; // s between saves while learning; the last one is saved at the end
+
+  /** Penalties, windows and times >= 0, the temperature > 0, factors >= 1, probabilities in [0, 1]. */
+  void validate() const;
 };
 TESSERA_SERIALIZE(BackgroundMatcherParameters, distance, occlusionPenalty, ringSkipPenalty, maxShift, temperature,
                   minTiles, hierarchical, coarseFactor, coarseCandidates, mirrorWindow, learningRate, learnedAfter,
@@ -70,8 +73,9 @@ TESSERA_SERIALIZE(BackgroundMatcherParameters, distance, occlusionPenalty, ringS
 
 /**
  * The density over orientation that the observed tiles give against the model, seen from
- * tiles.robotPose. Flat and invalid with fewer than minTiles observed tiles; flat (and
- * uninformative) where nothing observed meets a learned tile.
+ * tiles.robotPose, for valid parameters (BackgroundMatcherParameters::validate). Flat and
+ * invalid with fewer than minTiles observed tiles; flat (and uninformative) where nothing
+ * observed meets a learned tile.
  */
 OrientationPDF matchBackground(const BackgroundModel& model, const BackgroundWall& wall, const BackgroundTiles& tiles,
                                const TileHistograms& histograms, const BackgroundMatcherParameters& parameters);

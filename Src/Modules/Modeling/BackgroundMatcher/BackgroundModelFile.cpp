@@ -1,6 +1,7 @@
 #include "Modules/Modeling/BackgroundMatcher/BackgroundModelFile.h"
 
 #include "Framework/Config.h"
+#include "Framework/FileAccess.h"
 
 #include <cerrno>
 #include <cmath>
@@ -67,6 +68,24 @@ void checkModel(const nlohmann::json& j)
   }
 }
 
+/** The first number of the model that is not finite, as "tiles[i].histogram...", or "". */
+std::string nonFinite(const BackgroundModel& model)
+{
+  for(std::size_t i = 0; i < model.tiles.size(); ++i)
+  {
+    const LearnedTile& t = model.tiles[i];
+    const std::string where = "tiles[" + std::to_string(i) + "]";
+    for(std::size_t b = 0; b < t.histogram.bins.size(); ++b)
+      if(!std::isfinite(t.histogram.bins[b]))
+        return where + ".histogram.bins[" + std::to_string(b) + "]";
+    if(!std::isfinite(t.histogram.pixelCount))
+      return where + ".histogram.pixelCount";
+    if(!std::isfinite(t.lastSeen))
+      return where + ".lastSeen";
+  }
+  return model.tile0Centre.allFinite() ? "" : "tile0Centre";
+}
+
 void writeAll(int fd, const std::string& text, const std::string& file)
 {
   std::size_t written = 0;
@@ -90,6 +109,7 @@ BackgroundModelFile BackgroundModelFile::load(const std::filesystem::path& file)
     result.message = file.string() + ": no background model yet";
     return result;
   }
+  result.readOnly = isReadOnly(file);
   nlohmann::json j;
   try
   {
@@ -118,6 +138,9 @@ BackgroundModelFile BackgroundModelFile::load(const std::filesystem::path& file)
     result.status = Status::loaded;
     result.message = file.string() + ": background model loaded (" + std::to_string(result.model.learnedCount()) +
                      " of " + std::to_string(result.model.size()) + " tiles learned)";
+    if(result.readOnly)
+      result.message = file.string() + ": read-only, so what is learned will not be saved there (make it writable "
+                                       "to let the robot keep it)";
   }
   catch(const std::exception& e)
   {
@@ -144,8 +167,15 @@ bool fitsWall(const BackgroundModel& model, const BackgroundWall& wall)
          !wall.tiles.empty() && (model.tile0Centre - wall.tiles.front().centre).norm() < 0.01f;
 }
 
-void saveBackgroundModel(const BackgroundModel& model, const std::filesystem::path& file, const void* writer)
+void saveBackgroundModel(const BackgroundModel& model, const std::filesystem::path& link, const void* writer)
 {
+  // Through a symbolic link to the file it names, so that the link stays a link.
+  const std::filesystem::path file = std::filesystem::is_symlink(link) ? std::filesystem::weakly_canonical(link) : link;
+  if(isReadOnly(file))
+    throw std::runtime_error(file.string() + ": read-only, not overwritten");
+  if(const std::string where = nonFinite(model); !where.empty())
+    throw std::runtime_error(file.string() + ": not saved, the model's " + where +
+                             " is not a finite number (the old file is kept)");
   if(file.has_parent_path())
     std::filesystem::create_directories(file.parent_path());
   const std::string text = nlohmann::json(model).dump(1) + "\n";

@@ -1,7 +1,9 @@
 // Keeping the background model (the knowledge base) on disk, one file a location
 // (Config/Locations/<location>/backgroundModel.json): written atomically, read strictly.
 // A file that cannot be read as a model of the current format is reported with its path
-// and must not be overwritten: it may be the only copy of a model someone wants back.
+// and must not be overwritten: it may be the only copy of a model someone wants back. Nor
+// is a read-only file (no write permission for anyone: someone froze that model), and a
+// symbolic link stays one: a save replaces the file it points to.
 #pragma once
 
 #include "Representations/Configuration/BackgroundWall.h"
@@ -23,11 +25,12 @@ struct BackgroundModelFile
   };
 
   Status status = Status::missing;
-  std::string message; // names the file, and for a bad file what is wrong with it
+  bool readOnly = false; // the file exists without write permission: it may be loaded, never replaced
+  std::string message;   // names the file, and for a bad or read-only file what is wrong with it
   BackgroundModel model;
 
-  /** Whether the file may be replaced by a save: only if it is missing or was a good model. */
-  bool mayOverwrite() const { return status == Status::missing || status == Status::loaded; }
+  /** Whether the file may be replaced by a save: only if it is missing or a good, writable model. */
+  bool mayOverwrite() const { return !readOnly && (status == Status::missing || status == Status::loaded); }
 
   /** Reads a model file strictly (every key present, histograms of 14 finite bins, sizes matching). */
   static BackgroundModelFile load(const std::filesystem::path& file);
@@ -42,7 +45,10 @@ bool fitsWall(const BackgroundModel& model, const BackgroundWall& wall);
 /**
  * Writes the model to `file` atomically: into a temporary file beside it (its name unique
  * to `writer`, so that robots sharing a process do not collide), flushed to disk, then
- * renamed over `file`. Creates missing folders. Throws std::runtime_error naming the file.
+ * renamed over `file` (over the file it links to, if it is a symbolic link). Creates
+ * missing folders. Throws std::runtime_error naming the file, and writes nothing, if the
+ * file is read-only, the model holds a number that is not finite (JSON would say null,
+ * which no load accepts) or a write fails.
  */
 void saveBackgroundModel(const BackgroundModel& model, const std::filesystem::path& file, const void* writer = nullptr);
 } // namespace tessera

@@ -6,6 +6,18 @@
 
 namespace tessera
 {
+void BallLocatorParameters::validate() const
+{
+  checkNonNegative("accelerationDeviation", accelerationDeviation);
+  checkNonNegative("deceleration", deceleration);
+  checkNonNegative("measurementDeviation", measurementDeviation);
+  checkNonNegative("measurementDeviationPerMetre", measurementDeviationPerMetre);
+  checkNonNegative("initialVelocityDeviation", initialVelocityDeviation);
+  checkPositive("gate", gate);
+  checkNonNegative("validFor", validFor);
+  checkPositive("maxSpeed", maxSpeed);
+}
+
 void BallLocator::start(const Eigen::Vector2f& position, float measurementVariance)
 {
   const float v = parameters->initialVelocityDeviation * parameters->initialVelocityDeviation;

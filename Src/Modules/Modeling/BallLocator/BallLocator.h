@@ -27,6 +27,9 @@ struct BallLocatorParameters
   float gate = 13.8f;
   float validFor = 2.f; // s after the last percept that the model is valid
   float maxSpeed = 8.f; // m/s; faster is a bad estimate
+
+  /** Deviations and times >= 0; the gate and the top speed > 0. */
+  void validate() const;
 };
 TESSERA_SERIALIZE(BallLocatorParameters, accelerationDeviation, deceleration, measurementDeviation,
                   measurementDeviationPerMetre, initialVelocityDeviation, gate, validFor, maxSpeed)

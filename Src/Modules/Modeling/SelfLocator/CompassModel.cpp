@@ -1,5 +1,6 @@
 #include "Modules/Modeling/SelfLocator/CompassModel.h"
 
+#include "Framework/Validation.h"
 #include "Libs/Math/Angle.h"
 
 #include <algorithm>
@@ -7,6 +8,14 @@
 
 namespace tessera
 {
+void CompassParameters::validate() const
+{
+  checkRange("minInformativeness", minInformativeness, 0.0, 1.0);
+  checkRange("orientationFloor", orientationFloor, 0.0, 1.0);
+  checkRange("orientationWindow", orientationWindow, 0.0, pi);
+  checkRange("maxCompassDeviation", maxCompassDeviation, 0.0, pi);
+}
+
 CompassModel::CompassModel(const CompassParameters& parameters) : parameters(parameters) {}
 
 bool CompassModel::usable(const OrientationPDF& pdf, const std::optional<Pose2f>& knownEstimate) const

@@ -23,6 +23,9 @@ struct CompassParameters
   // density at the orientation itself
   float orientationWindow = 1.5707964f;
   float maxCompassDeviation = 0.25f; // rad: a density peaked further from the estimate and its mirror image is ignored
+
+  /** Shares in [0, 1], angles in [0, pi]. */
+  void validate() const;
 };
 TESSERA_SERIALIZE(CompassParameters, useOrientationPDF, minInformativeness, orientationFloor, orientationWindow,
                   maxCompassDeviation)

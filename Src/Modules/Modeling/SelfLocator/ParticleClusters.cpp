@@ -1,12 +1,21 @@
 #include "Modules/Modeling/SelfLocator/ParticleClusters.h"
 
+#include "Framework/Validation.h"
 #include "Libs/Math/Angle.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace tessera
 {
+void ClusterParameters::validate() const
+{
+  checkPositive("clusterRadius", clusterRadius);
+  checkPositive("clusterAngle", clusterAngle);
+  checkRange("keepClusterRatio", keepClusterRatio, 1.0, std::numeric_limits<float>::max());
+}
+
 ParticleClusters::ParticleClusters(const ClusterParameters& parameters)
     : parameters(parameters), radiusSquared(parameters.clusterRadius * parameters.clusterRadius),
       cosine(std::cos(parameters.clusterAngle))

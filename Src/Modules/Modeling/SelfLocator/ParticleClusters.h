@@ -19,6 +19,9 @@ struct ClusterParameters
   float clusterRadius = 0.5f;    // m: particles this close (and clusterAngle) form a cluster
   float clusterAngle = 0.5f;     // rad
   float keepClusterRatio = 1.5f; // 1: the last estimate's cluster stays unless another is this much heavier
+
+  /** A radius and an angle > 0, a ratio >= 1. */
+  void validate() const;
 };
 TESSERA_SERIALIZE(ClusterParameters, clusterRadius, clusterAngle, keepClusterRatio)
 

@@ -1,5 +1,6 @@
 #include "Modules/Modeling/SelfLocator/PerceptModel.h"
 
+#include "Framework/Validation.h"
 #include "Libs/Math/Angle.h"
 
 #include <algorithm>
@@ -7,6 +8,20 @@
 
 namespace tessera
 {
+void PerceptModelParameters::validate() const
+{
+  checkRange("outlierProbability", outlierProbability, 0.0, 0.999);
+  checkPositive("postBearingDeviation", postBearingDeviation);
+  checkNonNegative("postDistanceDeviation", postDistanceDeviation);
+  checkPositive("postMinDistanceDeviation", postMinDistanceDeviation);
+  checkPositive("lineDeviation", lineDeviation);
+  checkNonNegative("lineDeviationPerMetre", lineDeviationPerMetre);
+  checkAtLeast("maxLinePoints", maxLinePoints, 1);
+  checkPositive("effectiveLinePoints", effectiveLinePoints);
+  checkPositive("circleDeviation", circleDeviation);
+  checkNonNegative("goalWidthTolerance", goalWidthTolerance);
+}
+
 PerceptModel::PerceptModel(const FieldDimensions& dimensions, const PerceptModelParameters& parameters)
     : parameters(parameters), field_(dimensions), distanceMap(field_)
 {

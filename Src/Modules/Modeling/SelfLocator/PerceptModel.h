@@ -33,6 +33,9 @@ struct PerceptModelParameters
   float effectiveLinePoints = 10.f;      // the line points of a frame count as at most this many independent ones
   float circleDeviation = 0.15f;         // m, of the centre, plus lineDeviationPerMetre per metre
   float goalWidthTolerance = 0.3f;       // m: two posts this close to the goal's width apart are one goal
+
+  /** A probability in [0, 1), deviations > 0 (they divide), counts >= 1. */
+  void validate() const;
 };
 TESSERA_SERIALIZE(PerceptModelParameters, outlierProbability, postBearingDeviation, postDistanceDeviation,
                   postMinDistanceDeviation, lineDeviation, lineDeviationPerMetre, maxLinePoints, effectiveLinePoints,

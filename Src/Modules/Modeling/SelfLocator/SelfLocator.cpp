@@ -29,15 +29,39 @@ void from_json(const nlohmann::json& json, SelfLocatorParameters& parameters)
   json.get_to(parameters.clusters);
 }
 
+void ParticleFilterParameters::validate() const
+{
+  checkCount("particles", particles, 1, maxParticles);
+  checkNonNegative("startDeviation", startDeviation);
+  checkNonNegative("startRotationDeviation", startRotationDeviation);
+  checkNonNegative("translationNoise", translationNoise);
+  checkNonNegative("rotationNoise", rotationNoise);
+  checkNonNegative("rotationPerMetre", rotationPerMetre);
+  checkNonNegative("translationDiffusion", translationDiffusion);
+  checkNonNegative("rotationDiffusion", rotationDiffusion);
+  checkRange("alphaSlow", alphaSlow, 0.0, 1.0);
+  checkRange("alphaFast", alphaFast, 0.0, 1.0);
+  checkNonNegative("resetRatio", resetRatio);
+  checkRange("expectedLikelihood", expectedLikelihood, 0.0, 1.0);
+  checkRange("maxResetFraction", maxResetFraction, 0.0, 1.0);
+  checkRange("resampleThreshold", resampleThreshold, 0.0, 1.0);
+  checkRange("validityRate", validityRate, 0.0, 1.0);
+  checkRange("minValidity", minValidity, 0.0, 1.0);
+}
+
+void SelfLocatorParameters::validate() const
+{
+  filter.validate();
+  percepts.validate();
+  compass.validate();
+  side.validate();
+  clusters.validate();
+}
+
 void SelfLocator::initialize()
 {
   const SelfLocatorParameters& p = *parameters;
   random.seed(static_cast<std::mt19937::result_type>(p.filter.seed));
-  if(p.filter.particles < 1)
-    throw ConfigError("selfLocator: 'particles' must be at least 1, not " + std::to_string(p.filter.particles));
-  if(!(p.side.compassReliability > 0.5f && p.side.compassReliability < 1.f))
-    throw ConfigError("selfLocator: 'compassReliability' must lie between 0.5 and 1 (exclusive), not " +
-                      std::to_string(p.side.compassReliability));
   compassModel = CompassModel(p.compass);
   clusters = ParticleClusters(p.clusters);
   side = SideBelief(p.side);

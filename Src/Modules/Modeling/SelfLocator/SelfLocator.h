@@ -54,10 +54,8 @@ enum class InitialPlacement
   ownHalf,   // anywhere on the own half, any orientation
   uniform    // anywhere on the carpet, any orientation
 };
-NLOHMANN_JSON_SERIALIZE_ENUM(InitialPlacement, {{InitialPlacement::sidelines, "sidelines"},
-                                                {InitialPlacement::startPose, "startPose"},
-                                                {InitialPlacement::ownHalf, "ownHalf"},
-                                                {InitialPlacement::uniform, "uniform"}})
+TESSERA_ENUM(InitialPlacement, {InitialPlacement::sidelines, "sidelines"}, {InitialPlacement::startPose, "startPose"},
+             {InitialPlacement::ownHalf, "ownHalf"}, {InitialPlacement::uniform, "uniform"})
 
 struct ParticleFilterParameters
 {
@@ -91,6 +89,13 @@ struct ParticleFilterParameters
   float resampleThreshold = 0.6f;
   float validityRate = 0.1f; // per frame with percepts, of the validity's running average
   float minValidity = 0.5f;  // after a uniform start, RobotPose is valid from this on
+
+  /** 1..maxParticles particles, noises >= 0, rates and fractions in [0, 1]. */
+  void validate() const;
+
+  // Time and memory grow with the particles: 100000 take about a second a frame, far more
+  // than a robot can spend, and more would only run out of memory.
+  static constexpr int maxParticles = 100000;
 };
 TESSERA_SERIALIZE(ParticleFilterParameters, particles, seed, initialPlacement, startPose, startDeviation,
                   startRotationDeviation, resetOnGameState, translationNoise, rotationNoise, rotationPerMetre,
@@ -105,6 +110,9 @@ struct SelfLocatorParameters
   CompassParameters compass;
   SideBeliefParameters side;
   ClusterParameters clusters;
+
+  /** Each group's checks (the keys are flat: no group's key is in another). */
+  void validate() const;
 };
 // selfLocator.json is one flat object: the groups' keys side by side (no key is in two groups).
 void to_json(nlohmann::json& json, const SelfLocatorParameters& parameters);

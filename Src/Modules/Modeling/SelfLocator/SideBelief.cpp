@@ -1,5 +1,6 @@
 #include "Modules/Modeling/SelfLocator/SideBelief.h"
 
+#include "Framework/Validation.h"
 #include "Libs/Math/Angle.h"
 
 #include <algorithm>
@@ -27,6 +28,18 @@ float apart(const Pose2f& a, const Pose2f& b)
   return (a.translation - b.translation).norm() + angleDistance(a.rotation, b.rotation);
 }
 } // namespace
+
+void SideBeliefParameters::validate() const
+{
+  checkRange("sideWindow", sideWindow, 0.0, pi);
+  checkNonNegative("compassSideGain", compassSideGain);
+  if(!(compassReliability > 0.5f && compassReliability < 1.f))
+    throw ValueError("compassReliability",
+                     "must lie between 0.5 and 1 (exclusive), got " + std::to_string(compassReliability));
+  checkRange("flipBelow", flipBelow, 0.0, 1.0);
+  checkRange("knownSideConfidence", knownSideConfidence, 0.0, 1.0);
+  checkRange("maxSideConfidence", maxSideConfidence, 0.0, 1.0);
+}
 
 SideBelief::SideBelief(const SideBeliefParameters& parameters) : parameters(parameters) {}
 

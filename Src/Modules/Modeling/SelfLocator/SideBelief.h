@@ -25,6 +25,9 @@ struct SideBeliefParameters
   float flipBelow = 0.1f;            // confidence below which the particles are mirrored
   float knownSideConfidence = 0.99f; // confidence after a placement on the own half; from it on the side is decided
   float maxSideConfidence = 0.999f;  // confidence at which the belief saturates either way, so that it can turn quickly
+
+  /** A window in [0, pi], a gain >= 0, confidences in [0, 1], a reliability in (0.5, 1). */
+  void validate() const;
 };
 TESSERA_SERIALIZE(SideBeliefParameters, sideWindow, compassSideGain, compassReliability, flipBelow, knownSideConfidence,
                   maxSideConfidence)

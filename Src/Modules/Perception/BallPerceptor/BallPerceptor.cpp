@@ -10,6 +10,16 @@
 
 namespace tessera
 {
+void BallPerceptorParameters::validate() const
+{
+  checkAtLeast("minStep", minStep, 1);
+  checkNotBelow("maxStep", maxStep, "minStep", minStep);
+  checkNonNegative("minRadiusRatio", minRadiusRatio);
+  checkNotBelow("maxRadiusRatio", maxRadiusRatio, "minRadiusRatio", minRadiusRatio);
+  checkRange("minEdgePoints", minEdgePoints, 0, 16);
+  checkAtLeast("maxGap", maxGap, 0);
+}
+
 bool BallPerceptor::isBall(int x, int y) const
 {
   const Image& img = *image;
@@ -121,7 +131,7 @@ void BallPerceptor::update()
   out = BallPercept{};
   out.timestamp = image->timestamp;
   const FieldBoundary& boundary = *fieldBoundary;
-  if(!cameraMatrix->isValid || !boundary.isValid || image->empty() || fieldDimensions->ballColour != "orange")
+  if(!cameraMatrix->isValid || !boundary.isValid || image->empty() || fieldDimensions->ballColour != BallColour::orange)
     return;
 
   const BallPerceptorParameters& p = *parameters;

@@ -1,5 +1,5 @@
 // Provides the BallPercept from the Image, the ColourTable, the FieldBoundary and the
-// CameraMatrix, for the 2012 rules' orange ball (FieldDimensions::ballColour "orange";
+// CameraMatrix, for the 2012 rules' orange ball (BallColour::orange in FieldDimensions;
 // other ball colours are not looked for, the percept stays unseen). Below the field
 // boundary a grid as fine as a ball's radius at each row looks for orange; around each
 // orange pixel the blob's edge is found in sixteen directions and a circle fitted to it.
@@ -30,6 +30,9 @@ struct BallPerceptorParameters
   float maxRadiusRatio = 1.5f;
   int minEdgePoints = 6; // of the 16 directions, those that found an edge inside the image
   int maxGap = 1;        // pixels of another colour skipped inside the blob
+
+  /** 1 <= minStep <= maxStep, ratios >= 0 and ordered, at most 16 edge points. */
+  void validate() const;
 };
 TESSERA_SERIALIZE(BallPerceptorParameters, minStep, maxStep, minRadiusRatio, maxRadiusRatio, minEdgePoints, maxGap)
 

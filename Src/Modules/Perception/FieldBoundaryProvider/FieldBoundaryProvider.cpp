@@ -1,6 +1,5 @@
 #include "Modules/Perception/FieldBoundaryProvider/FieldBoundaryProvider.h"
 
-#include "Framework/ConfigError.h"
 #include "Tools/Geometry/Projection.h"
 
 #include <algorithm>
@@ -8,11 +7,11 @@
 
 namespace tessera
 {
-void FieldBoundaryProvider::initialize()
+void FieldBoundaryProviderParameters::validate() const
 {
-  const FieldBoundaryProviderParameters& p = *parameters;
-  if(p.scanStep < 1 || p.maxGap < 0 || !(p.lineGapFactor >= 0.f))
-    throw ConfigError("fieldBoundaryProvider: need scanStep >= 1, maxGap >= 0, lineGapFactor >= 0");
+  checkAtLeast("scanStep", scanStep, 1);
+  checkAtLeast("maxGap", maxGap, 0);
+  checkNonNegative("lineGapFactor", lineGapFactor);
 }
 
 bool FieldBoundaryProvider::isLine(int x, int top, int bottom) const

@@ -24,6 +24,9 @@ struct FieldBoundaryProviderParameters
   int scanStep = 4;           // pixels between scan columns
   int maxGap = 4;             // pixels of any colour a green run may skip
   float lineGapFactor = 2.5f; // a white gap may be this many field line widths (at its row) thick, plus maxGap
+
+  /** A step of at least 1, gaps >= 0. */
+  void validate() const;
 };
 TESSERA_SERIALIZE(FieldBoundaryProviderParameters, scanStep, maxGap, lineGapFactor)
 
@@ -38,7 +41,6 @@ class FieldBoundaryProvider : public Module
   Parameters<FieldBoundaryProviderParameters> parameters{this};
 
 public:
-  void initialize() override;
   void update() override;
 
 private:

@@ -4,11 +4,27 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <vector>
 
 namespace tessera
 {
+void GoalPerceptorParameters::validate() const
+{
+  checkAtLeast("scanStep", scanStep, 1);
+  checkAtLeast("rowBelowBoundary", rowBelowBoundary, 0);
+  checkAtLeast("rowAboveBoundary", rowAboveBoundary, 0);
+  checkAtLeast("maxGap", maxGap, 0);
+  checkNonNegative("minWidthRatio", minWidthRatio);
+  checkNotBelow("maxWidthRatio", maxWidthRatio, "minWidthRatio", minWidthRatio);
+  checkNonNegative("minHeightRatio", minHeightRatio);
+  checkNotBelow("maxHeightRatio", maxHeightRatio, "minHeightRatio", minHeightRatio);
+  checkNonNegative("minMergedHeightRatio", minMergedHeightRatio);
+  checkAtLeast("footGreenSearch", footGreenSearch, 0);
+  checkNonNegative("minCarpetBehind", minCarpetBehind);
+  checkNonNegative("crossbarMinLength", crossbarMinLength);
+  checkNonNegative("pairTolerance", pairTolerance);
+}
+
 bool GoalPerceptor::isGoal(int x, int y) const
 {
   const Image& img = *image;
@@ -197,16 +213,10 @@ void GoalPerceptor::update()
   const FieldBoundary& boundary = *fieldBoundary;
   if(!cameraMatrix->isValid || !boundary.isValid || image->empty())
     return;
-  if(fieldDimensions->goalColour == "yellow")
-    goalColour = ColourClass::yellow;
-  else if(fieldDimensions->goalColour == "white")
-    goalColour = ColourClass::white;
-  else
-    throw std::runtime_error("FieldDimensions.goalColour: '" + fieldDimensions->goalColour +
-                             "' is neither \"yellow\" nor \"white\"");
+  goalColour = fieldDimensions->goalColour == GoalColour::white ? ColourClass::white : ColourClass::yellow;
 
   const GoalPerceptorParameters& p = *parameters;
-  const int step = std::max(1, p.scanStep);
+  const int step = p.scanStep;
   // Posts are searched for on a row just below the boundary first, where nothing else has
   // their colour, then on one just above it, where posts far away still show but the
   // backdrop may touch them; a run there beside a post found already is that post.

@@ -37,6 +37,9 @@ struct GoalPerceptorParameters
   float minCarpetBehind = 0.3f;     // m of carpet between a post and the field boundary behind it (border strip: 0.7)
   float crossbarMinLength = 2.f;    // post widths the crossbar must continue sideways to count
   float pairTolerance = 0.3f;       // relative: two posts this close to a goal's width apart form a goal
+
+  /** Pixel counts and ratios >= 0, steps >= 1, each minimum at most its maximum. */
+  void validate() const;
 };
 TESSERA_SERIALIZE(GoalPerceptorParameters, scanStep, rowBelowBoundary, rowAboveBoundary, maxGap, minWidthRatio,
                   maxWidthRatio, minHeightRatio, maxHeightRatio, minMergedHeightRatio, footGreenSearch, minCarpetBehind,

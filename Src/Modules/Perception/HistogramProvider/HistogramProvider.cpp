@@ -1,24 +1,20 @@
 #include "Modules/Perception/HistogramProvider/HistogramProvider.h"
 
-#include "Framework/ConfigError.h"
 #include "Tools/Colour/PolygonHistogram.h"
 
 namespace tessera
 {
+void HistogramProviderParameters::validate() const
+{
+  checkPart("thresholds", thresholds);
+  // A step wider than a tile leaves tiles without a pixel; 64 still samples a 640 x 480
+  // image at 10 x 7 points.
+  checkCount("pixelStep", pixelStep, 1, maxPixelStep);
+}
+
 void HistogramProvider::initialize()
 {
-  const std::optional<std::filesystem::path> file = config().find("histogramProvider.json");
-  const std::string origin = file ? file->string() : std::string("histogramProvider parameters");
-  if(parameters->pixelStep < 1)
-    throw ConfigError(origin + ": 'pixelStep' must be >= 1, is " + std::to_string(parameters->pixelStep));
-  try
-  {
-    classifier = std::make_unique<ColourClassifier>(parameters->thresholds);
-  }
-  catch(const std::invalid_argument& e)
-  {
-    throw ConfigError(origin + ": 'thresholds': " + e.what());
-  }
+  classifier = std::make_unique<ColourClassifier>(parameters->thresholds);
 }
 
 void HistogramProvider::update()
@@ -30,8 +26,14 @@ void HistogramProvider::update()
   if(!out.isValid)
     return;
   out.histograms.reserve(backgroundTiles->tiles.size());
+  bool anyPixel = false;
   for(const VisibleTile& tile : backgroundTiles->tiles)
+  {
     out.histograms.push_back(polygonHistogram(*image, tile.quad, *classifier, parameters->pixelStep));
+    anyPixel = anyPixel || out.histograms.back().pixelCount > 0.f;
+  }
+  // Tiles seen but none of their pixels sampled: nothing was measured.
+  out.isValid = anyPixel || out.histograms.empty();
 }
 
 MAKE_MODULE(HistogramProvider)

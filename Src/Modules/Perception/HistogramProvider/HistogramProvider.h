@@ -18,6 +18,11 @@ struct HistogramProviderParameters
 {
   ColourThresholds thresholds;
   int pixelStep = 1; // 1: every pixel; n: every n-th row and column
+
+  /** Consistent thresholds, a step in [1, maxPixelStep]. */
+  void validate() const;
+
+  static constexpr int maxPixelStep = 64;
 };
 TESSERA_SERIALIZE(HistogramProviderParameters, thresholds, pixelStep)
 

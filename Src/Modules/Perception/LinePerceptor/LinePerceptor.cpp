@@ -8,6 +8,27 @@
 
 namespace tessera
 {
+void LinePerceptorParameters::validate() const
+{
+  checkAtLeast("columnStep", columnStep, 1);
+  checkAtLeast("rowStep", rowStep, 1);
+  checkAtLeast("greenSearch", greenSearch, 0);
+  checkNonNegative("maxWidthFactor", maxWidthFactor);
+  checkNonNegative("pixelAllowance", pixelAllowance);
+  checkNonNegative("maxDistance", maxDistance);
+  checkNonNegative("obstacleMargin", obstacleMargin);
+  checkAtLeast("iterations", iterations, 1);
+  checkPositive("inlierDistance", inlierDistance);
+  checkAtLeast("minSegmentPoints", minSegmentPoints, 2);
+  checkNonNegative("minSegmentLength", minSegmentLength);
+  checkNonNegative("maxPointGap", maxPointGap);
+  checkAtLeast("maxSegments", maxSegments, 0);
+  checkAtLeast("minCirclePoints", minCirclePoints, 3);
+  checkNonNegative("minCircleBend", minCircleBend);
+  checkNonNegative("circleRadiusTolerance", circleRadiusTolerance);
+  checkRange("maxStraightShare", maxStraightShare, 0.f, 1.f);
+}
+
 namespace
 {
 struct LineFit
@@ -124,7 +145,7 @@ void LinePerceptor::addRun(const Eigen::Vector2f& edgeA, const Eigen::Vector2f& 
 void LinePerceptor::scanColumns()
 {
   const Image& img = *image;
-  const int step = std::max(1, parameters->columnStep);
+  const int step = parameters->columnStep;
   for(int x = step / 2; x < img.width; x += step)
   {
     const float centre = static_cast<float>(x) + 0.5f;
@@ -153,7 +174,7 @@ void LinePerceptor::scanRows()
   float highest = static_cast<float>(img.height);
   for(const Eigen::Vector2f& c : boundary.columns)
     highest = std::min(highest, c.y());
-  const int step = std::max(1, parameters->rowStep);
+  const int step = parameters->rowStep;
   for(int y = img.height - 1 - step / 2; y >= static_cast<int>(std::ceil(highest)); y -= step)
     for(int x = 0; x < img.width; ++x)
     {

@@ -46,6 +46,9 @@ struct LinePerceptorParameters
   float circleRadiusTolerance =
       0.2f;                      // relative: a circle fitted to them with a free radius must have about the circle's
   float maxStraightShare = 0.8f; // of the circle's points, two straight lines may explain at most this share
+
+  /** Steps and iterations >= 1, point counts enough for a line or circle, lengths and shares >= 0. */
+  void validate() const;
 };
 TESSERA_SERIALIZE(LinePerceptorParameters, columnStep, rowStep, greenSearch, maxWidthFactor, pixelAllowance,
                   maxDistance, obstacleMargin, iterations, seed, inlierDistance, minSegmentPoints, minSegmentLength,

@@ -8,6 +8,20 @@
 
 namespace tessera
 {
+void OraclePerceptProviderParameters::validate() const
+{
+  // Deviations, distances, counts and rates are never negative (the seed may be anything),
+  // rates are chances, and lines are sampled at a positive spacing.
+  nlohmann::json magnitudes = *this;
+  magnitudes.erase("seed");
+  checkNumbersNonNegative(magnitudes);
+  for(const auto& [key, rate] : {std::pair{"postMissRate", postMissRate}, std::pair{"falsePostRate", falsePostRate},
+                                 std::pair{"lineMissRate", lineMissRate}, std::pair{"circleMissRate", circleMissRate},
+                                 std::pair{"ballMissRate", ballMissRate}})
+    checkRange(key, rate, 0.f, 1.f);
+  checkPositive("linePointSpacing", linePointSpacing);
+}
+
 void OraclePerceptProvider::initialize()
 {
   random.seed(static_cast<std::mt19937::result_type>(parameters->seed));
@@ -153,7 +167,7 @@ void OraclePerceptProvider::perceiveLines(const Pose2f& pose)
   closeRun();
 
   // A perceptor reports a bounded number of points; which ones is up to chance.
-  const std::size_t keep = static_cast<std::size_t>(std::max(0, p.maxLinePoints));
+  const std::size_t keep = static_cast<std::size_t>(p.maxLinePoints);
   if(points.size() > keep)
   {
     for(std::size_t i = 0; i < keep; ++i)

@@ -58,6 +58,9 @@ struct OraclePerceptProviderParameters
   float ballDeviationPerMetre = 0.03f;
   float ballMissRate = 0.1f;
   float maxBallDistance = 5.f;
+
+  /** Deviations and distances >= 0, rates in [0, 1], a line point spacing > 0. */
+  void validate() const;
 };
 TESSERA_SERIALIZE(OraclePerceptProviderParameters, seed, postBearingDeviation, postDistanceDeviation, postMissRate,
                   maxPostDistance, sideFromCrossbar, falsePostRate, linePointSpacing, lineDeviation,

@@ -7,6 +7,13 @@
 
 namespace tessera
 {
+void TileProjectorParameters::validate() const
+{
+  checkNonNegative("minTilePixels", minTilePixels);
+  checkNonNegative("imageMargin", imageMargin);
+  checkPositive("minDepth", minDepth);
+}
+
 namespace
 {
 /** Twice the signed area of a quad (shoelace). */

@@ -23,6 +23,9 @@ struct TileProjectorParameters
   float minTilePixels = 100.f; // smaller quads (area in pixels) give too few pixels for a histogram
   float imageMargin = 0.f;     // a tile must stay this many pixels inside the image border
   float minDepth = 0.1f;       // every corner must be this far in front of the camera (m)
+
+  /** Sizes >= 0, the depth > 0. */
+  void validate() const;
 };
 TESSERA_SERIALIZE(TileProjectorParameters, minTilePixels, imageMargin, minDepth)
 
