@@ -119,13 +119,13 @@ TEST(Validation, AnIntegerFieldTakesOnlyAWholeNumberThatFits)
   EXPECT_THAT([&] { Config::fromRoot(dir.root).loadInto("testEstimator", p); },
               ThrowsMessage<ConfigError>(StrEq(
                   file.string() + ": key 'window': expected an integer in [-2147483648, 2147483647], got 4294967297")));
+  // (A config file's strict merge takes no number with a fraction for an integer at all.)
   dir.write("testEstimator.json", R"({"window": 2.5})");
   EXPECT_THAT([&] { Config::fromRoot(dir.root).loadInto("testEstimator", p); },
-              ThrowsMessage<ConfigError>(
-                  StrEq(file.string() + ": key 'window': expected an integer in [-2147483648, 2147483647], got 2.5")));
-  dir.write("testEstimator.json", R"({"window": 1e3})");
-  Config::fromRoot(dir.root).loadInto("testEstimator", p);
-  EXPECT_EQ(p.window, 1000) << "a whole number written as a float is that number";
+              ThrowsMessage<ConfigError>(StrEq(file.string() + ": key 'window' must be an integer, not a number")));
+  // Elsewhere (scenes, logs) a whole number written as a float is that number, a fraction none.
+  EXPECT_EQ(integerFromJson<int>(nlohmann::json(1e3)), 1000);
+  EXPECT_THROW(integerFromJson<int>(nlohmann::json(2.5)), ValueError);
   EXPECT_EQ(integerFromJson<std::uint8_t>(nlohmann::json(255)), 255);
   EXPECT_THROW(integerFromJson<std::uint8_t>(nlohmann::json(256)), ValueError);
   EXPECT_THROW(integerFromJson<unsigned>(nlohmann::json(-1)), ValueError);

@@ -132,11 +132,12 @@ TEST(HistogramProvider, AStepThatDoesNotFitOrSamplesNothingIsAnError)
     }
     return std::string("no error");
   };
-  // 2^32 + 1 would wrap to a step of 1 in an int; 1e9 would leave every tile empty.
+  // 2^32 + 1 would wrap to a step of 1 in an int; 10^9 would leave every tile empty.
   EXPECT_NE(message({{"pixelStep", 4294967297u}}).find("key 'pixelStep': expected an integer in"), std::string::npos)
       << message({{"pixelStep", 4294967297u}});
-  EXPECT_NE(message({{"pixelStep", 1e9}}).find("key 'pixelStep': must be an integer in [1, 64]"), std::string::npos)
-      << message({{"pixelStep", 1e9}});
+  EXPECT_NE(message({{"pixelStep", 1000000000}}).find("key 'pixelStep': must be an integer in [1, 64]"),
+            std::string::npos)
+      << message({{"pixelStep", 1000000000}});
   EXPECT_NE(message({{"pixelStep", 2.5}}).find("'pixelStep'"), std::string::npos);
 }
 

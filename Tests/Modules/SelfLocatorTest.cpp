@@ -460,7 +460,7 @@ TEST(SelfLocator, BadParametersAreNamed)
 TEST(SelfLocator, ParticlesBeyondWhatMemoryAndTimeAllowAreAnError)
 {
   // 1e9 particles ran past 3 GiB into bad_alloc; 2^32 + 1 would have been one particle.
-  for(const nlohmann::json& particles : {nlohmann::json(1e9), nlohmann::json(4294967297u)})
+  for(const nlohmann::json& particles : {nlohmann::json(1000000000), nlohmann::json(4294967297u)})
   {
     ScenarioSettings settings;
     settings.selfLocator = {{"particles", particles}};
