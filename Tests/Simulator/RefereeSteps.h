@@ -13,7 +13,7 @@ inline Scene scene(const std::vector<SceneRobot>& robots)
   Scene s = loadScene(TESSERA_SOURCE_DIR "/Scenes/Lab2012.json");
   s.robots = robots;
   s.match = MatchRules{};
-  s.match.startPositions = "scene";
+  s.match.startPositions = StartPositions::scene;
   s.fall.fallProbability = 0.f;
   return s;
 }

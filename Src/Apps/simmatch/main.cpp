@@ -10,6 +10,7 @@
 #include "Framework/App.h"
 #include "Framework/Config.h"
 #include "Framework/CpuAllocation.h"
+#include "Framework/FileAccess.h"
 #include "Simulator/Scene.h"
 
 #include <iostream>
@@ -119,10 +120,12 @@ Options parse(std::vector<std::string> args)
       throw std::invalid_argument("--scenario and --compare: give one of them");
     o.scenarios = {*scenario};
   }
-  if(const double duration = line.number("--duration", 0.0); duration != 0.0)
+  if(const std::optional<std::string> text = line.option("--duration"))
   {
-    if(duration < 0.0)
-      throw std::invalid_argument("--duration: must be positive");
+    // 0 is no duration (it once meant "the scene's", which plays 600 s unasked).
+    const double duration = toNumber("--duration", *text);
+    if(!(duration > 0.0))
+      throw CommandLineError("--duration wants a number of seconds > 0, not '" + *text + "'");
     o.duration = static_cast<float>(duration);
   }
   o.seed = static_cast<std::uint32_t>(line.count("--seed", static_cast<int>(o.seed), 0));
@@ -148,6 +151,7 @@ Options parse(std::vector<std::string> args)
   {
     throw std::invalid_argument(std::string("--team-loss/--team-delay: ") + e.what());
   }
+  validateLoaded(o.statistics, "the command line");
   o.configRoot = line.value("--config", o.configRoot.string());
   o.robot = line.value("--robot", o.robot);
   o.location = line.value("--location", o.location);
@@ -194,7 +198,7 @@ int simulate(CommandLine& line)
     Scene check = scene;
     if(o.duration)
       check.match.duration = *o.duration;
-    check.match.validate(o.scene.string());
+    validateLoaded(check.match, o.scene.string(), "match");
   }
   ParameterChanges changes;
   for(const std::string& file : o.settingFiles)
@@ -233,6 +237,8 @@ int simulate(CommandLine& line)
   const std::filesystem::path folder = o.shard ? o.out / o.shard->folderName() : o.out;
   if(o.resume)
     checkResumable(runFile, folder);
+  std::filesystem::create_directories(folder);
+  requireWritableFolder(folder); // before the matches, not after them
   writeRunFile(runFile, folder); // before any match, so that --merge knows the set of a run that died
 
   std::vector<PoolMatch> matches;

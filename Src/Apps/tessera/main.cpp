@@ -219,7 +219,7 @@ int runRobot(CommandLine& line)
       if(const GameState& state = blackboard.get<GameState>(); reported != std::pair(state.phase, state.penalized))
       {
         reported = std::pair(state.phase, state.penalized);
-        std::cout << "tessera: game state " << phaseName(state.phase) << (state.penalized ? ", penalized" : "")
+        std::cout << "tessera: game state " << enumName(state.phase) << (state.penalized ? ", penalized" : "")
                   << std::endl;
       }
     ++cycles;

@@ -5,8 +5,6 @@
 #include "Libs/Math/Angle.h"
 #include "Modules/Modeling/BackgroundMatcher/SideTrust.h"
 
-#include "Framework/ConfigRange.h"
-
 #include <algorithm>
 #include <iostream>
 #include <limits>
@@ -15,6 +13,29 @@
 
 namespace tessera
 {
+void BackgroundMatcherParameters::validate() const
+{
+  checkNonNegative("occlusionPenalty", occlusionPenalty);
+  checkNonNegative("ringSkipPenalty", ringSkipPenalty);
+  checkAtLeast("maxShift", maxShift, 0);
+  checkPositive("temperature", temperature);
+  checkAtLeast("minTiles", minTiles, 0);
+  checkAtLeast("coarseFactor", coarseFactor, 1);
+  checkAtLeast("coarseCandidates", coarseCandidates, 1);
+  checkNonNegative("mirrorWindow", mirrorWindow);
+  checkRange("learningRate", learningRate, 0.f, 1.f);
+  checkAtLeast("learnedAfter", learnedAfter, 0);
+  checkRange("minPoseValidity", minPoseValidity, 0.f, 1.f);
+  checkRange("minSideConfidence", minSideConfidence, 0.f, 1.f);
+  checkRange("minInformativeness", minInformativeness, 0.f, 2.f); // above 1: never contradicts
+  checkRange("maxMirroredProbability", maxMirroredProbability, 0.f, 1.f);
+  checkRange("maxPeakDeviation", maxPeakDeviation, 0.f, pi);
+  checkRange("minSideTrust", minSideTrust, 0.f, 1.f);
+  checkNonNegative("surpriseDistance", surpriseDistance);
+  checkNonNegative("lastingAfter", lastingAfter);
+  checkNonNegative("saveInterval", saveInterval);
+}
+
 namespace
 {
 bool isEmpty(const ColourHistogram& histogram)
@@ -265,8 +286,6 @@ OrientationPDF matchBackground(const BackgroundModel& model, const BackgroundWal
     throw std::invalid_argument("matchBackground: the model (" + std::to_string(model.rows) + " x " +
                                 std::to_string(model.columns) + " tiles) was not learned on this wall (" +
                                 std::to_string(wall.rows) + " x " + std::to_string(wall.columns) + ")");
-  if(!(parameters.temperature > 0.f) || parameters.coarseFactor < 1)
-    throw std::invalid_argument("backgroundMatcher: temperature must be > 0 and coarseFactor >= 1");
 
   Ring ring;
   ring.columns = wall.columns;
@@ -332,15 +351,6 @@ bool contradictsPose(const OrientationPDF& pdf, float orientation, const Backgro
          (pdf.mirroredProbability > parameters.maxMirroredProbability || deviation > parameters.maxPeakDeviation);
 }
 
-void BackgroundMatcherParameters::validate() const
-{
-  const char* file = "backgroundMatcher";
-  requireWithin(file, "minSideConfidence", minSideConfidence, 0.f, 1.f);
-  requireWithin(file, "minInformativeness", minInformativeness, 0.f, 2.f); // above 1: never contradicts
-  requireWithin(file, "maxMirroredProbability", maxMirroredProbability, 0.f, 1.f);
-  requireWithin(file, "maxPeakDeviation", maxPeakDeviation, 0.f, pi);
-  requireWithin(file, "minSideTrust", minSideTrust, 0.f, 1.f);
-}
 
 void learnBackground(BackgroundModel& model, const BackgroundTiles& tiles, const TileHistograms& histograms,
                      double time, const BackgroundMatcherParameters& parameters, std::vector<double>* surprisedSince)
@@ -395,7 +405,6 @@ BackgroundMatcher::~BackgroundMatcher()
 
 void BackgroundMatcher::initialize()
 {
-  parameters->validate();
   const Config& configuration = config();
   if(parameters->modelFile.empty())
     file = configuration.root() / "Locations" / configuration.selection().location / "backgroundModel.json";
@@ -408,7 +417,8 @@ void BackgroundMatcher::initialize()
   // Read even when not loading: a bad file must not be overwritten either way.
   loaded = BackgroundModelFile::load(file);
   mayOverwrite = loaded.mayOverwrite();
-  if(!mayOverwrite)
+  // A read-only good model matters only to a robot that would save.
+  if(!mayOverwrite && (parameters->saveModel || loaded.status != BackgroundModelFile::Status::loaded))
     report(loaded.message);
   if(!parameters->loadModel)
     loaded.status = BackgroundModelFile::Status::missing;

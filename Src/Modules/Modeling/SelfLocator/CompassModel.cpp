@@ -1,8 +1,7 @@
 #include "Modules/Modeling/SelfLocator/CompassModel.h"
 
+#include "Framework/Validation.h"
 #include "Libs/Math/Angle.h"
-
-#include "Framework/ConfigRange.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,11 +10,11 @@ namespace tessera
 {
 void CompassParameters::validate() const
 {
-  requireWithin("selfLocator", "minInformativeness", minInformativeness, 0.f, 1.f);
-  requireWithin("selfLocator", "orientationFloor", orientationFloor, 0.f, 1.f);
-  requireWithin("selfLocator", "orientationWindow", orientationWindow, 0.f, pi);
-  requireWithin("selfLocator", "maxCompassDeviation", maxCompassDeviation, 0.f, pi);
-  requireWithin("selfLocator", "minSideTrust", minSideTrust, 0.f, 1.f);
+  checkRange("minInformativeness", minInformativeness, 0.0, 1.0);
+  checkRange("orientationFloor", orientationFloor, 0.0, 1.0);
+  checkRange("orientationWindow", orientationWindow, 0.0, pi);
+  checkRange("maxCompassDeviation", maxCompassDeviation, 0.0, pi);
+  checkRange("minSideTrust", minSideTrust, 0.0, 1.0);
 }
 
 CompassModel::CompassModel(const CompassParameters& parameters) : parameters(parameters) {}

@@ -28,7 +28,7 @@ struct CompassParameters
   float maxCompassDeviation = 0.25f; // rad: a density peaked further from the estimate and its mirror image is ignored
   float minSideTrust = 0.2f;         // 0..1: a density less trusted to tell the sides apart is ignored
 
-  /** Throws ConfigError naming the key of a value out of its range. */
+  /** Shares in [0, 1], angles in [0, pi]. */
   void validate() const;
 };
 TESSERA_SERIALIZE(CompassParameters, useOrientationPDF, minInformativeness, orientationFloor, orientationWindow,

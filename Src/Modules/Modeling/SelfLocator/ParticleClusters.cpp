@@ -1,21 +1,20 @@
 #include "Modules/Modeling/SelfLocator/ParticleClusters.h"
 
-#include "Framework/ConfigRange.h"
+#include "Framework/Validation.h"
 #include "Libs/Math/Angle.h"
 
 #include <algorithm>
 #include <cmath>
-#include <string>
+#include <limits>
 
 namespace tessera
 {
 void ClusterParameters::validate() const
 {
-  requireWithin("selfLocator", "clusterRadius", clusterRadius, 1e-3f, 10.f);
-  requireWithin("selfLocator", "clusterAngle", clusterAngle, 1e-3f, pi);
-  requireWithin("selfLocator", "keepClusterRatio", keepClusterRatio, 1.f, 1e3f);
-  if(confirmFrames < 1)
-    throw ConfigError("selfLocator: 'confirmFrames' must be at least 1, not " + std::to_string(confirmFrames));
+  checkPositive("clusterRadius", clusterRadius);
+  checkPositive("clusterAngle", clusterAngle);
+  checkRange("keepClusterRatio", keepClusterRatio, 1.0, std::numeric_limits<float>::max());
+  checkAtLeast("confirmFrames", confirmFrames, 1);
 }
 
 ParticleClusters::ParticleClusters(const ClusterParameters& parameters)

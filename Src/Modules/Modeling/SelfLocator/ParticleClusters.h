@@ -24,7 +24,7 @@ struct ClusterParameters
   float keepClusterRatio = 1.5f; // 1: the last estimate's cluster stays unless another is this much heavier
   int confirmFrames = 10;        // for this many frames in a row (1: at once)
 
-  /** Throws ConfigError naming the key of a value out of its range. */
+  /** A radius and an angle > 0, a ratio >= 1, confirmFrames >= 1. */
   void validate() const;
 };
 TESSERA_SERIALIZE(ClusterParameters, clusterRadius, clusterAngle, keepClusterRatio, confirmFrames)
