@@ -343,7 +343,6 @@ MatchResult runMatch(const MatchSetup& setup)
         f.compassTiles = pdf->tilesUsed;
         f.compassPeak = pdf->peak;
         f.compassTrueMass = massNear(pdf->density, f.truth.rotation);
-        f.compassTrust = pdf->sideTrust;
       }
       result.robots[i].track.frames.push_back(f);
 

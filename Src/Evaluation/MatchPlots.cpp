@@ -379,7 +379,7 @@ void writeTracks(const MatchResult& match, const StatisticsParameters& parameter
   std::ofstream out(file);
   out << "team,number,time,phase,penalized,upright,true_x,true_y,true_rotation,estimate_x,estimate_y,"
          "estimate_rotation,estimate_valid,flipped,side_confidence,compass_valid,compass_tiles,compass_peak,"
-         "compass_true_mass,compass_trust,ball_x,ball_y\n";
+         "compass_true_mass,ball_x,ball_y\n";
   out << std::setprecision(6);
   for(const MatchRobot& robot : match.robots)
     for(const RobotFrame& f : robot.track.frames)
@@ -389,7 +389,7 @@ void writeTracks(const MatchResult& match, const StatisticsParameters& parameter
           << f.estimate.rotation << ',' << f.estimateValid << ','
           << isFlipped(f.estimate, f.truth, parameters.metresPerRadian) << ',' << f.sideConfidence << ','
           << f.compassValid << ',' << f.compassTiles << ',' << f.compassPeak << ',' << f.compassTrueMass << ','
-          << f.compassTrust << ',' << f.ball.x() << ',' << f.ball.y() << '\n';
+          << f.ball.x() << ',' << f.ball.y() << '\n';
   if(!out)
     throw std::runtime_error(file.string() + ": cannot be written");
 }

@@ -63,7 +63,6 @@ struct RobotFrame
   int compassTiles = 0;                           // OrientationPDF::tilesUsed
   float compassPeak = 0.f;                        // rad
   float compassTrueMass = 0.5f;                   // density mass within 90 degrees of the true orientation
-  float compassTrust = 0.f;                       // OrientationPDF::sideTrust
   Eigen::Vector2f ball = Eigen::Vector2f::Zero(); // where the ball truly is (field frame of the robot's team)
 };
 

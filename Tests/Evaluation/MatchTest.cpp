@@ -152,7 +152,7 @@ TEST(Match, FramesAtThirtyHertzAgreeWithTheRefereeAndAreReported)
     EXPECT_GT(std::filesystem::file_size(dir / "match-3" / file), 1000u) << file;
   std::string header;
   std::getline(std::ifstream(dir / "match-3" / "tracks.csv"), header);
-  EXPECT_NE(header.find(",compass_true_mass,compass_trust,ball_x,ball_y"), std::string::npos) << header;
+  EXPECT_NE(header.find(",compass_true_mass,ball_x,ball_y"), std::string::npos) << header;
   ASSERT_TRUE(m.snapshot.valid);
   EXPECT_GE(m.snapshot.pdf.tilesUsed, 4);
   const Report r = makeReport({}, {matchOutcome(m, {})}, {});

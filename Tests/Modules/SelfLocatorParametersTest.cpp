@@ -40,7 +40,6 @@ TEST(SelfLocatorParameters, TheFileIsOneFlatObjectWithEveryKeyOnce)
                                      "orientationFloor",
                                      "orientationWindow",
                                      "maxCompassDeviation",
-                                     "minSideTrust",
                                      "sideWindow",
                                      "compassSideGain",
                                      "compassReliability",
@@ -57,10 +56,9 @@ TEST(SelfLocatorParameters, TheFileIsOneFlatObjectWithEveryKeyOnce)
                                      "clusterRadius",
                                      "clusterAngle",
                                      "keepClusterRatio",
-                                     "confirmFrames",
                                      "validityRate",
                                      "minValidity"};
-  ASSERT_EQ(format.size(), 46u);
+  ASSERT_EQ(format.size(), 44u);
   const SelfLocatorParameters defaults;
   const nlohmann::json flat = defaults;
   std::set<std::string> keys;

@@ -2,8 +2,7 @@
 // walks between random targets on the field (2012 unless told) with its head sweeping, the test
 // plays the platform (true pose, odometry with noise, camera matrix, frame info, game state, and
 // optionally a compass density), the OraclePerceptProvider turns the truth into percepts, and the
-// SelfLocator runs on them through a Cycle. With Compass::learning the real BackgroundMatcher runs
-// in the cycle too, learning a synthetic ring from what the robot sees at its own estimate.
+// SelfLocator runs on them through a Cycle.
 #pragma once
 
 #include "BackgroundMatcherScene.h"
@@ -15,11 +14,8 @@
 #include "Representations/Infrastructure/GroundTruthRobotPose.h"
 #include "Representations/Perception/CameraMatrix.h"
 
-#include <filesystem>
 #include <functional>
-#include <optional>
 #include <random>
-#include <unistd.h>
 
 namespace tessera::test
 {
@@ -27,8 +23,7 @@ enum class Compass
 {
   none,      // the OrientationPDF is flat and invalid
   synthetic, // peaked at the true orientation (10 deg; plus compassOffset), with a floor
-  matcher,   // the real matchBackground on a learned synthetic ring (BackgroundMatcherScene.h)
-  learning   // the BackgroundMatcher module, learning that ring from `initialModel` (empty if unset)
+  matcher    // the real matchBackground on a learned synthetic ring (BackgroundMatcherScene.h)
 };
 
 struct ScenarioSettings
@@ -42,81 +37,41 @@ struct ScenarioSettings
   FieldDimensions field;                                  // the 2012 field
   std::function<float(std::int64_t frame)> compassOffset; // rad the synthetic density's peak is off the truth
   float compassFloor = 0.02f; // of the synthetic density outside its peak (the peak's maximum is 1)
-  float compassTrust = 1.f;   // the synthetic density's sideTrust
-  // Compass::learning: the model the BackgroundMatcher loads (saved to a temporary file); the
-  // wall is circularWall(72) and the background randomBackground(wall, seed + 100).
-  std::optional<BackgroundModel> initialModel;
-  GamePhase phase = GamePhase::playing;
 };
 
 class LocalizationScenario
 {
 public:
   explicit LocalizationScenario(const ScenarioSettings& settings)
-      : settings(settings), field(settings.field), modelFile(settings.initialModel),
-        cycle(configFor(settings, modelFile.path), modules(settings.compass)), random(settings.seed * 7919u + 17u),
-        truth(settings.start)
+      : settings(settings), field(settings.field), cycle(configFor(settings), modules()),
+        random(settings.seed * 7919u + 17u), truth(settings.start)
   {
     Blackboard& b = cycle.blackboard();
     b.provide<FieldDimensions>() = field;
     b.provide<CameraInfo>() = CameraInfo{};
-    b.provide<GameState>().phase = settings.phase;
-    if(settings.compass != Compass::learning)
-      b.provide<OrientationPDF>() = OrientationPDF{};
-    if(settings.compass == Compass::matcher || settings.compass == Compass::learning)
+    b.provide<GameState>().phase = GamePhase::playing;
+    b.provide<OrientationPDF>() = OrientationPDF{};
+    if(settings.compass == Compass::matcher)
     {
       wall = circularWall(72);
       background = randomBackground(wall, settings.seed + 100u);
       model = learnedModel(wall, background);
     }
-    if(settings.compass == Compass::learning)
-      b.provide<BackgroundWall>() = wall;
     pickTarget();
   }
 
-  static ModulesConfig modules(Compass compass = Compass::none)
+  static ModulesConfig modules()
   {
-    ModulesConfig modules{{"OdometryData", "FrameInfo", "GroundTruthRobotPose", "GroundTruthBall", "CameraMatrix",
-                           "CameraInfo", "GameState", "FieldDimensions"},
-                          {{"GoalPercept", "OraclePerceptProvider"},
-                           {"LinePercept", "OraclePerceptProvider"},
-                           {"BallPercept", "OraclePerceptProvider"},
-                           {"RobotPose", "SelfLocator"},
-                           {"SideConfidence", "SelfLocator"}}};
-    if(compass == Compass::learning)
-    {
-      modules.platform.insert(modules.platform.end(), {"BackgroundTiles", "TileHistograms", "BackgroundWall"});
-      modules.providers["OrientationPDF"] = "BackgroundMatcher";
-      modules.providers["BackgroundModel"] = "BackgroundMatcher";
-    }
-    else
-      modules.platform.push_back("OrientationPDF");
-    return modules;
+    return ModulesConfig{{"OdometryData", "FrameInfo", "GroundTruthRobotPose", "GroundTruthBall", "CameraMatrix",
+                          "CameraInfo", "GameState", "OrientationPDF", "FieldDimensions"},
+                         {{"GoalPercept", "OraclePerceptProvider"},
+                          {"LinePercept", "OraclePerceptProvider"},
+                          {"BallPercept", "OraclePerceptProvider"},
+                          {"RobotPose", "SelfLocator"},
+                          {"SideConfidence", "SelfLocator"}}};
   }
 
-  /** Compass::learning: the initial model in a temporary file while the scenario lives. */
-  struct ModelFile
-  {
-    explicit ModelFile(const std::optional<BackgroundModel>& model)
-    {
-      if(!model)
-        return;
-      static int count = 0;
-      path = std::filesystem::temp_directory_path() /
-             ("tessera-scenario-" + std::to_string(::getpid()) + "-" + std::to_string(++count) + ".json");
-      saveBackgroundModel(*model, path);
-    }
-    ~ModelFile()
-    {
-      if(!path.empty())
-        std::filesystem::remove(path);
-    }
-    ModelFile(const ModelFile&) = delete;
-    ModelFile& operator=(const ModelFile&) = delete;
-    std::filesystem::path path;
-  };
-
-  static Config configFor(const ScenarioSettings& settings, const std::filesystem::path& modelFile = {})
+  static Config configFor(const ScenarioSettings& settings)
   {
     Config config = Config::fromRoot(TESSERA_SOURCE_DIR "/Config");
     nlohmann::json selfLocator = settings.selfLocator;
@@ -127,12 +82,6 @@ public:
       oracle["seed"] = settings.seed + 1000u;
     config.setOverride("selfLocator", selfLocator);
     config.setOverride("oraclePerceptProvider", oracle);
-    if(settings.compass == Compass::learning)
-    {
-      config.setOverride("backgroundMatcher",
-                         modelFile.empty() ? nlohmann::json{{"loadModel", false}}
-                                           : nlohmann::json{{"loadModel", true}, {"modelFile", modelFile.string()}});
-    }
     return config;
   }
 
@@ -169,16 +118,7 @@ public:
     camera.pose = Eigen::Translation3f(0.f, 0.f, 0.52f) * Eigen::AngleAxisf(yaw, Eigen::Vector3f::UnitZ()) *
                   Eigen::AngleAxisf(0.3f, Eigen::Vector3f::UnitY());
     camera.isValid = true;
-    if(settings.compass == Compass::learning)
-    {
-      // What the TileProjector and HistogramProvider would give: the tiles expected at the last
-      // estimate, showing what the ray from the truth hits.
-      View view = see(wall, background, lastEstimate(), truth);
-      b.provide<BackgroundTiles>() = view.tiles;
-      b.provide<TileHistograms>() = view.histograms;
-    }
-    else
-      b.provide<OrientationPDF>() = compassDensity();
+    b.provide<OrientationPDF>() = compassDensity();
     cycle.run();
   }
 
@@ -196,11 +136,6 @@ public:
   }
 
   const RobotPose& pose() const { return cycle.blackboard().get<RobotPose>(); }
-  /** Compass::learning: the BackgroundMatcher's model and density of the last frame. */
-  const BackgroundModel& backgroundModel() const { return cycle.blackboard().get<BackgroundModel>(); }
-  const OrientationPDF& orientationPdf() const { return cycle.blackboard().get<OrientationPDF>(); }
-  const std::vector<ColourHistogram>& trueBackground() const { return background; }
-  const BackgroundWall& backgroundWall() const { return wall; }
   float sideConfidence() const { return cycle.blackboard().get<SideConfidence>().confidence; }
   float positionError() const { return (pose().pose.translation - truth.translation).norm(); }
   float rotationError() const { return angleDistance(pose().pose.rotation, truth.rotation); }
@@ -215,7 +150,6 @@ public:
 
   ScenarioSettings settings;
   FieldDimensions field;
-  ModelFile modelFile;
   Cycle cycle;
   std::mt19937 random;
   Pose2f truth;
@@ -231,16 +165,12 @@ private:
     target = {x(random), y(random)};
   }
 
-  Pose2f lastEstimate() const
-  {
-    return cycle.blackboard().contains(representationName<RobotPose>()) ? cycle.blackboard().get<RobotPose>().pose
-                                                                        : Pose2f{};
-  }
-
   OrientationPDF compassDensity()
   {
     OrientationPDF pdf;
-    const RobotPose estimate{lastEstimate()};
+    const RobotPose& estimate = cycle.blackboard().contains(representationName<RobotPose>())
+                                    ? cycle.blackboard().get<RobotPose>()
+                                    : RobotPose{};
     if(settings.compass == Compass::synthetic)
     {
       const float sigma = degToRad(10.f);
@@ -255,7 +185,6 @@ private:
       pdf.informativeness = informativeness(pdf.density);
       pdf.mirroredProbability = mirroredProbability(pdf.density, estimate.pose.rotation, pi / 2.f);
       pdf.tilesUsed = 12;
-      pdf.sideTrust = settings.compassTrust;
       pdf.isValid = true;
     }
     else if(settings.compass == Compass::matcher)

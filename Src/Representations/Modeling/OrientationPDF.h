@@ -18,10 +18,7 @@ struct OrientationPDF
   float mirroredProbability = 0.5f; // that the pose estimate is the mirror image of the truth
   float informativeness = 0.f;      // 0: flat (nothing learned, too few tiles) .. 1: one bin
   int tilesUsed = 0;                // observed tiles matched this frame
-  // 0..1: how far the learned ring tells this view from the mirror image's (Modules/Modeling/
-  // BackgroundMatcher/SideTrust.h); a peaked density without it says nothing about the side
-  float sideTrust = 0.f;
-  bool isValid = false; // computed this frame from valid tiles; else flat
+  bool isValid = false;             // computed this frame from valid tiles; else flat
 
   float at(float orientation) const { return density[static_cast<std::size_t>(orientationBin(orientation))]; }
 
@@ -32,6 +29,5 @@ struct OrientationPDF
     return bins;
   }
 };
-TESSERA_REPRESENTATION(OrientationPDF, density, peak, mirroredProbability, informativeness, tilesUsed, sideTrust,
-                       isValid)
+TESSERA_REPRESENTATION(OrientationPDF, density, peak, mirroredProbability, informativeness, tilesUsed, isValid)
 } // namespace tessera

@@ -3,7 +3,6 @@
 #include "Libs/Colour/HistogramCoarsening.h"
 #include "Libs/Matching/RingAlignment.h"
 #include "Libs/Math/Angle.h"
-#include "Modules/Modeling/BackgroundMatcher/SideTrust.h"
 
 #include <algorithm>
 #include <iostream>
@@ -27,10 +26,9 @@ void BackgroundMatcherParameters::validate() const
   checkAtLeast("learnedAfter", learnedAfter, 0);
   checkRange("minPoseValidity", minPoseValidity, 0.f, 1.f);
   checkRange("minSideConfidence", minSideConfidence, 0.f, 1.f);
-  checkRange("minInformativeness", minInformativeness, 0.f, 2.f); // above 1: never contradicts
+  checkNonNegative("minInformativeness", minInformativeness);
   checkRange("maxMirroredProbability", maxMirroredProbability, 0.f, 1.f);
-  checkRange("maxPeakDeviation", maxPeakDeviation, 0.f, pi);
-  checkRange("minSideTrust", minSideTrust, 0.f, 1.f);
+  checkNonNegative("maxPeakDeviation", maxPeakDeviation);
   checkNonNegative("surpriseDistance", surpriseDistance);
   checkNonNegative("lastingAfter", lastingAfter);
   checkNonNegative("saveInterval", saveInterval);
@@ -335,22 +333,16 @@ OrientationPDF matchBackground(const BackgroundModel& model, const BackgroundWal
   pdf.mirroredProbability = mirroredProbability(pdf.density, estimate.rotation, parameters.mirrorWindow);
   pdf.informativeness = informativeness(pdf.density);
   pdf.tilesUsed = static_cast<int>(observed);
-  pdf.sideTrust = sideTrust(model, wall, tiles, histograms, parameters.distance).trust;
   pdf.isValid = true;
   return pdf;
 }
 
 bool contradictsPose(const OrientationPDF& pdf, float orientation, const BackgroundMatcherParameters& parameters)
 {
-  if(!pdf.isValid || pdf.informativeness < parameters.minInformativeness)
-    return false;
-  const float deviation = angleDistance(pdf.peak, orientation);
-  if(std::min(deviation, pi - deviation) > parameters.maxPeakDeviation)
-    return true; // neither the orientation nor its mirror image: the pose is off
-  return pdf.sideTrust >= parameters.minSideTrust &&
-         (pdf.mirroredProbability > parameters.maxMirroredProbability || deviation > parameters.maxPeakDeviation);
+  return pdf.isValid && pdf.informativeness >= parameters.minInformativeness &&
+         (pdf.mirroredProbability > parameters.maxMirroredProbability ||
+          angleDistance(pdf.peak, orientation) > parameters.maxPeakDeviation);
 }
-
 
 void learnBackground(BackgroundModel& model, const BackgroundTiles& tiles, const TileHistograms& histograms,
                      double time, const BackgroundMatcherParameters& parameters, std::vector<double>* surprisedSince)

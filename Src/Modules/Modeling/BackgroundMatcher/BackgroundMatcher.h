@@ -8,9 +8,7 @@
 // the other hypothesis of the symmetric field), giving a density over 360 degrees.
 // Learning: while the localization is confident (RobotPose, SideConfidence) and the
 // matcher does not contradict the pose, what is seen updates the knowledge base, so it
-// follows a background that changes during a game. The matcher contradicts the pose's
-// side only where it is trusted to tell the sides apart (SideTrust): a half-learned ring
-// that favours the mirror image must not stop the robot from learning the rest.
+// follows a background that changes during a game.
 // Persistence: the knowledge base is loaded at start and saved, atomically, per location.
 #pragma once
 
@@ -52,9 +50,8 @@ struct BackgroundMatcherParameters
   int learnedAfter = 5;       // observations before a tile is evidence
   float minPoseValidity = 0.5f;
   float minSideConfidence = 0.9f;
-  // The matcher contradicts the pose if its density is informative enough and, trusted at
-  // least minSideTrust, puts more than maxMirroredProbability on the mirrored orientation,
-  // or peaks further than maxPeakDeviation from both the orientation and its opposite.
+  // The matcher contradicts the pose if its density is informative enough and puts more
+  // than this on the mirrored orientation, or its peak further than maxPeakDeviation away.
   float minInformativeness = 0.3f;
   float maxMirroredProbability = 0.2f;
   float maxPeakDeviation = 0.7853982f; // rad
@@ -64,7 +61,6 @@ struct BackgroundMatcherParameters
   // seconds without a break (an unsurprising look at it ends the stretch). 0: off.
   float surpriseDistance = 0.f;
   float lastingAfter = 120.f; // s
-  float minSideTrust = 0.2f;           // 0..1
 
   // Persistence. "" means Locations/<location>/backgroundModel.json below the config
   // root; a relative path is relative to the config root.
@@ -79,7 +75,7 @@ struct BackgroundMatcherParameters
 TESSERA_SERIALIZE(BackgroundMatcherParameters, distance, occlusionPenalty, ringSkipPenalty, maxShift, temperature,
                   minTiles, hierarchical, coarseFactor, coarseCandidates, mirrorWindow, learningRate, learnedAfter,
                   minPoseValidity, minSideConfidence, minInformativeness, maxMirroredProbability, maxPeakDeviation,
-                  surpriseDistance, lastingAfter, minSideTrust, modelFile, loadModel, saveModel, saveInterval)
+                  surpriseDistance, lastingAfter, modelFile, loadModel, saveModel, saveInterval)
 
 /**
  * The density over orientation that the observed tiles give against the model, seen from

@@ -14,15 +14,13 @@ void CompassParameters::validate() const
   checkRange("orientationFloor", orientationFloor, 0.0, 1.0);
   checkRange("orientationWindow", orientationWindow, 0.0, pi);
   checkRange("maxCompassDeviation", maxCompassDeviation, 0.0, pi);
-  checkRange("minSideTrust", minSideTrust, 0.0, 1.0);
 }
 
 CompassModel::CompassModel(const CompassParameters& parameters) : parameters(parameters) {}
 
 bool CompassModel::usable(const OrientationPDF& pdf, const std::optional<Pose2f>& knownEstimate) const
 {
-  if(!parameters.useOrientationPDF || !pdf.isValid || pdf.informativeness < parameters.minInformativeness ||
-     pdf.sideTrust < parameters.minSideTrust)
+  if(!parameters.useOrientationPDF || !pdf.isValid || pdf.informativeness < parameters.minInformativeness)
     return false;
   // The percepts leave two orientations, the estimate's and its mirror image's; a density
   // that supports neither (e.g. matched against a partly learned background) is not
@@ -33,15 +31,8 @@ bool CompassModel::usable(const OrientationPDF& pdf, const std::optional<Pose2f>
   return std::min(deviation, pi - deviation) <= parameters.maxCompassDeviation;
 }
 
-void CompassModel::prepare(const OrientationPDF& pdf)
+void CompassModel::prepare(const OrientationBins& density)
 {
-  // With probability 1 - sideTrust the ring cannot tell this view from the mirror image's:
-  // then the density is no evidence, a flat one.
-  const float trust = std::clamp(pdf.sideTrust, 0.f, 1.f);
-  for(int bin = 0; bin < orientationBins; ++bin)
-    trusted[static_cast<std::size_t>(bin)] =
-        trust * pdf.density[static_cast<std::size_t>(bin)] + (1.f - trust) / static_cast<float>(orientationBins);
-  const OrientationBins& density = trusted;
   // The density's mass within orientationWindow of each bin, against a flat density's:
   // a window of 90 degrees asks the compass only what the symmetric field leaves open
   // (which of two opposite orientations), not the finer orientation the lines give better.

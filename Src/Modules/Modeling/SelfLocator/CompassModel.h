@@ -1,11 +1,8 @@
 // The SelfLocator's sensor model of the background compass (Bader et al. 2012, Sec. 4.3 and
 // 5): each particle's weight is multiplied by the OrientationPDF's mass around its
 // orientation. The density is used while it is valid and informative, peaked near the
-// estimate's orientation or its mirror image's, trusted (OrientationPDF::sideTrust: the
-// ring tells this view from the mirror image's), and `useOrientationPDF` is on (off: the
-// NoCompass baseline). A trusted density still counts only as far as it is trusted: it is
-// mixed with a flat one by 1 - sideTrust, so a ring that can hardly tell the sides apart
-// has little say, and one that cannot has none.
+// estimate's orientation or its mirror image's, and `useOrientationPDF` is on (off: the
+// NoCompass baseline).
 #pragma once
 
 #include "Framework/Representation.h"
@@ -26,13 +23,12 @@ struct CompassParameters
   // density at the orientation itself
   float orientationWindow = 1.5707964f;
   float maxCompassDeviation = 0.25f; // rad: a density peaked further from the estimate and its mirror image is ignored
-  float minSideTrust = 0.2f;         // 0..1: a density less trusted to tell the sides apart is ignored
 
   /** Shares in [0, 1], angles in [0, pi]. */
   void validate() const;
 };
 TESSERA_SERIALIZE(CompassParameters, useOrientationPDF, minInformativeness, orientationFloor, orientationWindow,
-                  maxCompassDeviation, minSideTrust)
+                  maxCompassDeviation)
 
 class CompassModel
 {
@@ -42,18 +38,14 @@ public:
   /** Whether `pdf` is evidence this frame, given the estimate if it is known. */
   bool usable(const OrientationPDF& pdf, const std::optional<Pose2f>& knownEstimate) const;
 
-  /** This frame's evidence (the density mixed with a flat one by its trust) and the weights from it. */
-  void prepare(const OrientationPDF& pdf);
+  /** This frame's weight for every orientation bin, from `density`. */
+  void prepare(const OrientationBins& density);
 
   /** The weight of a particle at `orientation` (rad), from the last prepare(). */
   float factor(float orientation) const;
 
-  /** The last prepare()'s density, mixed with a flat one as far as it is not trusted. */
-  const OrientationBins& evidence() const { return trusted; }
-
 private:
   CompassParameters parameters;
-  OrientationBins trusted{};
   OrientationBins factors{};
 };
 } // namespace tessera

@@ -14,7 +14,6 @@ void ClusterParameters::validate() const
   checkPositive("clusterRadius", clusterRadius);
   checkPositive("clusterAngle", clusterAngle);
   checkRange("keepClusterRatio", keepClusterRatio, 1.0, std::numeric_limits<float>::max());
-  checkAtLeast("confirmFrames", confirmFrames, 1);
 }
 
 ParticleClusters::ParticleClusters(const ClusterParameters& parameters)
@@ -77,7 +76,7 @@ Pose2f ParticleClusters::meanNear(const std::vector<Particle>& samples, const Po
   return mean;
 }
 
-PoseEstimate ParticleClusters::estimate(std::vector<Particle>& samples, const std::optional<Pose2f>& lastEstimate)
+PoseEstimate ParticleClusters::estimate(std::vector<Particle>& samples, const std::optional<Pose2f>& lastEstimate) const
 {
   for(Particle& particle : samples)
     particle.heading = {std::cos(particle.pose.rotation), std::sin(particle.pose.rotation)};
@@ -96,17 +95,8 @@ PoseEstimate ParticleClusters::estimate(std::vector<Particle>& samples, const st
     }
   }
   Pose2f centre = samples[best].pose;
-  if(!lastEstimate)
-    outweighed = 0;
-  else if(massNear(samples, *lastEstimate) * parameters.keepClusterRatio >= bestMass)
-  {
-    outweighed = 0;
+  if(lastEstimate && massNear(samples, *lastEstimate) * parameters.keepClusterRatio >= bestMass)
     centre = *lastEstimate;
-  }
-  else if(++outweighed < parameters.confirmFrames)
-    centre = *lastEstimate;
-  else
-    outweighed = 0;
   centre = meanNear(samples, centre, nullptr);
   PoseEstimate estimate;
   estimate.mean = meanNear(samples, centre, &estimate.covariance);

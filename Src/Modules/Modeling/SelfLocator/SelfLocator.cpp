@@ -209,7 +209,7 @@ float SelfLocator::weigh(const Observations& o, bool compass)
 {
   const ParticleFilterParameters& p = parameters->filter;
   if(compass)
-    compassModel.prepare(*orientationPDF);
+    compassModel.prepare(orientationPDF->density);
 
   std::vector<double> logLikelihoods(samples.size(), 0.0);
   double maxLog = -std::numeric_limits<double>::infinity();
@@ -275,7 +275,7 @@ void SelfLocator::believeSide(const std::optional<Pose2f>& previous, Pose2f mean
   // INITIAL, walking itself in READY, placed there in SET), so the compass may not argue:
   // a not yet learned ring turned robots at the start, and then learned the wrong side.
   if(compass && gameState->phase == GamePhase::playing)
-    side.observeCompass(compassModel.evidence(), mean.rotation);
+    side.observeCompass(orientationPDF->density, mean.rotation);
   if(side.estimateMirrored())
   {
     // The compass has outweighed what was known: the truth is the mirror image.
@@ -350,7 +350,7 @@ void SelfLocator::resample(int replaced, const Observations& o, bool compass)
   while(scratch.size() < n)
   {
     const Pose2f pose =
-        drawFromPercepts(o, field(), parameters->percepts, compass ? &compassModel.evidence() : nullptr, random);
+        drawFromPercepts(o, field(), parameters->percepts, compass ? &orientationPDF->density : nullptr, random);
     scratch.push_back({preferSide(pose, compass), 1.f});
   }
   for(Particle& particle : scratch)
