@@ -165,7 +165,8 @@ TEST_F(SceneFile, ErrorsNameFileAndKey)
   e = errorOf(R"({"location": "Attic", "backdrop": {"photo": "plain"}})");
   EXPECT_NE(e.find("key 'location'"), std::string::npos) << e;
   EXPECT_NE(e.find("Attic"), std::string::npos) << e;
-  EXPECT_NE(e.find("available: Default, "), std::string::npos) << e;
+  EXPECT_NE(e.find("available: "), std::string::npos) << e;
+  EXPECT_NE(e.find(", Default, Hall2024, "), std::string::npos) << e; // the folders, sorted
 
   e = errorOf(R"({"field": {"rules": "spl2012"}, "backdrop": {"photo": "plain"}})");
   EXPECT_NE(e.find("key 'field'"), std::string::npos) << e;
