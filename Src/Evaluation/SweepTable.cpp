@@ -168,8 +168,13 @@ std::string sweepMarkdown(const SweepTable& table, const std::string& name)
     md << "No setting has a value of the metric.\n";
   else
   {
-    md << "Best setting (by the mean over all its matches): "
-       << settingText(table.rows[static_cast<std::size_t>(table.best)].setting) << ".\n";
+    const SweepRow& best = table.rows[static_cast<std::size_t>(table.best)];
+    md << "Best setting (by the mean over all its matches): " << settingText(best.setting) << ".\n";
+    int ties = 0;
+    for(const SweepRow& row : table.rows)
+      ties += &row != &best && row.pooled.n > 0 && row.pooled.mean == best.pooled.mean ? 1 : 0;
+    if(ties > 0)
+      md << ties << " other setting(s) have the same mean: these matches do not tell them apart.\n";
     if(!table.disagrees.empty())
     {
       md << "Another setting is better in:";

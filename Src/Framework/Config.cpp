@@ -321,7 +321,9 @@ nlohmann::json Config::load(const std::string& baseName, const nlohmann::json& d
   nlohmann::json values = loadUnchanged(baseName, defaults, source);
   if(const auto it = changes.find(baseName); it != changes.end())
   {
-    values = mergeStrict(values, it->second.first, it->second.second);
+    // Checked against the defaults' kinds (a file's 5 must not make a change's 0.25 wrong), then merged over the file.
+    mergeStrict(defaults, it->second.first, it->second.second);
+    mergeInto(values, it->second.first);
     if(source)
       *source += " with " + it->second.second;
   }

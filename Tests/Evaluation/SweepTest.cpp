@@ -133,3 +133,23 @@ TEST(SweepTable, TheBestSettingIsByThePooledMeanAndDisagreeingScenesAreNamed)
   chooseBest(table);
   EXPECT_EQ(table.best, 1);
 }
+
+TEST(SweepTable, TheTableSaysWhenTheBestIsTiedOrNotBestEverywhere)
+{
+  SweepTable table;
+  table.metric = "all.correctShare";
+  table.columns = {{"Lab", "Compass"}};
+  table.rows.resize(2);
+  table.rows[0].setting = {{"SelfLocator.particles", 100}};
+  table.rows[1].setting = {{"SelfLocator.particles", 200}};
+  for(SweepRow& row : table.rows)
+  {
+    row.cells = {mean(3, 1.0)};
+    row.pooled = mean(3, 1.0);
+  }
+  chooseBest(table);
+  const std::string md = sweepMarkdown(table, "tie");
+  EXPECT_THAT(md, HasSubstr("| SelfLocator.particles = 100 **(best)** | 1 ± 0 (3) | 1 ± 0 (3) | 0 | 0 |"));
+  EXPECT_THAT(md, HasSubstr("1 other setting(s) have the same mean"));
+  EXPECT_EQ(toJson(table)["best"], nlohmann::json({{"SelfLocator.particles", 100}}));
+}

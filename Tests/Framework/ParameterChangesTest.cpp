@@ -124,7 +124,9 @@ TEST(EffectiveParameters, OnlyTheKeysThatDifferFromTheDefaults)
   // 0.1 as a file says it against the float 0.1f of a default: the same parameter.
   nlohmann::json tenth = defaults;
   tenth["gain"] = 0.1;
-  nlohmann::json defaultsTenth = nlohmann::json(EstimatorParameters{0.1f});
+  EstimatorParameters tenthGain;
+  tenthGain.gain = 0.1f;
+  const nlohmann::json defaultsTenth = nlohmann::json(tenthGain);
   EXPECT_EQ(differences(defaultsTenth, tenth), nlohmann::json::object());
   nlohmann::json values = defaults;
   values["window"] = 4;
