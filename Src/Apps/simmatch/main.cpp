@@ -239,7 +239,8 @@ int simulate(CommandLine& line)
   }
   if(o.resume)
     std::cerr << "simmatch: --resume keeps " << kept << " done matches, plays " << matches.size() << "\n";
-  const PoolRun run = o.reportOnly ? PoolRun() : playMatches(matches, o.jobs, set.duration, o.progressInterval);
+  const PoolRun run =
+      o.reportOnly || matches.empty() ? PoolRun() : playMatches(matches, o.jobs, set.duration, o.progressInterval);
 
   std::vector<CollectedMatch> collected;
   for(const CollectedMatch& c : collectMatches(set, {folder}))
