@@ -8,7 +8,7 @@ using namespace tessera;
 
 namespace
 {
-const double nan = std::numeric_limits<double>::quiet_NaN();
+const double notANumber = std::numeric_limits<double>::quiet_NaN();
 const double infinity = std::numeric_limits<double>::infinity();
 } // namespace
 
@@ -20,11 +20,11 @@ TEST(NonFinite, FiniteValuesHaveNoPath)
 
 TEST(NonFinite, ThePathLeadsFromTheOutsideIn)
 {
-  EXPECT_EQ(nonFinitePath({{"a", 1}, {"b", {1.5, nan}}}), "b[1]");
+  EXPECT_EQ(nonFinitePath({{"a", 1}, {"b", {1.5, notANumber}}}), "b[1]");
   EXPECT_EQ(nonFinitePath({{"pose", {{"rotation", -infinity}, {"translation", {0, 0}}}}}), "pose.rotation");
   EXPECT_EQ(nonFinitePath(nlohmann::json::array({{{"x", 1.0}}, {{"x", infinity}}})), "[1].x");
-  EXPECT_EQ(nonFinitePath({{"m", {{1.0, 2.0}, {3.0, nan}}}}), "m[1][1]");
-  EXPECT_EQ(nonFinitePath(nan), "(the value itself)");
+  EXPECT_EQ(nonFinitePath({{"m", {{1.0, 2.0}, {3.0, notANumber}}}}), "m[1][1]");
+  EXPECT_EQ(nonFinitePath(notANumber), "(the value itself)");
 }
 
 TEST(NonFinite, TheBlackboardNamesTheRepresentation)
@@ -32,6 +32,6 @@ TEST(NonFinite, TheBlackboardNamesTheRepresentation)
   Blackboard blackboard;
   blackboard.provide<SensorData>().reading = 2;
   EXPECT_EQ(nonFiniteOnBlackboard(blackboard), "");
-  blackboard.provide<SensorData>().reading = nan;
+  blackboard.provide<SensorData>().reading = notANumber;
   EXPECT_EQ(nonFiniteOnBlackboard(blackboard), "SensorData.reading");
 }

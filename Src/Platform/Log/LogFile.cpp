@@ -175,7 +175,7 @@ void LogReader::readHeader()
                                   : version.get<std::int64_t>() > logFormatVersion)
     throw LogError(name + ": written in log format version " + version.dump() + ", newer than this build reads (" +
                    std::to_string(logFormatVersion) + "); update Tessera");
-  if(!version.is_number_unsigned() && version.get<std::int64_t>() < 1)
+  if(version.is_number_unsigned() ? version.get<std::uint64_t>() == 0 : version.get<std::int64_t>() < 1)
     throw LogError(name + ": header \"version\" " + version.dump() + " is no log format version (1.." +
                    std::to_string(logFormatVersion) + ")");
   header_.version = version.get<int>();

@@ -188,7 +188,8 @@ TEST_F(LogFileTest, FrameOfTheWrongShapeIsCorrupted)
   }
   catch(const LogError& e)
   {
-    EXPECT_THAT(e.what(), HasSubstr("frame 0 is corrupted"));
+    EXPECT_THAT(e.what(), HasSubstr("shape.log: frame 0 (byte "));
+    EXPECT_THAT(e.what(), HasSubstr(") is corrupted"));
   }
 }
 
