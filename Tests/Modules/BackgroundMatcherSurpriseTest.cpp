@@ -44,6 +44,8 @@ void observe(Learner& run, const BackgroundWall& wall, const std::vector<ColourH
   }
 }
 
+/** Hellinger form: float rounding alone leaves up to 4e-4 between equal histograms; one
+    learning step of r = 0.05 towards the crowd (distance > 0.3) moves a tile by roughly 0.05 * 0.3 / 2. */
 float distanceToTruth(const BackgroundModel& model, const std::vector<ColourHistogram>& truth, std::size_t tile)
 {
   return bhattacharyyaDistance(model.tiles[tile].histogram, truth[tile]);
@@ -63,7 +65,7 @@ TEST(BackgroundSurprise, CrowdThatLeavesIsNotLearnedALastingChangeIs)
   Learner gated{learnedModel(wall, background), {}};
   observe(gated, wall, background, &people, 0.0, 60.0, parameters); // a minute of a crowd
   for(std::size_t i = 0; i < 8; ++i)
-    EXPECT_LT(distanceToTruth(gated.model, background, i), 1e-4f) << "tile " << i;
+    EXPECT_LT(distanceToTruth(gated.model, background, i), 1e-3f) << "tile " << i;
   observe(gated, wall, background, nullptr, 60.0, 70.0, parameters); // gone again: the stretch ends
   for(std::size_t i = 0; i < 8; ++i)
     EXPECT_LT(gated.surprisedSince[i], 0.0);
@@ -73,13 +75,13 @@ TEST(BackgroundSurprise, CrowdThatLeavesIsNotLearnedALastingChangeIs)
   // half-way, then r = 0.05 for 90 more) 0.5 * 0.95^90 = 0.5 % of the way is left.
   observe(gated, wall, background, &people, 70.0, 190.0, parameters);
   for(std::size_t i = 0; i < 8; ++i)
-    EXPECT_LT(distanceToTruth(gated.model, background, i), 1e-4f) << "tile " << i;
+    EXPECT_LT(distanceToTruth(gated.model, background, i), 1e-3f) << "tile " << i;
   observe(gated, wall, background, &people, 190.0, 200.0, parameters);
   for(std::size_t i = 0; i < 8; ++i)
     EXPECT_LT(distanceToTruth(gated.model, people, i), 0.05f) << "tile " << i;
   // The unoccluded tiles stay what they were throughout.
   for(std::size_t i = 8; i < background.size(); ++i)
-    EXPECT_LT(distanceToTruth(gated.model, background, i), 1e-4f);
+    EXPECT_LT(distanceToTruth(gated.model, background, i), 1e-3f);
 
   // Without the gate a minute of the crowd is learned as the background.
   Learner plain{learnedModel(wall, background), {}};

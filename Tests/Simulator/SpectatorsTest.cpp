@@ -150,7 +150,8 @@ TEST(Spectators, SceneKeysAreCheckedStrictly)
             std::string::npos);
   EXPECT_NE(error(R"("people": {"crowds": [{"behind": 2}]},)").find("people.crowds[0].behind"), std::string::npos);
   EXPECT_NE(error(R"("people": {"distance": 6},)").find("people.distance"), std::string::npos); // beyond the backdrop
-  EXPECT_NE(error(R"("camera": {"reactionTme": 1},)").find("camera.reactionTme"), std::string::npos);
+  EXPECT_NE(error(R"("camera": {"reactionTme": 1},)").find("key 'camera': unknown key 'reactionTme'"),
+            std::string::npos);
   EXPECT_NE(error(R"("light": {"changes": [{"at": 3}]},)").find("light.changes[0]"), std::string::npos);
   EXPECT_NE(error(R"("light": {"changes": [{"at": 3, "from": 2, "brightness": 1.2}]},)").find("light.changes[0].at"),
             std::string::npos);
