@@ -24,11 +24,11 @@ gc::State stateOf(GamePhase phase)
   }
 }
 
-gc::Penalty penaltyOf(const std::string& reason)
+gc::Penalty penaltyOf(RefereeDetail reason)
 {
-  if(reason == "leaving the field")
+  if(reason == RefereeDetail::leavingTheField)
     return gc::Penalty::leavingTheField;
-  if(reason == "illegal defender")
+  if(reason == RefereeDetail::illegalDefender)
     return gc::Penalty::illegalPosition;
   return gc::Penalty::playerPushing; // the random calls: the referee's judgement
 }
