@@ -103,8 +103,10 @@ endforeach()
 
 # The soak's short version (Make/soak.sh: 5 simulated minutes of Hall2024, 5 a team, ambiguity
 # events, every blackboard checked for NaN each frame, memory sampled). Long on a loaded machine:
-# `ctest -L soak` runs it alone, `ctest -LE soak` everything else.
-if(NOT TESSERA_ROBOT_ONLY)
+# `ctest -L soak` runs it alone, `ctest -LE soak` everything else. Ten robots play at about
+# half real time on 2 idle cores, so it is registered only with -DTESSERA_SOAK_TEST=ON.
+option(TESSERA_SOAK_TEST "Register the 5-minute soak (Soak.FiveMinutes) with CTest" OFF)
+if(TESSERA_SOAK_TEST AND NOT TESSERA_ROBOT_ONLY)
   add_test(NAME Soak.FiveMinutes COMMAND ${CMAKE_SOURCE_DIR}/Make/soak.sh 5 ${CMAKE_BINARY_DIR}/Testing/Soak 5
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(Soak.FiveMinutes PROPERTIES LABELS soak TIMEOUT 5400
