@@ -59,14 +59,14 @@ TEST(SimulatedGameController, ItsPacketsSayWhatTheRefereeDecided)
   EXPECT_EQ(d.secsRemaining, 117); // 116.5 rounded up
   EXPECT_EQ(d.packetNumber, 1);    // the second packet
 
-  referee.penalize(1, "leaving the field");
+  referee.penalize(1, RefereeDetail::leavingTheField);
   runUntil(world, referee, 14.0);
   d = decoded(controller);
   EXPECT_EQ(d.teams[0].players[1].penalty, gc::Penalty::leavingTheField);
   EXPECT_EQ(d.teams[0].players[1].secsTillUnpenalised, 20); // 30 s from 3.5 s: 19.5 s left at 14 s
-  referee.penalize(3, "illegal defender");
+  referee.penalize(3, RefereeDetail::illegalDefender);
   EXPECT_EQ(decoded(controller).teams[1].players[2].penalty, gc::Penalty::illegalPosition);
-  referee.penalize(0, "illegal (random)");
+  referee.penalize(0, RefereeDetail::illegalRandom);
   EXPECT_EQ(decoded(controller).teams[0].players[0].penalty, gc::Penalty::playerPushing);
   EXPECT_EQ(decoded(controller).teams[0].players[0].secsTillUnpenalised, 30);
 }
