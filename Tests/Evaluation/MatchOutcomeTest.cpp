@@ -17,7 +17,7 @@ TEST(MatchOutcome, ReadBackAsWrittenWithNaNForNull)
   o.teams[0].goals = 1;
   o.teams[0].statistics.correctShare = 0.75; // the others have no data: NaN
   o.robots.push_back({1, 2, 1, o.teams[0].statistics});
-  o.events.push_back({RefereeEventType::goal, 12.5, 12.5, 0, 1, 2, "goal", 1, 11.0, true});
+  o.events.push_back({RefereeEventType::goal, 12.5, 12.5, 0, 1, 2, RefereeDetail::goal, 1, 11.0, true});
   const std::filesystem::path file = std::filesystem::temp_directory_path() / "tessera-match-outcome.json";
   writeJsonFile(file, o);
   const MatchOutcome read = readMatchOutcome(file);

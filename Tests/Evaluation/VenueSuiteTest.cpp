@@ -59,7 +59,8 @@ TEST(VenueSuite, SpansBothRuleSetsAndEveryBackdropShapeOnDifferentPanoramas)
 {
   const VenueSuite suite = loadSuite(suiteFile);
   EXPECT_GE(suite.venues.size(), 8u);
-  std::set<std::string> photos, goals;
+  std::set<std::string> photos;
+  std::set<GoalColour> goals;
   std::set<BackdropShape> shapes;
   for(const SuiteVenue& v : suite.venues)
   {
@@ -71,7 +72,7 @@ TEST(VenueSuite, SpansBothRuleSetsAndEveryBackdropShapeOnDifferentPanoramas)
     goals.insert(scene.field.goalColour);
   }
   EXPECT_EQ(shapes.size(), 3u);
-  EXPECT_EQ(goals, (std::set<std::string>{"white", "yellow"}));
+  EXPECT_EQ(goals, (std::set<GoalColour>{GoalColour::white, GoalColour::yellow}));
 }
 
 TEST(VenueSuite, EachVenuesWallStandsWhereItsBackdropIs)
@@ -144,7 +145,7 @@ MatchOutcome match(std::uint32_t seed, double correct, int kidnaps, int kidnapsR
   {
     RecoveryOutcome r;
     r.type = DisturbanceType::mirrorKidnap;
-    r.outcome = k < kidnapsRecovered ? "recovered" : "not recovered";
+    r.outcome = k < kidnapsRecovered ? Recovery::recovered : Recovery::notRecovered;
     r.recoveryTime = k < kidnapsRecovered ? 4.0 : -1.0;
     m.all.statistics.recoveries.push_back(r);
   }
