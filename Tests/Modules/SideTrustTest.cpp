@@ -4,6 +4,7 @@
 // is ignored, and a trusted one mixed with a flat one by its trust.
 #include "Modules/Modeling/BackgroundMatcher/SideTrust.h"
 #include "BackgroundMatcherScene.h"
+#include "Framework/ConfigError.h"
 #include "Modules/Modeling/SelfLocator/CompassModel.h"
 
 #include <gtest/gtest.h>
