@@ -2,6 +2,8 @@
 // --help prints the usage on standard output and exits 0, --version prints the revision,
 // a bad option, value or input exits 2 with a message naming it, outputs that differ from
 // regression expectations exit 1. And logtool's images against simshot's renderings.
+#include "AppRun.h"
+
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
@@ -22,6 +24,9 @@
 
 namespace
 {
+using tessera::apptest::readText;
+using tessera::apptest::Result;
+
 const std::filesystem::path bin = TESSERA_BINARY_DIR "/bin";
 const std::string logs = TESSERA_SOURCE_DIR "/Tests/Regression/Logs/";
 
@@ -34,47 +39,14 @@ std::vector<std::string> apps()
   return names;
 }
 
-std::string readText(const std::filesystem::path& file)
-{
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-/** A folder of its own for each test, removed at its end. */
-class Apps : public testing::Test
+class Apps : public tessera::apptest::FolderTest
 {
 protected:
-  void SetUp() override
-  {
-    folder = std::filesystem::temp_directory_path() / ("tessera-apps-" + std::to_string(std::random_device{}()));
-    std::filesystem::create_directories(folder);
-  }
-  void TearDown() override { std::filesystem::remove_all(folder); }
-
-  struct Result
-  {
-    int status = -1;
-    std::string out, err;
-  };
-
-  /** Runs `app arguments` in the source folder (the apps find ./Config and ./Scenes there), `input` its stdin. */
+  /** Runs `app arguments` in the source folder, `input` its stdin. */
   Result run(const std::string& app, const std::string& arguments, const std::string& input = "") const
   {
-    const std::filesystem::path out = folder / "stdout.txt", err = folder / "stderr.txt", in = folder / "stdin.txt";
-    std::ofstream(in) << input;
-    const std::string command = "cd " TESSERA_SOURCE_DIR " && " + (bin / app).string() + " " + arguments + " >" +
-                                out.string() + " 2>" + err.string() + " <" + in.string();
-    const int status = std::system(command.c_str());
-    Result result;
-    result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = readText(out);
-    result.err = readText(err);
-    return result;
+    return runCommand((bin / app).string() + " " + arguments, input);
   }
-
-  std::filesystem::path folder;
 };
 
 TEST_F(Apps, HelpPrintsTheUsageOnStandardOutputAndExitsZero)

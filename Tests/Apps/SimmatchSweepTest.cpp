@@ -1,5 +1,7 @@
 // simmatch ready for sweeps, on the built executable: --set errors, shards merged into the
 // unsharded report, --resume, a failed match among others, and the CPUs from affinity and Slurm.
+#include "AppRun.h"
+
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
@@ -17,48 +19,26 @@
 #ifdef TESSERA_WITH_SIMULATOR
 namespace
 {
+using tessera::apptest::readText;
+using tessera::apptest::Result;
+
 const std::filesystem::path simmatch = TESSERA_BINARY_DIR "/bin/simmatch";
 // Short matches of one robot a team: enough to have outcomes, quick to play.
 const std::string shortMatches = " --duration 2 --players 1 --scenario Compass";
-
-std::string readText(const std::filesystem::path& file)
-{
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 nlohmann::json readJson(const std::filesystem::path& file)
 {
   return nlohmann::json::parse(readText(file));
 }
 
-class SimmatchSweep : public testing::Test
+class SimmatchSweep : public tessera::apptest::FolderTest
 {
 protected:
-  void SetUp() override
-  {
-    folder = std::filesystem::temp_directory_path() / ("tessera-sweepapp-" + std::to_string(std::random_device{}()));
-    std::filesystem::create_directories(folder);
-  }
-  void TearDown() override { std::filesystem::remove_all(folder); }
-
-  struct Result
-  {
-    int status = -1;
-    std::string out, err;
-  };
   /** `prefix simmatch arguments` in the source folder. */
   Result run(const std::string& arguments, const std::string& prefix = "") const
   {
-    const std::filesystem::path out = folder / "stdout.txt", err = folder / "stderr.txt";
-    const std::string command = "cd " TESSERA_SOURCE_DIR " && " + prefix + " " + simmatch.string() + " " + arguments +
-                                " >" + out.string() + " 2>" + err.string() + " </dev/null";
-    const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readText(out), readText(err)};
+    return runCommand(prefix + " " + simmatch.string() + " " + arguments);
   }
-  std::filesystem::path folder;
 };
 } // namespace
 

@@ -4,6 +4,8 @@
 // warns of a bad packet, and sends its RoboCupGameControlReturnData (version 4) to the port it
 // was told, where this test, as the GameController, receives it and reads it by the header's
 // offsets. Ports are picked free by the system, so that tests running side by side do not meet.
+#include "AppRun.h"
+
 #include <gtest/gtest.h>
 
 #include <arpa/inet.h>
@@ -97,13 +99,7 @@ float floatAt(const std::vector<std::uint8_t>& b, std::size_t at)
   return value;
 }
 
-std::string readText(const std::filesystem::path& file)
-{
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using tessera::apptest::readText;
 } // namespace
 
 TEST(TesseraGameController, TheRobotHearsTheGameControllerOnLoopbackAndAnswersIt)

@@ -53,6 +53,20 @@ void setInputs(Cycle& cycle)
   // Tile 8: [0, 20) x [20, 40): all white, 400 pixels.
   tiles.tiles = {rectangleTile(7, 16.f, 0.f, 48.f, 10.f), rectangleTile(8, 0.f, 20.f, 20.f, 40.f)};
 }
+
+/** The ConfigError that loading these parameters gives, or "no error". */
+std::string loadError(const nlohmann::json& parameters)
+{
+  try
+  {
+    makeCycle(parameters);
+  }
+  catch(const ConfigError& e)
+  {
+    return e.what();
+  }
+  return "no error";
+}
 } // namespace
 
 TEST(HistogramProvider, CountsOfTwoTilesByHand)
@@ -101,44 +115,20 @@ TEST(HistogramProvider, NothingValidWithoutValidTilesOrForAnotherCamera)
 
 TEST(HistogramProvider, BadParametersNameTheParameter)
 {
-  const auto message = [](const nlohmann::json& parameters)
-  {
-    try
-    {
-      makeCycle(parameters);
-    }
-    catch(const ConfigError& e)
-    {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_NE(message({{"pixelStep", 0}}).find("'pixelStep'"), std::string::npos);
-  EXPECT_NE(message({{"thresholds", {{"middleLayerMinY", 200}, {"lightLayerMinY", 100}}}}).find("lightLayerMinY"),
+  EXPECT_NE(loadError({{"pixelStep", 0}}).find("'pixelStep'"), std::string::npos);
+  EXPECT_NE(loadError({{"thresholds", {{"middleLayerMinY", 200}, {"lightLayerMinY", 100}}}}).find("lightLayerMinY"),
             std::string::npos);
 }
 
 TEST(HistogramProvider, AStepThatDoesNotFitOrSamplesNothingIsAnError)
 {
-  const auto message = [](const nlohmann::json& parameters)
-  {
-    try
-    {
-      makeCycle(parameters);
-    }
-    catch(const ConfigError& e)
-    {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   // 2^32 + 1 would wrap to a step of 1 in an int; 10^9 would leave every tile empty.
-  EXPECT_NE(message({{"pixelStep", 4294967297u}}).find("key 'pixelStep': expected an integer in"), std::string::npos)
-      << message({{"pixelStep", 4294967297u}});
-  EXPECT_NE(message({{"pixelStep", 1000000000}}).find("key 'pixelStep': must be an integer in [1, 64]"),
+  EXPECT_NE(loadError({{"pixelStep", 4294967297u}}).find("key 'pixelStep': expected an integer in"), std::string::npos)
+      << loadError({{"pixelStep", 4294967297u}});
+  EXPECT_NE(loadError({{"pixelStep", 1000000000}}).find("key 'pixelStep': must be an integer in [1, 64]"),
             std::string::npos)
-      << message({{"pixelStep", 1000000000}});
-  EXPECT_NE(message({{"pixelStep", 2.5}}).find("'pixelStep'"), std::string::npos);
+      << loadError({{"pixelStep", 1000000000}});
+  EXPECT_NE(loadError({{"pixelStep", 2.5}}).find("'pixelStep'"), std::string::npos);
 }
 
 TEST(HistogramProvider, TilesOfWhichNoPixelWasSampledAreNoMeasurement)
