@@ -46,6 +46,9 @@ TEST(SelfLocatorParameters, TheFileIsOneFlatObjectWithEveryKeyOnce)
                                      "flipBelow",
                                      "knownSideConfidence",
                                      "maxSideConfidence",
+                                     "moveScale",
+                                     "metresPerRadian",
+                                     "teleportProbability",
                                      "alphaSlow",
                                      "alphaFast",
                                      "resetRatio",
@@ -56,9 +59,10 @@ TEST(SelfLocatorParameters, TheFileIsOneFlatObjectWithEveryKeyOnce)
                                      "clusterRadius",
                                      "clusterAngle",
                                      "keepClusterRatio",
+                                     "confirmTime",
                                      "validityRate",
                                      "minValidity"};
-  ASSERT_EQ(format.size(), 44u);
+  ASSERT_EQ(format.size(), 48u);
   const SelfLocatorParameters defaults;
   const nlohmann::json flat = defaults;
   std::set<std::string> keys;
