@@ -72,8 +72,9 @@ Config compassConfig(const CompassEvaluationSetup& setup, const std::string& loc
     throw ConfigError((setup.configRoot / "Locations" / location).string() +
                       ": no such location (available: " + folderNames(setup.configRoot / "Locations") + ")");
   Config config = Config::fromRoot(setup.configRoot, {"Default", location, "Default"});
-  // The ring starts empty and stays in memory: what is judged is what this run learned.
-  config.setOverride("backgroundMatcher", {{"loadModel", false}, {"saveModel", false}});
+  // The ring starts empty and stays in memory: what is judged is what this run learned. It
+  // learns at true poses, so nothing is in dispute while the young ring errs (disputeTime).
+  config.setOverride("backgroundMatcher", {{"loadModel", false}, {"saveModel", false}, {"disputeTime", 0.f}});
   if(!setup.wall.is_null())
     config.setOverride("backgroundWallProvider", setup.wall);
   return config;

@@ -29,6 +29,7 @@ void BackgroundMatcherParameters::validate() const
   checkNonNegative("minInformativeness", minInformativeness);
   checkRange("maxMirroredProbability", maxMirroredProbability, 0.f, 1.f);
   checkNonNegative("maxPeakDeviation", maxPeakDeviation);
+  checkNonNegative("disputeTime", disputeTime);
   checkNonNegative("surpriseDistance", surpriseDistance);
   checkNonNegative("lastingAfter", lastingAfter);
   checkNonNegative("saveInterval", saveInterval);
@@ -443,7 +444,7 @@ bool BackgroundMatcher::mayLearn() const
          tileHistograms->histograms.size() == backgroundTiles->tiles.size() && robotPose->isValid &&
          robotPose->validity >= parameters->minPoseValidity &&
          sideConfidence->confidence >= parameters->minSideConfidence &&
-         !contradictsPose(*orientationPDF, backgroundTiles->robotPose.rotation, *parameters);
+         (!lastContradiction || frameInfo->time - *lastContradiction >= parameters->disputeTime);
 }
 
 void BackgroundMatcher::update()
@@ -455,6 +456,8 @@ void BackgroundMatcher::update()
                              " x " + std::to_string(backgroundWall->columns) + " tiles)");
 
   *orientationPDF = matchBackground(model, *backgroundWall, *backgroundTiles, *tileHistograms, *parameters);
+  if(contradictsPose(*orientationPDF, backgroundTiles->robotPose.rotation, *parameters))
+    lastContradiction = frameInfo->time;
   if(mayLearn())
   {
     learnBackground(model, *backgroundTiles, *tileHistograms, frameInfo->time, *parameters, &surprisedSince);
