@@ -117,8 +117,12 @@ if(NOT TESSERA_ROBOT_ONLY)
   tessera_library(TesseraSimulator Src/Simulator TesseraTools
                   PkgConfig::ODE PkgConfig::OSMESA opencv_core opencv_imgproc opencv_imgcodecs)
   tessera_library(TesseraPlatformSim Src/Platform/Sim TesseraSimulator)
+  # Camera images and their table into logs (logimport), with OpenCV's JPEG and PNG.
+  tessera_library(TesseraPlatformImport Src/Platform/Import TesseraPlatformNao TesseraPlatformLog
+                  opencv_core opencv_imgproc opencv_imgcodecs)
   # Matches run every robot's module graph, so evaluation is where the modules are linked.
-  tessera_library(TesseraEvaluation Src/Evaluation TesseraPlatformSim TesseraPlatformLog TesseraModules)
+  tessera_library(TesseraEvaluation Src/Evaluation TesseraPlatformSim TesseraPlatformLog TesseraPlatformImport
+                  TesseraModules)
   include(ViewerAssets) # report.html's page and plotting library, built into TesseraEvaluation
 endif()
 

@@ -28,6 +28,7 @@ tessera_test(Platform/Nao TesseraPlatformNao TesseraModules)
 if(NOT TESSERA_ROBOT_ONLY)
   tessera_test(Simulator TesseraSimulator)
   tessera_test(Platform/Sim TesseraEvaluation)
+  tessera_test(Platform/Import TesseraPlatformImport TesseraModules)
   tessera_test(Evaluation TesseraEvaluation)
   # The match viewer in headless Chromium: a short simmatch run's report.html; the screenshot is
   # Testing/Viewer/screenshot.png of the build folder. Skipped (77) only where there is no Chromium.
@@ -48,7 +49,7 @@ endif()
 # The apps' command-line convention, checked on the built executables.
 set(apps tessera tessera-graph replay)
 if(NOT TESSERA_ROBOT_ONLY)
-  list(APPEND apps logtool simshot simmatch simsweep simrecord tiledebug perceptiondebug compasseval suitereport)
+  list(APPEND apps logtool logimport simshot simmatch simsweep simrecord tiledebug perceptiondebug compasseval suitereport)
 endif()
 tessera_test(Apps nlohmann_json::nlohmann_json)
 list(JOIN apps "," app_list)

@@ -66,19 +66,6 @@ ModulesConfig compassModules()
                         {"BackgroundModel", "BackgroundMatcher"}}};
 }
 
-Config compassConfig(const CompassEvaluationSetup& setup, const std::string& location)
-{
-  if(!std::filesystem::is_directory(setup.configRoot / "Locations" / location))
-    throw ConfigError((setup.configRoot / "Locations" / location).string() +
-                      ": no such location (available: " + folderNames(setup.configRoot / "Locations") + ")");
-  Config config = Config::fromRoot(setup.configRoot, {"Default", location, "Default"});
-  // The ring starts empty and stays in memory: what is judged is what this run learned.
-  config.setOverride("backgroundMatcher", {{"loadModel", false}, {"saveModel", false}});
-  if(!setup.wall.is_null())
-    config.setOverride("backgroundWallProvider", setup.wall);
-  return config;
-}
-
 /** One upper-camera frame with the robot at `truth` (global frame) and its head at `yaw`, believing `estimate`. */
 const OrientationPDF& frame(PerceptionRig& rig, const Pose2f& truth, float yaw, const Pose2f& estimate,
                             float sideConfidence)
@@ -120,24 +107,42 @@ struct BeliefTally
 };
 } // namespace
 
+Config compassConfig(const std::filesystem::path& configRoot, const ConfigSelection& selection,
+                     const nlohmann::json& wall)
+{
+  if(!std::filesystem::is_directory(configRoot / "Locations" / selection.location))
+    throw ConfigError((configRoot / "Locations" / selection.location).string() +
+                      ": no such location (available: " + folderNames(configRoot / "Locations") + ")");
+  Config config = Config::fromRoot(configRoot, selection);
+  // The ring starts empty and stays in memory: what is judged is what this run learned.
+  config.setOverride("backgroundMatcher", {{"loadModel", false}, {"saveModel", false}});
+  if(!wall.is_null())
+    config.setOverride("backgroundWallProvider", wall);
+  return config;
+}
+
+nlohmann::json wallParameters(const Config& config, const nlohmann::json& wall)
+{
+  if(!wall.is_null())
+    return wall;
+  if(const auto file = config.find("backgroundWallProvider.json"))
+    return readJsonFile(*file);
+  return nlohmann::json::object(); // BackgroundWallProvider's defaults
+}
+
 CompassEvaluation evaluateCompass(const CompassEvaluationSetup& setup)
 {
   setup.validate();
   Scene scene = loadScene(setup.scene, {}, setup.configRoot);
   const std::string location = setup.location.empty() ? scene.location : setup.location;
   const float length = scene.field.fieldLength, width = scene.field.fieldWidth;
-  PerceptionRig rig(std::move(scene), compassConfig(setup, location), setup.team, setup.number, compassModules());
+  const Config config = compassConfig(setup.configRoot, {"Default", location, "Default"}, setup.wall);
+  PerceptionRig rig(std::move(scene), config, setup.team, setup.number, compassModules());
 
   CompassEvaluation e;
   e.scene = rig.scene.name;
   e.location = location;
-  if(!setup.wall.is_null())
-    e.wall = setup.wall;
-  else if(const auto file =
-              Config::fromRoot(setup.configRoot, {"Default", location, "Default"}).find("backgroundWallProvider.json"))
-    e.wall = readJsonFile(*file);
-  else
-    e.wall = nlohmann::json::object(); // BackgroundWallProvider's defaults
+  e.wall = wallParameters(config, setup.wall);
   e.poses = setup.poses;
 
   // Learning at known poses: the body turning in equal steps, the head looking ahead and to the sides.

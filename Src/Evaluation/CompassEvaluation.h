@@ -7,6 +7,7 @@
 #pragma once
 
 #include "Evaluation/MatchStatistics.h"
+#include "Framework/Config.h"
 #include "Libs/Math/Pose2f.h"
 
 #include <cstdint>
@@ -62,6 +63,16 @@ TESSERA_SERIALIZE(CompassEvaluation, scene, location, wall, learnedTiles, ringTi
 
 /** The field centre and, at a quarter of the length and a fifth of the width from it, four places round it (m). */
 std::vector<Eigen::Vector2f> learningGrid(float fieldLength, float fieldWidth);
+
+/**
+ * The configuration a compass evaluation runs: `selection` under `configRoot` (an unknown
+ * location is an error listing them), the ring starting empty and never saved, `wall` (if not
+ * null) over backgroundWallProvider.json.
+ */
+Config compassConfig(const std::filesystem::path& configRoot, const ConfigSelection& selection,
+                     const nlohmann::json& wall);
+/** The wall's parameters `config` runs with: `wall` if not null, else its backgroundWallProvider.json. */
+nlohmann::json wallParameters(const Config& config, const nlohmann::json& wall);
 
 /** Learns, then judges; an error naming the key for a bad setup, the file for a bad scene or location. */
 CompassEvaluation evaluateCompass(const CompassEvaluationSetup& setup);

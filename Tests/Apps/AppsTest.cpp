@@ -240,3 +240,17 @@ TEST_F(Apps, LogtoolImagesHaveTheColoursSimshotRenders)
 }
 #endif
 } // namespace
+
+#ifdef TESSERA_WITH_SIMULATOR
+TEST_F(Apps, LogimportNamesTheLineAndColumnOfAMalformedTableAndWritesNothing)
+{
+  std::ofstream(folder / "images.csv")
+      << "image,time,x,y,heading,head_yaw,head_pitch,torso_roll,torso_pitch,camera,nao\n"
+      << "a.png,0,1,2,0,0,0,0,0,upper,V9\n";
+  const Result result = run("logimport", (folder / "images.csv").string() + " --out " + (folder / "out.log").string());
+  EXPECT_EQ(result.status, 2);
+  EXPECT_EQ(result.err, "logimport: " + (folder / "images.csv").string() +
+                            ":2: column 'nao' (11): 'V9' is none of \"V4\", \"V5\", \"V6\"\n");
+  EXPECT_FALSE(std::filesystem::exists(folder / "out.log"));
+}
+#endif

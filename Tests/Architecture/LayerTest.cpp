@@ -35,10 +35,12 @@ const std::map<std::string, std::set<std::string>>& allowedIncludes()
     r["Platform/Log"].insert("Platform/Log");
     r["Platform/Nao"] = r["Platform/Log"];
     r["Platform/Nao"].insert("Platform/Nao");
+    r["Platform/Import"] = r["Platform/Nao"];
+    r["Platform/Import"].insert("Platform/Import");
     r["Platform/Sim"] = r["Simulator"];
     r["Platform/Sim"].insert("Platform/Sim");
-    r["Evaluation"] = {"Framework", "Libs",         "Representations", "Tools",        "Modules",
-                       "Simulator", "Platform/Log", "Platform/Nao",    "Platform/Sim", "Evaluation"};
+    r["Evaluation"] = {"Framework",    "Libs",         "Representations", "Tools",           "Modules",   "Simulator",
+                       "Platform/Log", "Platform/Nao", "Platform/Sim",    "Platform/Import", "Evaluation"};
     r["Apps"] = r["Evaluation"];
     r["Apps"].insert("Apps");
     return r;

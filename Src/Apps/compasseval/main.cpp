@@ -1,7 +1,9 @@
 // compasseval: the background compass on rendered frames of a scene (Evaluation/CompassEvaluation.h):
 // learns the ring at a grid of known poses, then judges its density at random poses with random
-// head yaw, with the belief right, turned and mirrored.
+// head yaw, with the belief right, turned and mirrored. With --log, on a log's images instead,
+// cross-validated (Evaluation/LogCompassEvaluation.h).
 #include "Evaluation/CompassEvaluation.h"
+#include "Evaluation/LogCompassEvaluation.h"
 #include "Evaluation/MatchReport.h"
 #include "Framework/App.h"
 #include "Framework/Config.h"
@@ -28,7 +30,17 @@ const char* usage =
     "  --turn       rad, the turned belief is off by up to this either way (default 0.785)\n"
     "  --head-yaw   rad, head yaw uniform within this either way (default 1.5)\n"
     "  --min-tiles  frames seeing fewer tiles are not judged (default 4)\n"
-    "  --out        also writes every number as JSON to FILE\n";
+    "  --out        also writes every number as JSON to FILE\n"
+    "\n"
+    "usage: compasseval --log LOG [--folds K] [--robot R] [--location L] [--wall JSON|FILE] [--min-tiles N]\n"
+    "                   [--config DIR] [--out FILE]\n"
+    "The compass on the images of a log (e.g. logimport's): K folds of consecutive images; each fold's\n"
+    "images are judged by a ring learned from the others' at their true poses (GroundTruthRobotPose, else\n"
+    "the logged RobotPose). Prints each image's peak error, whether the mirror image is rejected and how\n"
+    "many tiles it saw, then the shares within 10 and 20 deg and of mirror rejection with their spread\n"
+    "over the folds.\n"
+    "  --folds      K >= 2 (default 5; capped at the number of images), 0: leave one out\n"
+    "  --robot, --location  Config/Robots/<R>, Config/Locations/<L> (default: what the log's header says)\n";
 
 nlohmann::json wallOption(const std::string& text)
 {
@@ -39,8 +51,36 @@ nlohmann::json wallOption(const std::string& text)
   return readJsonFile(text);
 }
 
+/** Prints `text` and, if `out` names a file, writes `numbers` there. */
+int report(const std::string& text, const nlohmann::json& numbers, const std::string& out)
+{
+  std::cout << text;
+  if(!out.empty())
+    writeJsonFile(out, numbers);
+  return exitSuccess;
+}
+
+int evaluateLog(CommandLine& line, const std::string& log)
+{
+  LogCompassSetup setup;
+  setup.log = log;
+  setup.folds = line.count("--folds", setup.folds, 0);
+  setup.robot = line.value("--robot", "");
+  setup.location = line.value("--location", "");
+  if(const auto wall = line.option("--wall"))
+    setup.wall = wallOption(*wall);
+  setup.minTiles = line.count("--min-tiles", setup.minTiles, 1);
+  setup.configRoot = line.value("--config", setup.configRoot.string());
+  const std::string out = line.value("--out", "");
+  line.positional(0, 0);
+  const LogCompassEvaluation e = evaluateCompassOnLog(setup);
+  return report(logCompassEvaluationText(e), e, out);
+}
+
 int evaluate(CommandLine& line)
 {
+  if(const auto log = line.option("--log"))
+    return evaluateLog(line, *log);
   CompassEvaluationSetup setup;
   setup.scene = line.value("--scene", setup.scene.string());
   setup.location = line.value("--location", "");
@@ -71,10 +111,7 @@ int evaluate(CommandLine& line)
   line.positional(0, 0);
 
   const CompassEvaluation e = evaluateCompass(setup);
-  std::cout << compassEvaluationText(e);
-  if(!out.empty())
-    writeJsonFile(out, e);
-  return exitSuccess;
+  return report(compassEvaluationText(e), e, out);
 }
 } // namespace
 

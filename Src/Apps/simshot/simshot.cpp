@@ -2,6 +2,8 @@
 // field from above, to PNG. The robot is a scene robot (--player TEAM:NUMBER), optionally
 // moved (--pose X Y ROTATION, global frame, m and rad) and with its head turned
 // (--head YAW PITCH, rad); --time T simulates T seconds first (backdrop changes, rolling ball).
+// With --images DIR it takes pictures at random poses instead, in the layout logimport reads.
+#include "Evaluation/RenderedImageSet.h"
 #include "Framework/App.h"
 #include "Framework/Config.h"
 #include "Representations/Infrastructure/CameraInfo.h"
@@ -25,7 +27,36 @@ namespace
 const char* usage = "usage: simshot [--config DIR] SCENE.json [--player TEAM:NUMBER] [--pose X Y ROTATION]\n"
                     "               [--head YAW PITCH] [--time SECONDS] [--out DIR] [--overview WIDTHxHEIGHT]\n"
                     "               [--robot R] [--location L] [--scenario S]  (location default: the scene's)\n"
-                    "Writes DIR/upper.png, DIR/lower.png and DIR/overview.png (DIR defaults to .).\n";
+                    "Writes DIR/upper.png, DIR/lower.png and DIR/overview.png (DIR defaults to .).\n"
+                    "\n"
+                    "usage: simshot [--config DIR] SCENE.json --images DIR [--poses N] [--seed S] [--head-yaw RAD]\n"
+                    "               [--format jpg|png] [--jpeg-quality Q] [--log LOG] [--player TEAM:NUMBER]\n"
+                    "               [--robot R] [--location L]\n"
+                    "Takes N (default 100) upper-camera pictures at random poses on the field (seed S, default 1),\n"
+                    "head yaw uniform within +-RAD (default 1.5), and writes them with DIR/images.csv, the table\n"
+                    "logimport reads (true poses; the NAO version V6 with --robot V6, else V5). JPEG at quality Q\n"
+                    "(default 90) or PNG; --log also writes the same frames as the simulator delivers them.\n";
+
+int shootImageSet(CommandLine& line, const std::string& folder)
+{
+  RenderedImageSetSetup setup;
+  setup.config = ConfigOptions::take(line.arguments());
+  const RobotPlacement placement = RobotPlacement::takePlayer(line);
+  setup.team = placement.team;
+  setup.number = placement.number;
+  setup.folder = folder;
+  setup.poses = line.count("--poses", setup.poses, 1);
+  setup.seed = static_cast<std::uint32_t>(line.count("--seed", static_cast<int>(setup.seed), 0));
+  setup.headYawRange = static_cast<float>(line.number("--head-yaw", setup.headYawRange));
+  setup.format = line.choice("--format", {"jpg", "png"}, setup.format);
+  setup.jpegQuality = line.count("--jpeg-quality", setup.jpegQuality, 1);
+  setup.log = line.value("--log", "");
+  setup.scene = line.positional(1, 1).front();
+  const int pictures = writeRenderedImageSet(setup);
+  std::cout << "simshot: " << pictures << " pictures and images.csv written to " << folder
+            << (setup.log.empty() ? "" : ", the rendered frames to " + setup.log.string()) << "\n";
+  return exitSuccess;
+}
 
 void writePng(const std::filesystem::path& file, int width, int height, const std::vector<std::uint8_t>& rgb)
 {
@@ -39,6 +70,8 @@ void writePng(const std::filesystem::path& file, int width, int height, const st
 
 int shoot(CommandLine& line)
 {
+  if(const auto folder = line.option("--images"))
+    return shootImageSet(line, *folder);
   const ConfigOptions options = ConfigOptions::take(line.arguments());
   const RobotPlacement placement = RobotPlacement::take(line);
   const double time = line.number("--time", 0.0);

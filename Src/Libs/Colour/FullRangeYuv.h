@@ -1,6 +1,7 @@
-// The NAO camera's colour space, BT.601 full range (JPEG's YCbCr), both ways: the simulator
-// encodes what it renders with it, the tools decode images with it to show them. (OpenCV's
-// YUV conversions are BT.601 video range, Y 16..235: they would stretch the contrast.)
+// The NAO camera's colour space, BT.601 full range (JPEG's YCbCr, as JFIF defines it), both
+// ways: the simulator encodes what it renders with it, the image importer encodes photos with
+// it, the tools decode images with it to show them. (OpenCV's YUV conversions are BT.601
+// video range, Y 16..235: they would stretch the contrast.)
 #pragma once
 
 #include <cstdint>
@@ -33,6 +34,21 @@ constexpr int rv = 91881, gu = -22554, gv = -46802, bu = 116130;
 Yuv rgbToYuv(std::uint8_t r, std::uint8_t g, std::uint8_t b);
 /** One colour back to RGB, rounded and clamped: within a level or two of the colour rgbToYuv had. */
 Rgb yuvToRgb(std::uint8_t y, std::uint8_t u, std::uint8_t v);
+/** Where a row of RGB pixels keeps its channels: bytes a pixel and each channel's offset in it. */
+struct PixelLayout
+{
+  int bytesPerPixel = 3;
+  int red = 0, green = 1, blue = 2;
+};
+constexpr PixelLayout rgbaLayout{4, 0, 1, 2};
+constexpr PixelLayout bgrLayout{3, 2, 1, 0}; // OpenCV's order
+
+/**
+ * One row of `width` (even) pixels to YUYV, `width * 2` bytes: each pixel its own Y, each pair
+ * the U and V of the pair's mean colour (the simulator's camera and the importer share it, so
+ * a photo of a rendered frame imports to the very bytes the simulator delivered).
+ */
+void rgbRowToYuyv(const std::uint8_t* pixels, int width, PixelLayout layout, std::uint8_t* yuyv);
 /** `width` x `height` YUYV pixels (each pair sharing one U and V) to packed BGR, OpenCV's order. */
 void yuyvToBgr(const std::uint8_t* yuyv, int width, int height, std::uint8_t* bgr);
 } // namespace tessera

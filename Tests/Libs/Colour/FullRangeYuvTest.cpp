@@ -96,3 +96,34 @@ TEST(FullRangeYuv, YuyvPairsShareTheirChroma)
     EXPECT_EQ(bgr[k], 255);
 }
 } // namespace tessera
+
+namespace tessera
+{
+// The importer's OpenCV rows (BGR) through the row conversion. A pair red, blue: Y 76 and
+// 0.114 * 255 = 29.07 -> 29; the pair's mean (127.5, 0, 127.5):
+// U = 128 - 0.168736 * 127.5 + 0.5 * 127.5 = 170.24 -> 170, V = 128 + 63.75 - 0.081312 * 127.5 = 181.38 -> 181.
+// A pair of one grey 100 twice: Y 100, U = V = 128.
+TEST(FullRangeYuv, ABgrRowBecomesYuyvWithEachPairSharingItsMeanChroma)
+{
+  const std::uint8_t bgr[] = {0, 0, 255, 255, 0, 0, 100, 100, 100, 100, 100, 100};
+  std::uint8_t yuyv[8] = {};
+  rgbRowToYuyv(bgr, 4, bgrLayout, yuyv);
+  const std::uint8_t expected[8] = {76, 170, 29, 181, 100, 128, 100, 128};
+  for(int i = 0; i < 8; ++i)
+    EXPECT_EQ(yuyv[i], expected[i]) << "byte " << i;
+}
+
+TEST(FullRangeYuv, ThePixelsLayoutOnlySaysWhereTheChannelsAre)
+{
+  // The same two colours as RGBA and as BGR give the same bytes.
+  const std::uint8_t rgba[] = {40, 128, 46, 255, 200, 180, 20, 255};
+  const std::uint8_t bgr[] = {46, 128, 40, 20, 180, 200};
+  std::uint8_t fromRgba[4] = {}, fromBgr[4] = {};
+  rgbRowToYuyv(rgba, 2, rgbaLayout, fromRgba);
+  rgbRowToYuyv(bgr, 2, bgrLayout, fromBgr);
+  for(int i = 0; i < 4; ++i)
+    EXPECT_EQ(fromRgba[i], fromBgr[i]) << "byte " << i;
+  // (40, 128, 46): Y = 11.96 + 75.14 + 5.24 = 92.34 -> 92, as the single colour's table says.
+  EXPECT_EQ(fromBgr[0], 92);
+}
+} // namespace tessera
