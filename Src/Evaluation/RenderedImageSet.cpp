@@ -82,7 +82,7 @@ int writeRenderedImageSet(const RenderedImageSetSetup& setup)
     row.headYaw = world.robots()[static_cast<std::size_t>(index)].headYaw;
     row.headPitch = world.robots()[static_cast<std::size_t>(index)].headPitch;
     // Roll and pitch as an inertial unit reads them off the torso's rotation (Ry(pitch) * Rx(roll)).
-    row.torsoRoll = std::atan2(-r(1, 2), std::hypot(r(0, 2), r(2, 2)));
+    row.torsoRoll = std::atan2(-r(1, 2), std::hypot(r(0, 2), r(2, 2))) + 0.f; // + 0: no "-0" in the table
     row.torsoPitch = std::atan2(r(0, 2), r(2, 2));
     row.hipHeight = torso.translation().z();
     row.camera = CameraId::upper;

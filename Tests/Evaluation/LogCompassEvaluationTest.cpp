@@ -5,9 +5,11 @@
 
 #include "Evaluation/RenderedImageSet.h"
 #include "Platform/Import/LogImport.h"
+#include "Platform/Log/LogFile.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 namespace tessera
@@ -91,6 +93,30 @@ TEST_F(ImageRoundTrip, PngPicturesImportToTheFramesTheSimulatorRendered)
   EXPECT_EQ(imported.header().settings, direct.header().settings);
   for(std::size_t i = 0; i < direct.frameCount(); ++i)
     EXPECT_EQ(imported.frame(i).representations, direct.frame(i).representations) << "frame " << i;
+}
+
+TEST_F(ImageRoundTrip, JpegAtNinetyMovesThePixelsByAFewLevelsAtMost)
+{
+  // A decoding that swapped channels or took another colour range would move U and V (or Y) by tens.
+  const LogReader direct(dir / "direct.log"), imported(dir / "jpg.log");
+  ASSERT_EQ(imported.frameCount(), direct.frameCount());
+  double luma = 0.0, chroma = 0.0, samples = 0.0;
+  for(std::size_t i = 0; i < direct.frameCount(); ++i)
+  {
+    const Image a = direct.frame(i).representations.at("Image").get<Image>();
+    const Image b = imported.frame(i).representations.at("Image").get<Image>();
+    ASSERT_EQ(a.yuyv.size(), b.yuyv.size());
+    for(std::size_t k = 0; k < a.yuyv.size(); k += 2)
+    {
+      luma += std::abs(a.yuyv[k] - b.yuyv[k]);
+      chroma += std::abs(a.yuyv[k + 1] - b.yuyv[k + 1]);
+      samples += 1.0;
+    }
+  }
+  RecordProperty("meanLumaDifference", std::to_string(luma / samples));
+  RecordProperty("meanChromaDifference", std::to_string(chroma / samples));
+  EXPECT_LT(luma / samples, 2.0);
+  EXPECT_LT(chroma / samples, 2.0);
 }
 
 TEST_F(ImageRoundTrip, PngGivesTheSameCompassNumbersAndJpegAtNinetyNearlyTheSame)
