@@ -1,5 +1,6 @@
 #include "Platform/Import/LogImport.h"
 
+#include "Framework/Validation.h"
 #include "Platform/Import/ImageFile.h"
 #include "Platform/Nao/NaoSensors.h"
 #include "Representations/Infrastructure/FrameInfo.h"
@@ -55,8 +56,19 @@ LogHeader importedLogHeader(const std::string& robot, const std::string& locatio
   return header;
 }
 
+void LogImportSetup::validate() const
+{
+  if(table.empty())
+    throw ValueError("table", "name the CSV table of the images");
+  if(out.empty())
+    throw ValueError("out", "name the log to write");
+  checkFinite("headingOffset", options.headingOffset);
+  checkCount("compressionLevel", compressionLevel, 0, maxImageCompressionLevel);
+}
+
 LogImportResult importImageLog(const LogImportSetup& setup)
 {
+  setup.validate();
   const std::vector<ImageRow> rows = readImageTable(setup.table, setup.options);
   for(const ImageRow& row : rows)
     if(row.nao != rows.front().nao)

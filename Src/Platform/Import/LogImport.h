@@ -25,6 +25,9 @@ struct LogImportSetup
   std::string robot;                // Config/Robots/<robot>; "": the table's NAO version's camera model
   std::string location = "Default"; // recorded in the log's header, the replay's default
   int compressionLevel = defaultImageCompressionLevel;
+
+  /** Files named, the heading offset finite, the compression level in 0..19; the key named in the error. */
+  void validate() const;
 };
 
 struct LogImportResult
