@@ -23,6 +23,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_G
 endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/Make/cmake)
 include(PrecompiledHeaders)
+include(Sanitizers)
 
 option(TESSERA_HEADER_ONLY_DEPENDENCIES
        "Use Eigen and nlohmann-json straight from the host's headers (cross-builds)" OFF)
