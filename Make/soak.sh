@@ -30,7 +30,8 @@ pid=$!
 rss() {
   local total=0 p
   for p in $1 $(pgrep -P "$1" || true); do
-    total=$((total + $(awk '/^VmRSS:/ {print $2}' "/proc/$p/status" 2>/dev/null || echo 0)))
+    # A process that has just ended (a zombie) has no VmRSS line: it counts 0, like one that is gone.
+    total=$((total + $(awk '/^VmRSS:/ {rss = $2} END {print rss + 0}' "/proc/$p/status" 2>/dev/null || echo 0)))
   done
   echo "$total"
 }
