@@ -63,7 +63,8 @@ ModulesConfig compassModules()
                         {"BackgroundTiles", "TileProjector"},
                         {"TileHistograms", "HistogramProvider"},
                         {"OrientationPDF", "BackgroundMatcher"},
-                        {"BackgroundModel", "BackgroundMatcher"}}};
+                        {"BackgroundModel", "BackgroundMatcher"},
+                        {"SharedBackground", "NoTeammates"}}};
 }
 
 Config compassConfig(const CompassEvaluationSetup& setup, const std::string& location)

@@ -4,6 +4,7 @@
 #include "Framework/Cycle.h"
 #include "Framework/NonFinite.h"
 #include "Modules/Infrastructure/GameControllerReceiver/GameControllerReceiver.h"
+#include "Modules/Modeling/BackgroundMatcher/BackgroundMatcher.h"
 #include "Platform/Log/Logger.h"
 #include "Platform/Sim/SimulatedRobot.h"
 #include "Representations/Communication/GameControllerInbox.h"
@@ -200,6 +201,14 @@ MatchResult runMatch(const MatchSetup& setup)
     identity.teamNumber = world.robots()[i].team;
     identity.playerNumber = world.robots()[i].number;
     playerConfig.setOverride("gameControllerReceiver", nlohmann::json(identity));
+    const std::array<int, 2> player = {world.robots()[i].team, world.robots()[i].number};
+    if(std::find(setup.emptyModel.begin(), setup.emptyModel.end(), player) != setup.emptyModel.end())
+    {
+      BackgroundMatcherParameters matcher;
+      config.loadInto("backgroundMatcher", matcher);
+      matcher.loadModel = false;
+      playerConfig.setOverride("backgroundMatcher", nlohmann::json(matcher));
+    }
     p.cycle = std::make_unique<Cycle>(playerConfig, modules);
     p.cycle->measureModuleTimes(true);
     const Blackboard& b = p.cycle->blackboard();

@@ -67,7 +67,10 @@ struct MatchSetup
   bool checkFinite = false;           // each frame, every robot's blackboard: a NaN or infinity is an error
   StatisticsParameters statistics;
   TeamNetworkParameters teamNetwork; // loss and delay of the teams' messages
-  double snapshotTime = -1.0;        // s, camera figure from the first good frame after it; < 0: mid-match
+  // (team, number) of robots that start without a learned background: their BackgroundMatcher loads no
+  // model (a robot new to the venue, or whose file was lost), while the others load theirs.
+  std::vector<std::array<int, 2>> emptyModel;
+  double snapshotTime = -1.0; // s, camera figure from the first good frame after it; < 0: mid-match
   // The viewer's camera samples (report.html): each robot's first frame at or after every multiple of
   // cameraSampleInterval s while it is not penalized (off the field it sees the side line), handed to cameraSample
   // as it is taken (none without one), so that the match keeps none.

@@ -60,6 +60,7 @@ MatchSetup matchSetup(const MatchSet& set, const PlannedMatch& match)
   setup.duration = set.duration;
   setup.ambiguity = set.ambiguity;
   setup.teamNetwork = set.teamNetwork;
+  setup.emptyModel = set.emptyModel;
   setup.seed = match.seed;
   setup.playersPerTeam = set.players;
   setup.statistics = set.statistics;

@@ -27,7 +27,8 @@ struct MatchSet
   int players = 0;        // --players: robots a team asked for (0: all)
   int playersPerTeam = 0; // robots a team as played
   bool ambiguity = false;
-  TeamNetworkParameters teamNetwork; // --team-loss, --team-delay
+  TeamNetworkParameters teamNetwork;          // --team-loss, --team-delay
+  std::vector<std::array<int, 2>> emptyModel; // --empty-model: (team, number) starting without a learned background
   std::uint32_t firstSeed = 1;
   int matches = 1; // seeds firstSeed .. firstSeed + matches - 1, for each scenario
   std::string configRoot = "Config", robot = "Default", location;
@@ -38,7 +39,8 @@ struct MatchSet
   std::string revision;                              // the code's (App.h)
 };
 TESSERA_SERIALIZE(MatchSet, sceneFile, sceneName, scenarios, compare, duration, players, playersPerTeam, ambiguity,
-                  teamNetwork, firstSeed, matches, configRoot, robot, location, snapshot, statistics, changes, parameters, revision)
+                  teamNetwork, emptyModel, firstSeed, matches, configRoot, robot, location, snapshot, statistics,
+                  changes, parameters, revision)
 
 /** Which part of a set a run plays. */
 struct Shard

@@ -59,10 +59,10 @@ void BM_BackgroundMatcherModule(benchmark::State& state)
   saveBackgroundModel(learnedModel(wall, background), file);
   Config config = Config::fromRoot(TESSERA_SOURCE_DIR "/Config");
   config.setOverride("backgroundMatcher", {{"modelFile", file.string()}});
-  Cycle cycle(
-      config,
-      ModulesConfig{{"TileHistograms", "BackgroundTiles", "BackgroundWall", "FrameInfo", "RobotPose", "SideConfidence"},
-                    {{"OrientationPDF", "BackgroundMatcher"}, {"BackgroundModel", "BackgroundMatcher"}}});
+  Cycle cycle(config,
+              ModulesConfig{{"TileHistograms", "BackgroundTiles", "BackgroundWall", "FrameInfo", "RobotPose",
+                             "SideConfidence", "SharedBackground"},
+                            {{"OrientationPDF", "BackgroundMatcher"}, {"BackgroundModel", "BackgroundMatcher"}}});
   Blackboard& b = cycle.blackboard();
   b.provide<BackgroundWall>() = wall;
   const View view = sixteenColumns(wall, background);

@@ -29,9 +29,9 @@ struct MatcherCycle
 {
   explicit MatcherCycle(const BackgroundWall& wall, nlohmann::json parameters = nlohmann::json::object())
       : cycle(makeConfig(std::move(parameters)),
-              ModulesConfig{
-                  {"TileHistograms", "BackgroundTiles", "BackgroundWall", "FrameInfo", "RobotPose", "SideConfidence"},
-                  {{"OrientationPDF", "BackgroundMatcher"}, {"BackgroundModel", "BackgroundMatcher"}}})
+              ModulesConfig{{"TileHistograms", "BackgroundTiles", "BackgroundWall", "FrameInfo", "RobotPose",
+                             "SideConfidence", "SharedBackground"},
+                            {{"OrientationPDF", "BackgroundMatcher"}, {"BackgroundModel", "BackgroundMatcher"}}})
   {
     cycle.blackboard().provide<BackgroundWall>() = wall;
   }

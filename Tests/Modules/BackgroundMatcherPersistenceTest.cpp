@@ -53,9 +53,9 @@ struct Robot
 {
   Robot(const std::filesystem::path& root, const BackgroundWall& wall, nlohmann::json parameters)
       : cycle(makeConfig(root, std::move(parameters)),
-              ModulesConfig{
-                  {"TileHistograms", "BackgroundTiles", "BackgroundWall", "FrameInfo", "RobotPose", "SideConfidence"},
-                  {{"OrientationPDF", "BackgroundMatcher"}, {"BackgroundModel", "BackgroundMatcher"}}})
+              ModulesConfig{{"TileHistograms", "BackgroundTiles", "BackgroundWall", "FrameInfo", "RobotPose",
+                             "SideConfidence", "SharedBackground"},
+                            {{"OrientationPDF", "BackgroundMatcher"}, {"BackgroundModel", "BackgroundMatcher"}}})
   {
     cycle.blackboard().provide<BackgroundWall>() = wall;
   }

@@ -2,10 +2,14 @@
 // into the robot code: no missing provider, no unknown module, no cycle, and every
 // module's parameter file loads strictly and validates, for every robot, location and
 // scenario. Default is the whole robot on what a platform
-// delivers; Compass and NoCompass are Default but for the SelfLocator's parameters; Oracle
-// and Replay are the compass alone, on the pose from ground truth and from a log.
+// delivers; Compass and NoCompass are Default but for the SelfLocator's parameters; TeamOnly
+// and CompassTeam are Default but for parameters that give the teammates a say; Oracle and
+// Replay are the compass alone, on the pose from ground truth and from a log.
 #include "Framework/Cycle.h"
+#include "Modules/Communication/TeamMessageSender/TeamMessageSender.h"
+#include "Modules/Modeling/BackgroundMatcher/BackgroundMatcher.h"
 #include "Modules/Modeling/SelfLocator/SelfLocator.h"
+#include "Modules/Modeling/TeamSideEvidenceProvider/TeamSideEvidenceProvider.h"
 
 #include <gtest/gtest.h>
 
@@ -167,8 +171,10 @@ TEST(ScenarioGraphs, OracleIsTheCompassOnThePoseFromGroundTruth)
                                                          "FrameInfo", "GroundTruthRobotPose"}));
   EXPECT_EQ(oracle.providers.at("RobotPose"), "OraclePoseProvider");
   EXPECT_EQ(oracle.providers.at("SideConfidence"), "OraclePoseProvider");
+  EXPECT_EQ(oracle.providers.at("SharedBackground"), "NoTeammates"); // no team to teach it
   // The compass's modules are Default's.
-  for(const auto& [representation, module] : without(oracle.providers, {"RobotPose", "SideConfidence"}))
+  for(const auto& [representation, module] :
+      without(oracle.providers, {"RobotPose", "SideConfidence", "SharedBackground"}))
     EXPECT_EQ(standard.providers.at(representation), module) << representation;
   // TileProjector and BackgroundMatcher only USE the pose (no ordering): it must be this
   // frame's, so the oracle runs before them.
@@ -190,4 +196,34 @@ TEST(ScenarioGraphs, ReplayIsTheCompassOnThePoseALogHolds)
   const std::vector<std::string> logged = readJsonFile(root / "logger.json").at("representations");
   for(const std::string& representation : replay.platform)
     EXPECT_TRUE(set(logged).count(representation)) << representation << " is not logged";
+}
+
+TEST(ScenarioGraphs, TeamOnlyAndCompassTeamAreDefaultWithTheTeammatesGivenASay)
+{
+  const ModulesConfig standard = ModulesConfig::load(scenario("Default"));
+  EXPECT_EQ(standard.providers.at("TeamSideEvidence"), "TeamSideEvidenceProvider");
+  EXPECT_EQ(standard.providers.at("SharedBackground"), "TeamMessageReceiver");
+  const auto parameters = [](const std::string& name, auto value, const std::string& file)
+  {
+    scenario(name).loadInto(file, value);
+    return value;
+  };
+  // In Default (and so Compass, NoCompass) the teammates weigh nothing and teach nothing.
+  EXPECT_EQ(parameters("Default", TeamSideEvidenceProviderParameters{}, "teamSideEvidenceProvider").gain, 0.f);
+  EXPECT_FALSE(parameters("Default", TeamMessageSenderParameters{}, "teamMessageSender").shareBackground);
+  EXPECT_FALSE(parameters("Default", BackgroundMatcherParameters{}, "backgroundMatcher").takeTeammatesTiles);
+  for(const char* name : {"TeamOnly", "CompassTeam"})
+  {
+    SCOPED_TRACE(name);
+    const ModulesConfig modules = ModulesConfig::load(scenario(name));
+    EXPECT_EQ(modules.source, standard.source);
+    EXPECT_EQ(modules.providers, standard.providers);
+    EXPECT_GT(parameters(name, TeamSideEvidenceProviderParameters{}, "teamSideEvidenceProvider").gain, 0.f);
+  }
+  EXPECT_FALSE(parameters("TeamOnly", SelfLocatorParameters{}, "selfLocator").compass.useOrientationPDF);
+  EXPECT_TRUE(parameters("CompassTeam", SelfLocatorParameters{}, "selfLocator").compass.useOrientationPDF);
+  // Only CompassTeam shares the background: its robots teach and take.
+  EXPECT_FALSE(parameters("TeamOnly", TeamMessageSenderParameters{}, "teamMessageSender").shareBackground);
+  EXPECT_TRUE(parameters("CompassTeam", TeamMessageSenderParameters{}, "teamMessageSender").shareBackground);
+  EXPECT_TRUE(parameters("CompassTeam", BackgroundMatcherParameters{}, "backgroundMatcher").takeTeammatesTiles);
 }

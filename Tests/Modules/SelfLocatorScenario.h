@@ -63,7 +63,7 @@ public:
   static ModulesConfig modules()
   {
     return ModulesConfig{{"OdometryData", "FrameInfo", "GroundTruthRobotPose", "GroundTruthBall", "CameraMatrix",
-                          "CameraInfo", "GameState", "OrientationPDF", "FieldDimensions"},
+                          "CameraInfo", "GameState", "OrientationPDF", "FieldDimensions", "TeamSideEvidence"},
                          {{"GoalPercept", "OraclePerceptProvider"},
                           {"LinePercept", "OraclePerceptProvider"},
                           {"BallPercept", "OraclePerceptProvider"},

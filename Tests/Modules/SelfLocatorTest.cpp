@@ -5,6 +5,7 @@
 // present that useOrientationPDF tells it to ignore); with a compass density, synthetic
 // or from the real matcher on a learned ring, it ends on the correct side; placements
 // from GameState; determinism; bad parameters.
+#include "Representations/Modeling/TeamSideEvidence.h"
 #include "SelfLocatorScenario.h"
 
 #include <gtest/gtest.h>
@@ -360,7 +361,7 @@ struct BlindSelfLocator
                 return config;
               }(),
               ModulesConfig{{"OdometryData", "FrameInfo", "GameState", "OrientationPDF", "FieldDimensions",
-                             "GoalPercept", "LinePercept"},
+                             "TeamSideEvidence", "GoalPercept", "LinePercept"},
                             {{"RobotPose", "SelfLocator"}, {"SideConfidence", "SelfLocator"}}}};
   double time = 0.0;
 
@@ -411,6 +412,30 @@ TEST(SelfLocator, GameStatePlacesTheRobotWhereTheRulesPutIt)
   EXPECT_NEAR(std::abs(back.translation.y()), 2.f, 0.3f);
   EXPECT_NEAR(back.rotation, back.translation.y() > 0.f ? -pi / 2.f : pi / 2.f, 0.3f);
   EXPECT_GT(locator.side(), 0.95f);
+}
+
+TEST(SelfLocator, TheTeammatesEvidenceTurnsAMirroredEstimateOver)
+{
+  // Believing the mirror image from the start, without the compass (it would stay so, see above).
+  // The teammates say 0.5 a cycle that the estimate is mirrored: from logit(0.99) = 4.595 the belief
+  // falls below flipBelow (0.1, logit -2.197) in the 14th cycle, and the particles are mirrored.
+  for(unsigned seed = 1; seed <= 5; ++seed)
+  {
+    SCOPED_TRACE(seed);
+    LocalizationScenario scenario(startingAt(seed, randomStart(seed).mirrored()));
+    scenario.run(30);
+    ASSERT_FALSE(scenario.correctSide());
+    scenario.cycle.blackboard().provide<TeamSideEvidence>() = {0.5f, 1, 0};
+    scenario.run(13);
+    EXPECT_FALSE(scenario.correctSide()) << "turned before the belief fell below flipBelow";
+    scenario.run(1);
+    EXPECT_TRUE(scenario.correctSide());
+    // No word from the team: the side stays as it was turned.
+    scenario.cycle.blackboard().provide<TeamSideEvidence>() = {};
+    scenario.run(60);
+    EXPECT_TRUE(scenario.correctSide());
+    EXPECT_LT(scenario.positionError(), 0.5f);
+  }
 }
 
 TEST(SelfLocator, SameSeedSamePosesOtherSeedOtherPoses)

@@ -25,6 +25,7 @@ const char* usage =
     "usage: simmatch [--scene SCENE.json] [--scenario NAME | --compare A,B,...] [--duration S] [--seed N]\n"
     "                [--matches K] [--jobs J] [--threads T] [--players N] [--out DIR] [--log] [--mcap]\n"
     "                [--snapshot S] [--min-tiles N] [--ambiguity] [--check-finite] [--team-loss P] [--team-delay S]\n"
+    "                [--empty-model T:N,...]\n"
     "                [--config DIR] [--robot R] [--location L]\n"
     "                [--set Module.key=value]... [--set-file FILE.json] [--shard I/N] [--resume] [--progress S]\n"
     "       simmatch --merge DIR... [--out DIR]\n"
@@ -52,6 +53,8 @@ const char* usage =
     "               ends the match with an error naming robot, frame, representation and field (the soak's check)\n"
     "  --team-loss  probability (0..1) that a teammate's copy of a team message is lost (default 0)\n"
     "  --team-delay s a team message takes to arrive (default 0.01; plus up to 0.02 s of jitter)\n"
+    "  --empty-model T:N,...  these robots (team T, number N) start without a learned background (their\n"
+    "               BackgroundMatcher loads no model; the others load theirs: see --set BackgroundMatcher.modelFile)\n"
     "  --report-only  plays nothing: writes the reports again from DIR's match-*/match.json (same options)\n"
     "  --set        Module.key=value (repeatable; Module.group.key nests; value JSON or a bare word): a parameter\n"
     "               over what the module's file says, checked like a file; --set-file: {\"Module\": {...}}\n"
@@ -90,6 +93,7 @@ struct Options
   std::string robot = "Default", location;
   StatisticsParameters statistics;
   TeamNetworkParameters teamNetwork;
+  std::vector<std::array<int, 2>> emptyModel;
 };
 
 std::vector<std::string> split(const std::string& text, char separator)
@@ -151,6 +155,19 @@ Options parse(std::vector<std::string> args)
   {
     throw std::invalid_argument(std::string("--team-loss/--team-delay: ") + e.what());
   }
+  if(const auto players = line.option("--empty-model"))
+    for(const std::string& player : split(*players, ','))
+    {
+      const std::vector<std::string> parts = split(player, ':');
+      if(parts.size() != 2)
+        throw CommandLineError("--empty-model wants TEAM:NUMBER,... (e.g. 1:2), not '" + *players + "'");
+      const int team = static_cast<int>(toNumber("--empty-model", parts[0]));
+      const int number = static_cast<int>(toNumber("--empty-model", parts[1]));
+      if(team < 1 || team > 2 || number < 1 || number > 20 || std::to_string(team) != parts[0] ||
+         std::to_string(number) != parts[1])
+        throw CommandLineError("--empty-model: team 1 or 2 and number 1..20, not '" + player + "'");
+      o.emptyModel.push_back({team, number});
+    }
   validateLoaded(o.statistics, "the command line");
   o.configRoot = line.value("--config", o.configRoot.string());
   o.robot = line.value("--robot", o.robot);
@@ -223,6 +240,7 @@ int simulate(CommandLine& line)
   }
   set.ambiguity = o.ambiguity;
   set.teamNetwork = o.teamNetwork;
+  set.emptyModel = o.emptyModel;
   set.firstSeed = o.seed;
   set.matches = o.matches;
   set.configRoot = o.configRoot.string();

@@ -46,7 +46,8 @@ std::vector<std::uint8_t> encode(const TeamMessage& m)
 {
   std::vector<std::uint8_t> bytes = {'T', 'S', static_cast<std::uint8_t>(version)};
   bytes.push_back(static_cast<std::uint8_t>(std::clamp(m.playerNumber, 1, gc::maxPlayers)));
-  bytes.push_back(static_cast<std::uint8_t>((m.poseValid ? 1 : 0) | (m.ballSeen ? 2 : 0) | (m.fallen ? 4 : 0)));
+  bytes.push_back(static_cast<std::uint8_t>((m.poseValid ? 1 : 0) | (m.ballSeen ? 2 : 0) | (m.fallen ? 4 : 0) |
+                                            (m.background ? 8 : 0)));
   bytes.push_back(static_cast<std::uint8_t>(std::clamp(m.role, 0, maxRole)));
   put16(bytes, quantize(m.x, 0.001f, -32767, 32767));
   put16(bytes, quantize(m.y, 0.001f, -32767, 32767));
@@ -59,22 +60,28 @@ std::vector<std::uint8_t> encode(const TeamMessage& m)
   put16(bytes, quantize(m.ballY, 0.001f, -32767, 32767));
   put16(bytes, m.ballAge < 0.f ? ageNever : quantize(m.ballAge, 0.01f, 0, ageNever));
   put16(bytes, m.sequence);
+  if(m.background)
+    encodeTiles(*m.background, bytes);
   return bytes;
 }
 
 gc::Decoded<TeamMessage> decode(const std::uint8_t* bytes, std::size_t length)
 {
-  if(length != size)
-    return reject("size " + std::to_string(length) + " bytes, not " + std::to_string(size));
+  if(length < size || length > gc::teamMessageMaxSize)
+    return reject("size " + std::to_string(length) + " bytes, not " + std::to_string(size) + ".." +
+                  std::to_string(gc::teamMessageMaxSize));
   if(bytes[0] != 'T' || bytes[1] != 'S')
     return reject("magic is not TS");
-  if(bytes[2] != version)
-    return reject("version " + std::to_string(bytes[2]) + ", not " + std::to_string(version));
+  if(bytes[2] != version && bytes[2] != 1)
+    return reject("version " + std::to_string(bytes[2]) + ", not 1 or " + std::to_string(version));
+  const bool block = bytes[2] == version && (bytes[4] & 8);
+  if(!block && length != size)
+    return reject("size " + std::to_string(length) + " bytes without a background block, not " + std::to_string(size));
   TeamMessage m;
   m.playerNumber = bytes[3];
   if(m.playerNumber < 1 || m.playerNumber > gc::maxPlayers)
     return reject("player number " + std::to_string(m.playerNumber) + " outside 1..20");
-  if(bytes[4] & ~7u)
+  if(bytes[4] & ~(block ? 15u : 7u))
     return reject("unknown flags " + std::to_string(bytes[4]));
   m.poseValid = bytes[4] & 1;
   m.ballSeen = bytes[4] & 2;
@@ -97,6 +104,13 @@ gc::Decoded<TeamMessage> decode(const std::uint8_t* bytes, std::size_t length)
   const unsigned age = get16(bytes + 20);
   m.ballAge = age == ageNever ? neverSeen : 0.01f * static_cast<float>(age);
   m.sequence = static_cast<std::uint16_t>(get16(bytes + 22));
+  if(block)
+  {
+    std::string why;
+    m.background = decodeTiles(bytes + size, length - size, why);
+    if(!m.background)
+      return reject(why);
+  }
   return {m, ""};
 }
 } // namespace tessera::team

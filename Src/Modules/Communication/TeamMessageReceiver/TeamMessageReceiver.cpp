@@ -17,6 +17,8 @@ void TeamMessageReceiver::update()
 {
   const double now = frameInfo->time;
   std::vector<Teammate>& known = teammates->teammates;
+  std::vector<SharedTile>& taught = sharedBackground->tiles;
+  taught.clear();
   for(const Datagram& datagram : inbox->datagrams)
   {
     const gc::Decoded<team::TeamMessage> decoded = team::decode(datagram.bytes);
@@ -47,6 +49,17 @@ void TeamMessageReceiver::update()
     t.ballSeenAt = m.ballSeen ? now - m.ballAge : -1.0;
     t.receivedAt = now;
     t.sequence = m.sequence;
+    if(m.background)
+    {
+      const team::SharedTilesBlock& block = *m.background;
+      for(std::size_t i = 0; i < block.tiles.size(); ++i)
+      {
+        const int k = static_cast<int>(i) / block.wallRows;
+        taught.push_back({m.playerNumber, block.wallRows, block.wallColumns, static_cast<int>(i) % block.wallRows,
+                          (block.firstColumn + k) % block.wallColumns, block.tiles[i].timesSeen,
+                          block.tiles[i].histogram, m.sideConfidence});
+      }
+    }
   }
   known.erase(std::remove_if(known.begin(), known.end(),
                              [&](const Teammate& t) { return now - t.receivedAt > parameters->forgetAfter; }),

@@ -1,6 +1,7 @@
 #include "Modules/Communication/TeamMessageSender/TeamMessageSender.h"
 
 #include "Libs/Network/TeamMessage.h"
+#include "Tools/Background/BackgroundSharing.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -16,6 +17,8 @@ void TeamMessageSenderParameters::validate() const
     throw std::invalid_argument("teamMessageSender: minInterval must be > 0 s");
   if(!(halfDuration >= 0.0))
     throw std::invalid_argument("teamMessageSender: halfDuration must be >= 0 s");
+  if(!(minTeachingSideConfidence >= 0.f && minTeachingSideConfidence <= 1.f))
+    throw std::invalid_argument("teamMessageSender: minTeachingSideConfidence must lie in [0, 1]");
 }
 
 void TeamMessageSender::update()
@@ -58,6 +61,14 @@ void TeamMessageSender::update()
   m.role = static_cast<int>(behaviorStatus->role);
   m.fallen = !torsoMatrix->isValid;
   m.sequence = sequence++;
+  if(p.shareBackground && pose.isValid && m.sideConfidence >= p.minTeachingSideConfidence)
+  {
+    // Teammates start a fifth of the ring apart by player number, so that together they cover it sooner.
+    const BackgroundModel& model = *backgroundModel;
+    if(nextColumn < 0)
+      nextColumn = (game.number - 1) * model.columns / 5;
+    m.background = nextTeachingRun(model, nextColumn, team::maxBlockSize);
+  }
   out.bytes = team::encode(m);
   out.send = true;
   ++out.sent;

@@ -3,6 +3,7 @@
 #include "Libs/Colour/HistogramCoarsening.h"
 #include "Libs/Matching/RingAlignment.h"
 #include "Libs/Math/Angle.h"
+#include "Tools/Background/BackgroundSharing.h"
 
 #include <algorithm>
 #include <iostream>
@@ -32,6 +33,7 @@ void BackgroundMatcherParameters::validate() const
   checkNonNegative("surpriseDistance", surpriseDistance);
   checkNonNegative("lastingAfter", lastingAfter);
   checkNonNegative("saveInterval", saveInterval);
+  checkRange("minTeacherSideConfidence", minTeacherSideConfidence, 0.f, 1.f);
 }
 
 namespace
@@ -454,6 +456,12 @@ void BackgroundMatcher::update()
     throw std::runtime_error("the BackgroundWall changed while running (now " + std::to_string(backgroundWall->rows) +
                              " x " + std::to_string(backgroundWall->columns) + " tiles)");
 
+  const BackgroundTaking sharing{parameters->minTeacherSideConfidence, parameters->learnedAfter, parameters->distance};
+  if(parameters->takeTeammatesTiles && takeSharedTiles(model, *sharedBackground, sharing, frameInfo->time).taken > 0)
+  {
+    *backgroundModel = model;
+    unsaved = true;
+  }
   *orientationPDF = matchBackground(model, *backgroundWall, *backgroundTiles, *tileHistograms, *parameters);
   if(mayLearn())
   {

@@ -10,11 +10,14 @@
 // matcher does not contradict the pose, what is seen updates the knowledge base, so it
 // follows a background that changes during a game.
 // Persistence: the knowledge base is loaded at start and saved, atomically, per location.
+// Sharing: with takeTeammatesTiles, what teammates taught (SharedBackground) fills in the tiles
+// not yet learned, before matching (Tools/Background/BackgroundSharing.h).
 #pragma once
 
 #include "Framework/Module.h"
 #include "Libs/Colour/HistogramDistance.h"
 #include "Modules/Modeling/BackgroundMatcher/BackgroundModelFile.h"
+#include "Representations/Communication/SharedBackground.h"
 #include "Representations/Configuration/BackgroundWall.h"
 #include "Representations/Infrastructure/FrameInfo.h"
 #include "Representations/Modeling/BackgroundModel.h"
@@ -69,13 +72,18 @@ struct BackgroundMatcherParameters
   bool saveModel = false;    // on the robot: true; in simulations and tests the source tree stays clean
   float saveInterval = 30.f; // s between saves while learning; the last one is saved at the end
 
+  // Sharing: teammates' tiles taken into the unlearned ones, from teachers this sure of their side.
+  bool takeTeammatesTiles = false;
+  float minTeacherSideConfidence = 0.95f;
+
   /** Penalties, windows and times >= 0, the temperature > 0, factors >= 1, probabilities in [0, 1]. */
   void validate() const;
 };
 TESSERA_SERIALIZE(BackgroundMatcherParameters, distance, occlusionPenalty, ringSkipPenalty, maxShift, temperature,
                   minTiles, hierarchical, coarseFactor, coarseCandidates, mirrorWindow, learningRate, learnedAfter,
                   minPoseValidity, minSideConfidence, minInformativeness, maxMirroredProbability, maxPeakDeviation,
-                  surpriseDistance, lastingAfter, modelFile, loadModel, saveModel, saveInterval)
+                  surpriseDistance, lastingAfter, modelFile, loadModel, saveModel, saveInterval, takeTeammatesTiles,
+                  minTeacherSideConfidence)
 
 /**
  * The density over orientation that the observed tiles give against the model, seen from
@@ -106,6 +114,7 @@ class BackgroundMatcher : public Module
   Requires<FrameInfo> frameInfo{this};
   Uses<RobotPose> robotPose{this};
   Uses<SideConfidence> sideConfidence{this};
+  Uses<SharedBackground> sharedBackground{this};
   Provides<OrientationPDF> orientationPDF{this};
   Provides<BackgroundModel> backgroundModel{this};
   Parameters<BackgroundMatcherParameters> parameters{this};

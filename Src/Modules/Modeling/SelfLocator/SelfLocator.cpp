@@ -276,9 +276,12 @@ void SelfLocator::believeSide(const std::optional<Pose2f>& previous, Pose2f mean
   // a not yet learned ring turned robots at the start, and then learned the wrong side.
   if(compass && gameState->phase == GamePhase::playing)
     side.observeCompass(orientationPDF->density, mean.rotation);
+  // The teammates' word (TeamSideEvidenceProvider: already weighted, and only in PLAYING).
+  if(teamSideEvidence->mirroredLogOdds != 0.f)
+    side.addEvidence(-teamSideEvidence->mirroredLogOdds);
   if(side.estimateMirrored())
   {
-    // The compass has outweighed what was known: the truth is the mirror image.
+    // The compass (or the team) has outweighed what was known: the truth is the mirror image.
     for(Particle& particle : samples)
     {
       particle.pose = particle.pose.mirrored();

@@ -8,11 +8,11 @@
 // Weigh: by the percepts (PerceptModel: posts, line points, the centre circle, all of them
 //   point-symmetric) and, while it is usable, by the compass (CompassModel).
 // Estimate: the mean of the heaviest cluster of particles (ParticleClusters).
-// Side: the belief in the playing direction (SideBelief) follows the estimate and the
-//   compass; once it says the estimate is the mirror image of the truth, the particles are
-//   mirrored (the percepts cannot tell, so they explain both alike). SideConfidence is the
-//   belief, capped by the particle mass near the estimate against the mass near its mirror
-//   image.
+// Side: the belief in the playing direction (SideBelief) follows the estimate, the
+//   compass and the teammates (TeamSideEvidence, last cycle's); once it says the estimate is
+//   the mirror image of the truth, the particles are mirrored (the percepts cannot tell, so
+//   they explain both alike). SideConfidence is the belief, capped by the particle mass
+//   near the estimate against the mass near its mirror image.
 // Resample: augmented MCL keeps long- and short-term averages of how well the particles
 //   explain the percepts; when the short one drops below the long one (the robot was
 //   moved), some particles are replaced by poses drawn from the percepts (SensorResetting),
@@ -37,6 +37,7 @@
 #include "Representations/Modeling/OrientationPDF.h"
 #include "Representations/Modeling/RobotPose.h"
 #include "Representations/Modeling/SideConfidence.h"
+#include "Representations/Modeling/TeamSideEvidence.h"
 #include "Representations/MotionControl/OdometryData.h"
 #include "Representations/Perception/GoalPercept.h"
 #include "Representations/Perception/LinePercept.h"
@@ -127,6 +128,7 @@ class SelfLocator : public Module
   Requires<LinePercept> linePercept{this};
   Requires<OrientationPDF> orientationPDF{this};
   Uses<GameState> gameState{this};
+  Uses<TeamSideEvidence> teamSideEvidence{this};
   Provides<RobotPose> robotPose{this};
   Provides<SideConfidence> sideConfidence{this};
   Parameters<SelfLocatorParameters> parameters{this};

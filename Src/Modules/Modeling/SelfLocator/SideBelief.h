@@ -51,6 +51,9 @@ public:
   /** Takes in a compass density's odds of `orientation` (the estimate's) against `orientation + pi`. */
   void observeCompass(const OrientationBins& density, float orientation);
 
+  /** Adds other evidence (the teammates'): log-odds that the estimate is not the mirror image. */
+  void addEvidence(float logOdds) { set(odds + logOdds); }
+
   /** New samples drawn from the symmetric percepts (`replacedFraction` of all) may lie on either side. */
   void fade(float replacedFraction);
 
