@@ -1,7 +1,8 @@
 // The TeamSideEvidenceProvider in a cycle on ball and pose situations built by hand: a teammate
 // whose ball lies where this robot's does (the estimate is right), one whose ball lies at its
-// mirror image (the estimate is mirrored), a teammate unsure of its side (ignored), and a ball
-// at the centre (no word either way); the log-odds worked out by hand from the module's formula.
+// mirror image (the estimate is mirrored), a teammate unsure of its side (ignored), a ball at the
+// centre (no word either way), each message taken once, and a robot sure of its side outvoted only
+// by two sure teammates; the log-odds worked out by hand from the module's formula.
 #include "Modules/Modeling/TeamSideEvidenceProvider/TeamSideEvidenceProvider.h"
 #include "Framework/Cycle.h"
 
@@ -21,10 +22,13 @@ struct EvidenceCycle
                 config.setOverride("teamSideEvidenceProvider", nlohmann::json{{"gain", 1.0}});
                 return config;
               }(),
-              ModulesConfig{{"Teammates", "FrameInfo", "GameState", "RobotPose", "BallModel"},
+              ModulesConfig{{"Teammates", "FrameInfo", "GameState", "RobotPose", "BallModel", "SideConfidence"},
                             {{"TeamSideEvidence", "TeamSideEvidenceProvider"}}}};
 
-  /** This robot at (1, 0) facing +x, certain of its position, the ball 1 m ahead (field (2, 0)), seen now. */
+  /**
+   * This robot at (1, 0) facing +x, certain of its position but not of its side (0.5), the ball 1 m
+   * ahead (field (2, 0)), seen now.
+   */
   EvidenceCycle()
   {
     Blackboard& b = cycle.blackboard();
@@ -40,12 +44,17 @@ struct EvidenceCycle
     ball.isValid = true;
   }
 
-  const TeamSideEvidence& run(const std::vector<Teammate>& teammates)
+  /** One cycle with these teammates' messages, each received at `received` (a new message each time). */
+  const TeamSideEvidence& run(std::vector<Teammate> teammates)
   {
+    received += 0.01;
+    for(Teammate& t : teammates)
+      t.receivedAt = received;
     cycle.blackboard().provide<Teammates>().teammates = teammates;
     cycle.run();
     return cycle.blackboard().get<TeamSideEvidence>();
   }
+  double received = 9.5;
 };
 
 /** A teammate at (-1, 1) facing +x, sure of its side, which saw the ball at `ball` (its robot frame) now. */
@@ -107,9 +116,10 @@ TEST(TeamSideEvidenceProvider, ATeammateUnsureOfItsSideIsIgnored)
 TEST(TeamSideEvidenceProvider, SureTeammatesAddUpAndABallAtTheCentreSaysNothing)
 {
   EvidenceCycle robot;
-  Teammate agreeing = teammate({3.f, -1.f}), mirrored = teammate({-1.f, -1.f});
+  Teammate agreeing = teammate({3.f, -1.f}), mirrored = teammate({-1.f, -1.f}), mirroredToo = mirrored;
   mirrored.number = 3;
-  EXPECT_NEAR(robot.run({agreeing, mirrored, mirrored}).mirroredLogOdds, -fullWord, 1e-4f);
+  mirroredToo.number = 4;
+  EXPECT_NEAR(robot.run({agreeing, mirrored, mirroredToo}).mirroredLogOdds, -fullWord, 1e-4f);
   // The ball at the centre is its own mirror image: this robot 1 m behind it, the teammate 1 m before it.
   robot.cycle.blackboard().provide<BallModel>().position = Eigen::Vector2f(-1.f, 0.f);
   EXPECT_NEAR(robot.run({teammate({1.f, -1.f})}).mirroredLogOdds, 0.f, 1e-6f);
@@ -124,6 +134,35 @@ TEST(TeamSideEvidenceProvider, BallsSeenAtDifferentTimesAreComparedMoreLoosely)
   t.ballSeenAt = 8.5;
   const float expected = std::log(0.05f + std::exp(-1.f / 4.82f)) - std::log(0.05f + std::exp(-9.f / 4.82f));
   EXPECT_NEAR(robot.run({t}).mirroredLogOdds, expected, 1e-4f);
+}
+
+TEST(TeamSideEvidenceProvider, AMessageSaysItsWordOnce)
+{
+  EvidenceCycle robot;
+  Teammate t = teammate({-1.f, -1.f});
+  t.receivedAt = 9.9;
+  robot.cycle.blackboard().provide<Teammates>().teammates = {t};
+  robot.cycle.run();
+  EXPECT_NEAR(robot.cycle.blackboard().get<TeamSideEvidence>().mirroredLogOdds, -fullWord, 1e-4f);
+  // The next cycles, the same message (received at 9.9): nothing new.
+  robot.cycle.blackboard().provide<FrameInfo>() = FrameInfo{10.033, 301};
+  robot.cycle.run();
+  EXPECT_FLOAT_EQ(robot.cycle.blackboard().get<TeamSideEvidence>().mirroredLogOdds, 0.f);
+  EXPECT_EQ(robot.cycle.blackboard().get<TeamSideEvidence>().teammatesCounted, 0);
+}
+
+TEST(TeamSideEvidenceProvider, ARobotSureOfItsSideIsOutvotedOnlyByTwoSureTeammates)
+{
+  EvidenceCycle robot;
+  robot.cycle.blackboard().provide<SideConfidence>().confidence = 0.99f;
+  Teammate two = teammate({-1.f, -1.f}), three = two;
+  three.number = 3;
+  // One sure teammate against a sure robot: either may have been moved; no word.
+  EXPECT_FLOAT_EQ(robot.run({two}).mirroredLogOdds, 0.f);
+  // A second one saying the same within maxMessageAge (3 s): both words count, this one's now.
+  EXPECT_NEAR(robot.run({three}).mirroredLogOdds, -fullWord, 1e-4f);
+  // Agreeing words count from one teammate alone.
+  EXPECT_NEAR(robot.run({teammate({3.f, -1.f})}).mirroredLogOdds, fullWord, 1e-4f);
 }
 
 TEST(TeamSideEvidenceProvider, BeforePlayingTheTeammatesHaveNoSay)

@@ -10,6 +10,7 @@ void TeamSideEvidenceProviderParameters::validate() const
 {
   checkNonNegative("gain", gain);
   checkRange("minTeammateSideConfidence", minTeammateSideConfidence, 0.0, 1.0);
+  checkAtLeast("minOutvoting", minOutvoting, 1);
   checkNonNegative("maxBallAge", maxBallAge);
   checkNonNegative("maxMessageAge", maxMessageAge);
   checkPositive("ballDeviation", ballDeviation);
@@ -47,19 +48,32 @@ void TeamSideEvidenceProvider::update()
   const BallModel& ball = *ballModel;
   const bool ownBall = ball.lastSeen >= 0.0 && now - ball.lastSeen <= parameters->maxBallAge;
   const bool inPlay = gameState->phase == GamePhase::playing && !gameState->penalized;
-  float sum = 0.f;
+  float agreeing = 0.f, mirrored = 0.f;
   for(const Teammate& teammate : teammates->teammates)
   {
+    Word& word = words[teammate.number];
+    if(teammate.receivedAt <= word.receivedAt)
+      continue; // said already
     if(!inPlay || !pose.isValid || !ownBall || !counts(teammate, now))
     {
       ++out.teammatesIgnored;
       continue;
     }
     ++out.teammatesCounted;
-    sum += teammateMirroredLogOdds(pose.pose, pose.covariance(0, 0) + pose.covariance(1, 1), ball.position,
-                                   ball.lastSeen, teammate, *parameters);
+    word = {teammate.receivedAt, teammateMirroredLogOdds(pose.pose, pose.covariance(0, 0) + pose.covariance(1, 1),
+                                                         ball.position, ball.lastSeen, teammate, *parameters)};
+    (word.logOdds > 0.f ? mirrored : agreeing) += word.logOdds;
   }
-  out.mirroredLogOdds = parameters->gain * sum;
+  if(mirrored > 0.f && sideConfidence->confidence >= parameters->minTeammateSideConfidence)
+  {
+    // Sure itself: mirrored only if enough sure teammates said so of late.
+    int saying = 0;
+    for(const auto& [number, word] : words)
+      saying += word.logOdds > 0.f && now - word.receivedAt <= parameters->maxMessageAge ? 1 : 0;
+    if(saying < parameters->minOutvoting)
+      mirrored = 0.f;
+  }
+  out.mirroredLogOdds = parameters->gain * (agreeing + mirrored);
 }
 
 MAKE_MODULE(TeamSideEvidenceProvider)
