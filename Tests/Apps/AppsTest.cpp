@@ -105,6 +105,12 @@ TEST_F(Apps, ANumberThatMeansNothingExitsTwoBeforeAnyWork)
   EXPECT_EQ(zero.status, 2);
   EXPECT_EQ(zero.err, "simmatch: --duration wants a number of seconds > 0, not '0'\n");
   EXPECT_FALSE(std::filesystem::exists(folder / "zero"));
+  const Result team = run("simmatch", "--empty-model 3:1 --out " + (folder / "team").string());
+  EXPECT_EQ(team.status, 2);
+  EXPECT_EQ(team.err, "simmatch: --empty-model: team 1 or 2 and number 1..20, not '3:1'\n");
+  const Result player = run("simmatch", "--empty-model 1:2,1 --out " + (folder / "team").string());
+  EXPECT_EQ(player.err, "simmatch: --empty-model wants TEAM:NUMBER,... (e.g. 1:2), not '1:2,1'\n");
+  EXPECT_FALSE(std::filesystem::exists(folder / "team"));
 #ifdef TESSERA_WITH_SIMULATOR
   const Result pose = run("simshot", "Scenes/Lab2012.json --pose nan 0 0 --out " + (folder / "shot").string());
   EXPECT_EQ(pose.status, 2);
