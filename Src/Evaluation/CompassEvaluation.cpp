@@ -63,7 +63,8 @@ ModulesConfig compassModules()
                         {"BackgroundTiles", "TileProjector"},
                         {"TileHistograms", "HistogramProvider"},
                         {"OrientationPDF", "BackgroundMatcher"},
-                        {"BackgroundModel", "BackgroundMatcher"}}};
+                        {"BackgroundModel", "BackgroundMatcher"},
+                        {"SharedBackground", "NoTeammates"}}};
 }
 
 /** One upper-camera frame with the robot at `truth` (global frame) and its head at `yaw`, believing `estimate`. */
