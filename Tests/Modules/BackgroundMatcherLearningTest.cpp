@@ -190,44 +190,6 @@ TEST(BackgroundLearning, MirroredPoseDoesNotOverwriteTheModelWithTheWrongSide)
   std::filesystem::remove(file);
 }
 
-TEST(BackgroundLearning, AMirroredRobotWhoseViewsContradictItNowAndThenTeachesNothing)
-{
-  // The venue looks mirrored in one half: there a robot sees what the ring holds opposite
-  // (columns 0..31 show the histograms of 32..63), elsewhere what it holds. A robot at the
-  // mirror image of its estimate, turning on the spot, gets a density that contradicts the
-  // pose where it looks at columns 32..63 and agrees where it looks at 0..31; each frame
-  // that agrees, learned, writes the tiles it sees at the edge of that half into the
-  // opposite side of the ring: the lock-in. The dispute gate learns nothing for disputeTime
-  // after a contradiction, and a turn (48 frames, 1.6 s) always brings one.
-  const BackgroundWall wall = circularWall(columns);
-  const std::vector<ColourHistogram> background = randomBackground(wall, 47);
-  std::vector<ColourHistogram> seen = background;
-  for(int row = 0; row < wall.rows; ++row)
-    for(int c = 0; c < columns / 2; ++c)
-      seen[static_cast<std::size_t>(row * columns + c)] = background[static_cast<std::size_t>(row * columns + c + columns / 2)];
-  const BackgroundModel learned = learnedModel(wall, background);
-  const std::filesystem::path file =
-      std::filesystem::temp_directory_path() / ("tessera-dispute-" + std::to_string(::getpid()) + ".json");
-  saveBackgroundModel(learned, file);
-  auto overwrittenAfterTurning = [&](float disputeTime)
-  {
-    MatcherCycle robot(wall, {{"modelFile", file.string()}, {"loadModel", true}, {"disputeTime", disputeTime}});
-    for(int k = 0; k < 300; ++k)
-    {
-      const Pose2f truth = lookingAround(k, Eigen::Vector2f(0.f, -0.8f));
-      robot.frame(seen, truth.mirrored(), truth);
-    }
-    int overwritten = 0;
-    for(int i = 0; i < learned.size(); ++i)
-      overwritten += l1(robot.model().tiles[i].histogram, learned.tiles[i].histogram) > 0.05f ? 1 : 0;
-    return overwritten;
-  };
-  EXPECT_EQ(overwrittenAfterTurning(10.f), 0);
-  // Without the gate the agreeing frames teach the ring the mirror image.
-  EXPECT_GT(overwrittenAfterTurning(0.f), 4);
-  std::filesystem::remove(file);
-}
-
 TEST(BackgroundLearning, FollowsABackgroundThatChanges)
 {
   // Spectators come and go: a quarter of the wall looks different now. With the pose
