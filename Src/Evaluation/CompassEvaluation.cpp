@@ -115,9 +115,8 @@ Config compassConfig(const std::filesystem::path& configRoot, const ConfigSelect
     throw ConfigError((configRoot / "Locations" / selection.location).string() +
                       ": no such location (available: " + folderNames(configRoot / "Locations") + ")");
   Config config = Config::fromRoot(configRoot, selection);
-  // The ring starts empty and stays in memory: what is judged is what this run learned. It
-  // learns at true poses, so nothing is in dispute while the young ring errs (disputeTime).
-  config.setOverride("backgroundMatcher", {{"loadModel", false}, {"saveModel", false}, {"disputeTime", 0.f}});
+  // The ring starts empty and stays in memory: what is judged is what this run learned.
+  config.setOverride("backgroundMatcher", {{"loadModel", false}, {"saveModel", false}});
   if(!wall.is_null())
     config.setOverride("backgroundWallProvider", wall);
   return config;

@@ -30,7 +30,6 @@ void BackgroundMatcherParameters::validate() const
   checkNonNegative("minInformativeness", minInformativeness);
   checkRange("maxMirroredProbability", maxMirroredProbability, 0.f, 1.f);
   checkNonNegative("maxPeakDeviation", maxPeakDeviation);
-  checkNonNegative("disputeTime", disputeTime);
   checkNonNegative("surpriseDistance", surpriseDistance);
   checkNonNegative("lastingAfter", lastingAfter);
   checkNonNegative("saveInterval", saveInterval);
@@ -446,7 +445,7 @@ bool BackgroundMatcher::mayLearn() const
          tileHistograms->histograms.size() == backgroundTiles->tiles.size() && robotPose->isValid &&
          robotPose->validity >= parameters->minPoseValidity &&
          sideConfidence->confidence >= parameters->minSideConfidence &&
-         (!lastContradiction || frameInfo->time - *lastContradiction >= parameters->disputeTime);
+         !contradictsPose(*orientationPDF, backgroundTiles->robotPose.rotation, *parameters);
 }
 
 void BackgroundMatcher::update()
@@ -464,8 +463,6 @@ void BackgroundMatcher::update()
     unsaved = true;
   }
   *orientationPDF = matchBackground(model, *backgroundWall, *backgroundTiles, *tileHistograms, *parameters);
-  if(contradictsPose(*orientationPDF, backgroundTiles->robotPose.rotation, *parameters))
-    lastContradiction = frameInfo->time;
   if(mayLearn())
   {
     learnBackground(model, *backgroundTiles, *tileHistograms, frameInfo->time, *parameters, &surprisedSince);

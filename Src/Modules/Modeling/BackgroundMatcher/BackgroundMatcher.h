@@ -28,7 +28,6 @@
 #include "Representations/Perception/TileHistograms.h"
 
 #include <filesystem>
-#include <optional>
 #include <string>
 
 namespace tessera
@@ -59,10 +58,6 @@ struct BackgroundMatcherParameters
   float minInformativeness = 0.3f;
   float maxMirroredProbability = 0.2f;
   float maxPeakDeviation = 0.7853982f; // rad
-  // ... and not for disputeTime s after it last did: while the compass keeps contradicting
-  // the pose now and then (the robot mirrored, but some views look alike both ways), what
-  // it sees in between would teach the ring the mirror image (a lock-in).
-  float disputeTime = 10.f;
   // People who stand in front of the background for a while must not become it; a lasting
   // change of the venue must. An observation farther than surpriseDistance from its learned
   // tile is a surprise and is not learned until the tile has surprised for lastingAfter
@@ -87,7 +82,7 @@ struct BackgroundMatcherParameters
 TESSERA_SERIALIZE(BackgroundMatcherParameters, distance, occlusionPenalty, ringSkipPenalty, maxShift, temperature,
                   minTiles, hierarchical, coarseFactor, coarseCandidates, mirrorWindow, learningRate, learnedAfter,
                   minPoseValidity, minSideConfidence, minInformativeness, maxMirroredProbability, maxPeakDeviation,
-                  disputeTime, surpriseDistance, lastingAfter, modelFile, loadModel, saveModel, saveInterval,
+                  surpriseDistance, lastingAfter, modelFile, loadModel, saveModel, saveInterval,
                   takeTeammatesTiles, minTeacherSideConfidence)
 
 /**
@@ -146,6 +141,5 @@ private:
   bool unsaved = false;
   std::vector<double> surprisedSince; // per tile, for the surprise gate (learnBackground)
   double lastSave = 0.0;
-  std::optional<double> lastContradiction; // s: when the density last contradicted the pose
 };
 } // namespace tessera
