@@ -46,9 +46,6 @@ TEST(SelfLocatorParameters, TheFileIsOneFlatObjectWithEveryKeyOnce)
                                      "flipBelow",
                                      "knownSideConfidence",
                                      "maxSideConfidence",
-                                     "moveScale",
-                                     "metresPerRadian",
-                                     "teleportProbability",
                                      "alphaSlow",
                                      "alphaFast",
                                      "resetRatio",
@@ -59,10 +56,9 @@ TEST(SelfLocatorParameters, TheFileIsOneFlatObjectWithEveryKeyOnce)
                                      "clusterRadius",
                                      "clusterAngle",
                                      "keepClusterRatio",
-                                     "confirmTime",
                                      "validityRate",
                                      "minValidity"};
-  ASSERT_EQ(format.size(), 48u);
+  ASSERT_EQ(format.size(), 44u);
   const SelfLocatorParameters defaults;
   const nlohmann::json flat = defaults;
   std::set<std::string> keys;

@@ -136,7 +136,6 @@ public:
   }
 
   const RobotPose& pose() const { return cycle.blackboard().get<RobotPose>(); }
-  const Pose2f& truePose() const { return truth; }
   float sideConfidence() const { return cycle.blackboard().get<SideConfidence>().confidence; }
   float positionError() const { return (pose().pose.translation - truth.translation).norm(); }
   float rotationError() const { return angleDistance(pose().pose.rotation, truth.rotation); }

@@ -27,18 +27,6 @@ Pose2f randomStart(unsigned seed, float halfLength = 3.f, float halfWidth = 2.f)
   return Pose2f(rotation, px, py);
 }
 
-/** Of 100 random poses the farthest from both `from` and its mirror image: a teleport. */
-Pose2f teleportFrom(const Pose2f& from, unsigned seed)
-{
-  auto distance = [&](const Pose2f& to)
-  { return std::min((to.translation - from.translation).norm(), (to.translation + from.translation).norm()); };
-  Pose2f farthest = randomStart(seed);
-  for(unsigned k = 1; k < 100; ++k)
-    if(const Pose2f to = randomStart(seed + 1000u * k); distance(to) > distance(farthest))
-      farthest = to;
-  return farthest;
-}
-
 ScenarioSettings startingAt(unsigned seed, const Pose2f& believed)
 {
   ScenarioSettings settings;
@@ -167,13 +155,11 @@ TEST(SelfLocator, RecoversAfterBeingKidnapped)
       LocalizationScenario scenario(settings);
       scenario.run(60);
       ASSERT_LT(scenario.positionError(), 0.1f);
-      const Pose2f from = scenario.truePose(), to = teleportFrom(from, seed + 500u);
-      ASSERT_GE(std::min((to.translation - from.translation).norm(), (to.translation + from.translation).norm()), 2.f);
-      scenario.kidnap(to);
+      scenario.kidnap(randomStart(seed + 500u));
       scenario.step();
       EXPECT_GT(scenario.positionError(), 0.5f); // it really was moved
       int recovered = -1;
-      for(int frame = 0; frame < 240; ++frame)
+      for(int frame = 0; frame < 150; ++frame)
       {
         scenario.step();
         const bool close = scenario.symmetricPositionError() < 0.2f && scenario.symmetricRotationError() < 0.1f;
@@ -185,20 +171,9 @@ TEST(SelfLocator, RecoversAfterBeingKidnapped)
       EXPECT_GE(recovered, 0);
       if(compass == Compass::none)
       {
-        // Relocalized by the symmetric percepts alone, 2 m or more from where it was and from
-        // that pose's mirror image: which side is hardly known. The motion prior (SideBelief
-        // defaults: a pose d m away, turns 0.2 m a radian, is 0.99 e^(-d / 0.5) + 0.01
-        // plausible) favours one side by k, from a belief of 0.999 at most the confidence
-        // logistic(log(e^(6.9 + k) + 1) - log(e^6.9 + e^k)).
-        auto plausibility = [&](const Pose2f& p)
-        {
-          const float d = (p.translation - from.translation).norm() + 0.2f * angleDistance(p.rotation, from.rotation);
-          return 0.99f * std::exp(-d / 0.5f) + 0.01f;
-        };
-        const float k = std::abs(std::log(plausibility(to) / plausibility(to.mirrored()))), odds = std::log(999.f);
-        const float most = 1.f / (1.f + std::exp(-(std::log(std::exp(odds + k) + 1.f) - std::log(std::exp(odds) + std::exp(k)))));
+        // Relocalized by the symmetric percepts alone: which side is not known.
         EXPECT_LT(scenario.symmetricPositionError(), 0.1f);
-        EXPECT_NEAR(scenario.sideConfidence(), 0.5f, most - 0.5f + 0.05f) << "k " << k;
+        EXPECT_NEAR(scenario.sideConfidence(), 0.5f, 0.05f);
       }
       else
       {

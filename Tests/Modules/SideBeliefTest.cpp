@@ -122,44 +122,21 @@ TEST(SideBelief, SensorResetsFadeAnUndecidedBeliefButNotADecidedOne)
   EXPECT_TRUE(belief.decided());
 }
 
-TEST(SideBelief, AJumpGoesWithWhicheverOfTheNewPoseAndItsMirrorImageContinuesTheOldOne)
+TEST(SideBelief, AJumpToTheMirrorImageTurnsTheBeliefOverAJumpElsewhereLosesIt)
 {
   const Pose2f previous(0.3f, 1.f, 0.5f);
-  const float jump = 1.f;        // clusterRadius 0.5 m + clusterAngle 0.5 rad
-  const float known = 4.595120f; // logit(0.99)
-  // By hand, with the defaults (moveScale 0.5 m, 0.2 m a radian, teleports 0.01): a pose d
-  // away is 0.99 exp(-d / 0.5) + 0.01 plausible, k = log of the pose's over its mirror
-  // image's plausibility, odds' = log(e^(odds + k) + 1) - log(e^odds + e^k).
-  auto after = [&](const Pose2f& current)
-  {
-    SideBelief belief;
-    belief.reset(true);
-    belief.followEstimate(previous, current, jump);
-    return belief.logOdds();
-  };
-  // Within the cluster's extent (0.2 m + 0.1 rad): no jump, the same belief.
-  EXPECT_NEAR(after(Pose2f(0.4f, 1.2f, 0.5f)), known, 1e-5f);
-  // Near the mirror image (-1, -0.5) turned by pi: 2.147 m + 0.2 pi against 0.1 m, k = -4.0820: turned over.
-  EXPECT_NEAR(after(Pose2f(0.3f - pi, -0.9f, -0.5f)), -3.613034f, 1e-4f);
-  // Turned by 2.8 rad where it stood (a fall): 0.56 m against 2.236 m + 0.068 m, k = 2.8193: kept.
-  EXPECT_NEAR(after(Pose2f(0.3f + 2.8f, 1.f, 0.5f)), 2.663429f, 1e-4f);
-  // 1.8 m on: 1.803 m against 3.041 m + 0.2 pi, k = 1.2433: mostly lost (it may have been carried).
-  EXPECT_NEAR(after(Pose2f(0.3f, 2.f, -1.f)), 1.211821f, 1e-4f);
-  // At the centre, turned a quarter: as near the one as the other (k = 0), the belief is lost.
-  EXPECT_NEAR(after(Pose2f(0.3f + pi / 2.f, 0.f, 0.f)), 0.f, 1e-5f);
-}
-
-TEST(SideBelief, ContinuationComparesThePosesPlausibilityFromTheLastOne)
-{
+  const float jump = 1.f; // clusterRadius 0.5 m + clusterAngle 0.5 rad
   SideBelief belief;
-  const Pose2f last(0.f, -3.f, 0.f);
-  // (-2, 0.5): 1.118 m, plausibility 0.99 e^-2.236 + 0.01; its mirror image (2, -0.5) turned
-  // by pi: 5.025 m + 0.628 m, 0.99 e^-11.31 + 0.01: k = 2.4481.
-  EXPECT_NEAR(belief.continuation(last, Pose2f(0.f, -2.f, 0.5f)), 2.448142f, 1e-4f);
-  EXPECT_NEAR(belief.continuation(last, Pose2f(pi, 2.f, -0.5f)), -2.448142f, 1e-4f);
-  SideBeliefParameters wide;
-  wide.moveScale = 1.f;
-  EXPECT_NEAR(SideBelief(wide).continuation(last, Pose2f(0.f, -2.f, 0.5f)), 3.209560f, 1e-4f);
+  belief.reset(true);
+  // Within the cluster's extent (0.2 m + 0.1 rad): no jump.
+  belief.followEstimate(previous, Pose2f(0.4f, 1.2f, 0.5f), jump);
+  EXPECT_NEAR(belief.logOdds(), 4.595120f, 1e-5f);
+  // Near the mirror image (-1, -0.5) turned by pi: the same belief about the other pose.
+  belief.followEstimate(previous, Pose2f(0.3f - pi, -0.9f, -0.5f), jump);
+  EXPECT_NEAR(belief.logOdds(), -4.595120f, 1e-5f);
+  // Elsewhere (relocalized): the symmetric percepts cannot say on which side.
+  belief.followEstimate(previous, Pose2f(0.3f, 2.f, -1.f), jump);
+  EXPECT_EQ(belief.logOdds(), 0.f);
 }
 
 TEST(SideBelief, TheParticlesCapTheConfidenceWhereTheyKeepBothHypotheses)

@@ -14,7 +14,6 @@ void ClusterParameters::validate() const
   checkPositive("clusterRadius", clusterRadius);
   checkPositive("clusterAngle", clusterAngle);
   checkRange("keepClusterRatio", keepClusterRatio, 1.0, std::numeric_limits<float>::max());
-  checkNonNegative("confirmTime", confirmTime);
 }
 
 ParticleClusters::ParticleClusters(const ClusterParameters& parameters)
@@ -77,8 +76,7 @@ Pose2f ParticleClusters::meanNear(const std::vector<Particle>& samples, const Po
   return mean;
 }
 
-PoseEstimate ParticleClusters::estimate(std::vector<Particle>& samples, const std::optional<Pose2f>& lastEstimate,
-                                        double time)
+PoseEstimate ParticleClusters::estimate(std::vector<Particle>& samples, const std::optional<Pose2f>& lastEstimate) const
 {
   for(Particle& particle : samples)
     particle.heading = {std::cos(particle.pose.rotation), std::sin(particle.pose.rotation)};
@@ -97,14 +95,8 @@ PoseEstimate ParticleClusters::estimate(std::vector<Particle>& samples, const st
     }
   }
   Pose2f centre = samples[best].pose;
-  if(!lastEstimate || massNear(samples, *lastEstimate) * parameters.keepClusterRatio >= bestMass)
-    outweighedSince.reset();
-  else if(!outweighedSince)
-    outweighedSince = time;
-  if(lastEstimate && (!outweighedSince || time - *outweighedSince < parameters.confirmTime - 1e-9))
+  if(lastEstimate && massNear(samples, *lastEstimate) * parameters.keepClusterRatio >= bestMass)
     centre = *lastEstimate;
-  else
-    outweighedSince.reset();
   centre = meanNear(samples, centre, nullptr);
   PoseEstimate estimate;
   estimate.mean = meanNear(samples, centre, &estimate.covariance);

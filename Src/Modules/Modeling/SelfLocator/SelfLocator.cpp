@@ -259,7 +259,7 @@ float SelfLocator::weigh(const Observations& o, bool compass)
 
 Pose2f SelfLocator::estimate()
 {
-  const PoseEstimate estimate = clusters.estimate(samples, lastEstimate, frameInfo->time);
+  const PoseEstimate estimate = clusters.estimate(samples, lastEstimate);
   lastEstimate = estimate.mean;
   robotPose->pose = estimate.mean;
   robotPose->covariance = estimate.covariance + Eigen::Vector3f(1e-6f, 1e-6f, 1e-6f).asDiagonal().toDenseMatrix();
@@ -364,16 +364,15 @@ void SelfLocator::resample(int replaced, const Observations& o, bool compass)
 Pose2f SelfLocator::preferSide(const Pose2f& pose, bool compass)
 {
   // A pose drawn from the percepts explains them as well as its mirror image. While the
-  // side is believed either way, mostly the one that continues the estimate is taken (the
-  // robot does not teleport, SideBelief::continuation), a few samples trying the other: the
-  // playing direction does not change by itself, and a single frame's compass must not turn
-  // it (that is the belief's job). Undecided, the compass chooses if it can.
+  // side is believed either way, the new pose keeps the estimate's side: the playing
+  // direction does not change by itself, and a single frame's compass must not turn it
+  // (that is the belief's job). Undecided, the compass chooses if it can.
   const Pose2f mirror = pose.mirrored();
   float keep = 1.f, flip = 1.f;
   if(estimateKnown && lastEstimate && (side.decided() || !compass))
   {
-    keep = 0.05f + 0.9f / (1.f + std::exp(-side.continuation(*lastEstimate, pose)));
-    flip = 1.f - keep;
+    keep *= 0.05f + 0.5f * (1.f + std::cos(pose.rotation - lastEstimate->rotation));
+    flip *= 0.05f + 0.5f * (1.f + std::cos(mirror.rotation - lastEstimate->rotation));
   }
   else if(compass)
   {

@@ -22,13 +22,6 @@ float logistic(float x)
   return 1.f / (1.f + std::exp(-x));
 }
 
-/** log(e^a + e^b) without overflow. */
-float logAddExp(float a, float b)
-{
-  const float high = std::max(a, b);
-  return high + std::log1p(std::exp(-std::abs(a - b)));
-}
-
 /** How far apart two poses are, in m + rad. */
 float apart(const Pose2f& a, const Pose2f& b)
 {
@@ -46,10 +39,6 @@ void SideBeliefParameters::validate() const
   checkRange("flipBelow", flipBelow, 0.0, 1.0);
   checkRange("knownSideConfidence", knownSideConfidence, 0.0, 1.0);
   checkRange("maxSideConfidence", maxSideConfidence, 0.0, 1.0);
-  checkPositive("moveScale", moveScale);
-  checkNonNegative("metresPerRadian", metresPerRadian);
-  if(!(teleportProbability > 0.f && teleportProbability <= 1.f))
-    throw ValueError("teleportProbability", "must lie in (0, 1], got " + std::to_string(teleportProbability));
 }
 
 SideBelief::SideBelief(const SideBeliefParameters& parameters) : parameters(parameters) {}
@@ -65,27 +54,10 @@ void SideBelief::reset(bool sideKnown)
   set(sideKnown ? logit(parameters.knownSideConfidence) : 0.f);
 }
 
-float SideBelief::continuation(const Pose2f& last, const Pose2f& pose) const
-{
-  const SideBeliefParameters& p = parameters;
-  auto plausibility = [&](const Pose2f& to)
-  {
-    const float moved =
-        (to.translation - last.translation).norm() + p.metresPerRadian * angleDistance(to.rotation, last.rotation);
-    return (1.f - p.teleportProbability) * std::exp(-moved / p.moveScale) + p.teleportProbability;
-  };
-  return std::log(plausibility(pose)) - std::log(plausibility(pose.mirrored()));
-}
-
 void SideBelief::followEstimate(const Pose2f& previous, const Pose2f& current, float jump)
 {
-  // Within the cluster the estimate moves with its particles, the same hypothesis.
-  if(apart(current, previous) <= jump)
-    return;
-  // P(current) = P(previous) P(current | previous) + P(mirror) P(current | mirror), and the
-  // like for current's mirror image; divided by (1 - P(previous)) P(current's mirror | previous):
-  const float k = continuation(previous, current);
-  set(logAddExp(odds + k, 0.f) - logAddExp(odds, k));
+  if(apart(current, previous) > jump)
+    set(apart(current, previous.mirrored()) <= jump ? -odds : 0.f);
 }
 
 void SideBelief::observeCompass(const OrientationBins& density, float orientation)

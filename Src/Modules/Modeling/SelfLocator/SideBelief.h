@@ -4,11 +4,8 @@
 //   - the start: the rules place robots on their own half, which decides the side;
 //   - the background compass: each frame, its odds of the estimate's orientation against
 //     the opposite one, clamped (the compass errs in runs) and taken in with a gain;
-// when the estimate jumps (relocalized, or a fall turned the robot), the belief goes with
-// whichever of the new estimate and its mirror image continues the old one more plausibly
-// (the robot does not teleport: a motion prior over pose distance), so a jump to the mirror
-// image turns it over and a jump as near the one as the other loses it; and it fades with
-// sensor resets while undecided. It saturates
+// it turns over with the estimate when that jumps to its mirror image, is lost when the
+// estimate jumps elsewhere, and fades with sensor resets while undecided. It saturates
 // at maxSideConfidence either way, so that it can still turn within a few seconds.
 #pragma once
 
@@ -28,19 +25,12 @@ struct SideBeliefParameters
   float flipBelow = 0.1f;            // confidence below which the particles are mirrored
   float knownSideConfidence = 0.99f; // confidence after a placement on the own half; from it on the side is decided
   float maxSideConfidence = 0.999f;  // confidence at which the belief saturates either way, so that it can turn quickly
-  // The motion prior that carries the belief across a jump of the estimate and sides new
-  // samples: how far the robot plausibly moved, in m, with a turn counting metresPerRadian a
-  // radian (a fall turns a robot freely but moves it little), plus a small chance that it was
-  // carried anywhere (by a person, a referee).
-  float moveScale = 0.5f;           // m
-  float metresPerRadian = 0.2f;     // m
-  float teleportProbability = 0.01f;
 
-  /** A window in [0, pi], a gain >= 0, confidences in [0, 1], a reliability in (0.5, 1), a scale > 0, a probability in (0, 1]. */
+  /** A window in [0, pi], a gain >= 0, confidences in [0, 1], a reliability in (0.5, 1). */
   void validate() const;
 };
 TESSERA_SERIALIZE(SideBeliefParameters, sideWindow, compassSideGain, compassReliability, flipBelow, knownSideConfidence,
-                  maxSideConfidence, moveScale, metresPerRadian, teleportProbability)
+                  maxSideConfidence)
 
 class SideBelief
 {
@@ -51,19 +41,10 @@ public:
   void reset(bool sideKnown);
 
   /**
-   * The log-odds that the robot, last at `last`, is now at `pose` rather than at its mirror
-   * image (which the symmetric percepts support as well), by the motion prior: a pose d away
-   * (m, turns by metresPerRadian) is (1 - teleportProbability) exp(-d / moveScale) +
-   * teleportProbability plausible. Near 0 where both are far from `last`.
-   */
-  float continuation(const Pose2f& last, const Pose2f& pose) const;
-
-  /**
-   * The estimate moved from `previous` to `current`. Further than `jump` (m + rad, the
-   * particle cluster's extent): the truth was at `previous` or its mirror image and is now
-   * at `current` or its mirror image; the belief becomes the odds of `current` by the
-   * continuation of each (the old belief unchanged where one continues `previous` far better
-   * than the other, turned over at the mirror image, lost halfway between).
+   * The estimate moved from `previous` to `current`. Further than `jump` (m + rad) to the
+   * mirror image of `previous`: the same belief about the other hypothesis; further than
+   * `jump` elsewhere (relocalized after being moved): the symmetric percepts cannot say
+   * on which side, so the belief is lost.
    */
   void followEstimate(const Pose2f& previous, const Pose2f& current, float jump);
 
