@@ -15,7 +15,8 @@ function(tessera_test folder)
   if(ARGN MATCHES "Tessera") # the precompiled header needs the framework's include paths
     tessera_test_precompiled_headers(${name} testFramework)
   endif()
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  # Each test is labelled with its suite (ctest -L testModules), so that a run can pick suites.
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
 endfunction()
 
 tessera_test(Architecture)
