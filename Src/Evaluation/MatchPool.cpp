@@ -59,6 +59,9 @@ private:
   Progress* progress_;
 };
 
+// The camera samples as the match takes them, a line each, until viewer.json is written.
+constexpr const char* cameraSpoolFile = "camera-samples.jsonl";
+
 /** Runs in the match process: the match, its files, exit status 0 or 1. */
 [[noreturn]] void playMatch(const PoolMatch& match, Progress& progress)
 {
@@ -76,17 +79,18 @@ private:
       progress.duration = duration;
       progress.simulated = simulated;
     };
-    CameraSamples cameraSamples;
+    std::filesystem::create_directories(partial);
+    CameraSamples cameraSamples(partial / cameraSpoolFile);
     setup.cameraSample = cameraSamples.recorder();
     progress.state = 1;
     const MatchResult result = runMatch(setup);
-    std::filesystem::create_directories(partial);
     writeJsonFile(partial / "match.json", matchOutcome(result, setup.statistics));
     writeJsonFile(partial / "timing.json", matchTiming(result));
     writeMatchPlots(result, setup.statistics, partial);
     if(match.mcap)
       writeMatchMcap(result, setup.statistics, partial / "match.mcap", setup.logDirectory);
-    writeTextFile(partial / "viewer.json", viewerData(result, setup.statistics, cameraSamples).dump());
+    writeViewerData(partial / "viewer.json", result, setup.statistics, cameraSamples);
+    std::filesystem::remove(cameraSamples.spool());
     std::filesystem::remove_all(match.directory);
     std::filesystem::rename(partial, match.directory);
     progress.state = 2;
@@ -96,7 +100,7 @@ private:
     // The failed match's folder holds only error.txt (and its logs, if any), so that nothing takes it for done.
     std::error_code ignored;
     std::filesystem::create_directories(partial, ignored);
-    for(const char* file : {"match.json", "timing.json", "viewer.json"})
+    for(const char* file : {"match.json", "timing.json", "viewer.json", cameraSpoolFile})
       std::filesystem::remove(partial / file, ignored);
     std::ofstream(partial / "error.txt") << e.what() << "\n";
     std::filesystem::remove_all(match.directory, ignored);

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace tessera
 {
@@ -107,11 +108,24 @@ std::string cssColour(double blue, double green, double red)
   return text;
 }
 
-CameraSamples::CameraSamples(int imageWidth, int jpegQuality) : imageWidth_(imageWidth), jpegQuality_(jpegQuality) {}
+CameraSamples::CameraSamples(std::filesystem::path spool, int imageWidth, int jpegQuality)
+    : spool_(std::move(spool)), out_(spool_, std::ios::binary | std::ios::trunc), imageWidth_(imageWidth),
+      jpegQuality_(jpegQuality)
+{
+  if(!out_)
+    throw std::runtime_error(spool_.string() + ": cannot be written (the camera samples' spool)");
+}
 
 std::function<void(const CameraSnapshot&)> CameraSamples::recorder()
 {
   return [this](const CameraSnapshot& snapshot) { add(snapshot); };
+}
+
+void CameraSamples::flush()
+{
+  out_.flush();
+  if(!out_)
+    throw std::runtime_error(spool_.string() + ": cannot be written (the camera samples' spool)");
 }
 
 void CameraSamples::add(const CameraSnapshot& s)
@@ -136,6 +150,7 @@ void CameraSamples::add(const CameraSnapshot& s)
       tile.push_back(std::lround(corner.y()));
     }
     tiles.push_back(tile);
+    tileCount_ = std::max(tileCount_, t.index + 1);
     const bool hasHistogram = s.histograms.isValid && k < s.histograms.histograms.size();
     seen.push_back(hasHistogram ? histogramJson(s.histograms.histograms[k]) : nlohmann::json::array());
     const bool known =
@@ -143,25 +158,28 @@ void CameraSamples::add(const CameraSnapshot& s)
     learned.push_back(known ? histogramJson(s.model.tiles[static_cast<std::size_t>(t.index)].histogram)
                             : nlohmann::json::array());
   }
-  samples_.push_back({{"robot", s.robot},
-                      {"time", milli(s.time)},
-                      {"width", bgr.cols},
-                      {"height", bgr.rows},
-                      {"cameraWidth", s.image.width},
-                      {"cameraHeight", s.image.height},
-                      {"jpeg", base64Encode(jpeg)},
-                      {"tiles", tiles},
-                      {"seen", seen},
-                      {"learned", learned},
-                      {"pdf", pdfJson(s.pdf)},
-                      {"truth", milli(s.truth.rotation)},
-                      {"estimate", milli(s.estimate.rotation)},
-                      {"peak", milli(s.pdf.peak)},
-                      {"tilesUsed", s.pdf.tilesUsed}});
+  const nlohmann::json sample = {{"robot", s.robot},
+                                 {"time", milli(s.time)},
+                                 {"width", bgr.cols},
+                                 {"height", bgr.rows},
+                                 {"cameraWidth", s.image.width},
+                                 {"cameraHeight", s.image.height},
+                                 {"jpeg", base64Encode(jpeg)},
+                                 {"tiles", tiles},
+                                 {"seen", seen},
+                                 {"learned", learned},
+                                 {"pdf", pdfJson(s.pdf)},
+                                 {"truth", milli(s.truth.rotation)},
+                                 {"estimate", milli(s.estimate.rotation)},
+                                 {"peak", milli(s.pdf.peak)},
+                                 {"tilesUsed", s.pdf.tilesUsed}};
+  out_ << sample.dump() << '\n';
+  if(!out_)
+    throw std::runtime_error(spool_.string() + ": cannot be written (the camera samples' spool)");
 }
 
-nlohmann::json viewerData(const MatchResult& match, const StatisticsParameters& parameters,
-                          const CameraSamples& samples, double trackInterval)
+nlohmann::json viewerData(const MatchResult& match, const StatisticsParameters& parameters, int tileCount,
+                          double trackInterval)
 {
   nlohmann::json j = {{"seed", match.seed},         {"scene", match.scene.name},
                       {"scenario", match.scenario}, {"duration", match.simulatedTime},
@@ -194,17 +212,45 @@ nlohmann::json viewerData(const MatchResult& match, const StatisticsParameters& 
   for(const BackdropChange& c : match.scene.backdrop.changes)
     j["backdropChanges"].push_back({{"from", c.from}, {"to", c.to}, {"photo", c.photo}});
 
-  int tileCount = 0;
-  for(const nlohmann::json& sample : samples.samples())
-    for(const nlohmann::json& tile : sample["tiles"])
-      tileCount = std::max(tileCount, tile[0].get<int>() + 1);
   j["tileColours"] = nlohmann::json::array();
   for(int index = 0; index < tileCount; ++index)
   {
     const cv::Scalar c = tileColour(index);
     j["tileColours"].push_back(cssColour(c[0], c[1], c[2]));
   }
-  j["camera"] = samples.samples();
+  j["camera"] = nlohmann::json::array();
   return j;
+}
+
+void writeViewerData(const std::filesystem::path& file, const MatchResult& match,
+                     const StatisticsParameters& parameters, CameraSamples& samples, double trackInterval)
+{
+  samples.flush();
+  const nlohmann::json j = viewerData(match, parameters, samples.tileCount(), trackInterval);
+  std::ofstream out(file, std::ios::binary);
+  std::ifstream spool(samples.spool(), std::ios::binary);
+  if(!spool)
+    throw std::runtime_error(samples.spool().string() + ": cannot be read (the camera samples' spool)");
+  // An object dumps as {"key":value,...} in its keys' order; "camera" is the spool's lines joined.
+  out << '{';
+  bool first = true;
+  for(const auto& [key, value] : j.items())
+  {
+    out << (first ? "" : ",") << nlohmann::json(key).dump() << ':';
+    first = false;
+    if(key != "camera")
+    {
+      out << value.dump();
+      continue;
+    }
+    out << '[';
+    std::string line;
+    for(bool firstSample = true; std::getline(spool, line); firstSample = false)
+      out << (firstSample ? "" : ",") << line;
+    out << ']';
+  }
+  out << '}';
+  if(!out)
+    throw std::runtime_error(file.string() + ": cannot be written");
 }
 } // namespace tessera

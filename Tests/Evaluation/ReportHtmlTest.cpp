@@ -12,6 +12,8 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <fstream>
+#include <iterator>
+#include <unistd.h>
 
 namespace tessera
 {
@@ -86,11 +88,33 @@ CameraSnapshot tinySnapshot()
   return s;
 }
 
-nlohmann::json tinyViewerData()
+/** A folder of this test process's own (CTest runs tests side by side), emptied. */
+std::filesystem::path scratch(const std::string& name)
 {
-  CameraSamples samples(32, 90); // half the frame's width
-  samples.add(tinySnapshot());
-  return viewerData(tinyMatch(), {}, samples);
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("tessera-" + name + "-" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::string fileText(const std::filesystem::path& file)
+{
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/** viewer.json of the tiny match with `samples` snapshots, as written and read back. */
+nlohmann::json tinyViewerData(int samples = 1)
+{
+  const std::filesystem::path dir = scratch("viewer-data");
+  CameraSamples camera(dir / "samples.jsonl", 32, 90); // half the frame's width
+  for(int i = 0; i < samples; ++i)
+    camera.add(tinySnapshot());
+  writeViewerData(dir / "viewer.json", tinyMatch(), {}, camera);
+  const nlohmann::json v = nlohmann::json::parse(fileText(dir / "viewer.json"));
+  std::filesystem::remove_all(dir);
+  return v;
 }
 
 /** The JSON of a page: its data elements' texts joined. */
@@ -174,6 +198,51 @@ TEST(ViewerData, CameraSampleHasTheFrameAsJpegTilesHistogramsAndDensity)
   ASSERT_EQ(picture.cols, 32);
   ASSERT_EQ(picture.rows, 24);
   EXPECT_NEAR(picture.at<cv::Vec3b>(12, 16)[1], 128, 3);
+}
+
+TEST(ViewerData, StreamedFileIsTheWholeObjectsDump)
+{
+  // Three samples spooled to a file and spliced into viewer.json: the same bytes as the object
+  // with the samples in memory, dumped whole.
+  const std::filesystem::path dir = scratch("viewer-stream");
+  CameraSamples camera(dir / "samples.jsonl", 32, 90);
+  CameraSnapshot second = tinySnapshot();
+  second.time = 1.1;
+  second.tiles.tiles[0].index = 6;
+  for(const CameraSnapshot& s : {tinySnapshot(), second, tinySnapshot()})
+    camera.add(s);
+  writeViewerData(dir / "viewer.json", tinyMatch(), {}, camera);
+
+  nlohmann::json whole = viewerData(tinyMatch(), {}, 7);
+  std::ifstream spool(dir / "samples.jsonl");
+  for(std::string line; std::getline(spool, line);)
+    whole["camera"].push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(whole["camera"].size(), 3u);
+  EXPECT_EQ(whole["camera"][1]["time"], 1100);
+  EXPECT_EQ(camera.tileCount(), 7); // tile 6 is the highest
+  EXPECT_EQ(fileText(dir / "viewer.json"), whole.dump());
+  EXPECT_EQ(whole["tileColours"].size(), 7u);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ViewerData, NoSamplesGiveAnEmptyCameraAndNoTileColours)
+{
+  const nlohmann::json v = tinyViewerData(0);
+  EXPECT_EQ(v["camera"], nlohmann::json::array());
+  EXPECT_EQ(v["tileColours"], nlohmann::json::array());
+}
+
+TEST(ViewerData, SpoolThatCannotBeWrittenIsAnErrorNamingIt)
+{
+  try
+  {
+    CameraSamples camera("/nonexistent-tessera-folder/samples.jsonl");
+    FAIL() << "no error";
+  }
+  catch(const std::runtime_error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent-tessera-folder/samples.jsonl"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ReportHtml, PageEmbedsTheReportTablesAndMatchesAndNeedsNothingFromOutside)
