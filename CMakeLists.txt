@@ -82,7 +82,11 @@ add_dependencies(TesseraFramework TesseraRevision)
 tessera_library(TesseraLibs Src/Libs TesseraFramework)
 # sqrt without errno: the same correctly rounded results, but an instruction GCC can make
 # SIMD instead of a call it must keep for negative arguments (histogramDistances' loops).
-set_source_files_properties(Src/Libs/Colour/HistogramDistance.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# A precompiled header made without the flag is refused for it (GCC: "not used because
+# __NO_MATH_ERRNO__ is defined"), and the compiler then parses the header's whole text
+# instead, so the file goes without one: its own includes are less than the header's.
+set_source_files_properties(Src/Libs/Colour/HistogramDistance.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno
+                                                                             SKIP_PRECOMPILE_HEADERS ON)
 tessera_library(TesseraRepresentations Src/Representations TesseraLibs)
 tessera_library(TesseraTools Src/Tools TesseraRepresentations)
 tessera_library(TesseraModulesLib Src/Modules TesseraTools)
