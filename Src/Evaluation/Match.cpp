@@ -239,6 +239,12 @@ MatchResult runMatch(const MatchSetup& setup)
   }
 
   const double duration = scene.match.duration;
+  // Room for every robot's per-frame records up front (up to an hour's): grown by doubling, all robots' records
+  // were copied at the same frames, and the heap kept the buffers they left (a 10-minute soak of ten robots grew in
+  // steps at 2.3, 4.5 and 9.1 minutes, 2.5 MB a minute in all where the records are 1.3).
+  const std::size_t expectedFrames = static_cast<std::size_t>(std::min(duration, 3600.0) * setup.frameRate) + 1;
+  for(MatchRobot& robot : result.robots)
+    robot.track.frames.reserve(expectedFrames);
   const double snapshotTime = setup.snapshotTime >= 0.0 ? setup.snapshotTime : 0.5 * duration;
   int bestTiles = -1; // the fallback snapshot: the frame with the most tiles
   bool snapshotTaken = false;
