@@ -50,6 +50,13 @@ if(NOT TESSERA_ROBOT_ONLY)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 endif()
 
+# Unity builds: these libraries' sources are compiled up to eight at a time as one file, so
+# that the precompiled header is loaded (about 1 s of CPU) and the templates they share are
+# instantiated once a batch rather than once a file. Their file-local names do not clash;
+# a library joins the list once its sources compile together.
+option(TESSERA_UNITY_BUILD "Compile the listed libraries' sources in batches (CMake's UNITY_BUILD)" ON)
+set(tessera_unity_libraries TesseraFramework TesseraRepresentations TesseraTools TesseraModulesLib)
+
 # One library a source folder; its sources are globbed so that adding a file or a
 # module folder needs no edit here. A folder without sources becomes an INTERFACE library.
 function(tessera_library name folder)
@@ -59,6 +66,9 @@ function(tessera_library name folder)
     target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/Src)
     target_link_libraries(${name} PUBLIC ${ARGN})
     tessera_precompiled_headers(${name})
+    if(TESSERA_UNITY_BUILD AND name IN_LIST tessera_unity_libraries)
+      set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+    endif()
   else()
     add_library(${name} INTERFACE)
     target_include_directories(${name} INTERFACE ${CMAKE_SOURCE_DIR}/Src)
@@ -74,6 +84,8 @@ add_custom_target(TesseraRevision
                           -P ${CMAKE_SOURCE_DIR}/Make/cmake/Revision.cmake
                   BYPRODUCTS ${revision_source} VERBATIM)
 target_sources(TesseraFramework PRIVATE ${revision_source})
+# It changes with every commit: compiled alone, so that a new revision recompiles only it.
+set_source_files_properties(${revision_source} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_dependencies(TesseraFramework TesseraRevision)
 # The layers, each on the ones below it (Tests/Architecture checks the includes agree):
 # Framework < Libs (maths that knows no representation) < Representations < Tools
