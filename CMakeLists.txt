@@ -55,7 +55,7 @@ endif()
 # instantiated once a batch rather than once a file. Their file-local names do not clash;
 # a library joins the list once its sources compile together.
 option(TESSERA_UNITY_BUILD "Compile the listed libraries' sources in batches (CMake's UNITY_BUILD)" ON)
-set(tessera_unity_libraries TesseraFramework TesseraRepresentations TesseraTools TesseraModulesLib)
+set(tessera_unity_libraries TesseraFramework TesseraRepresentations TesseraTools TesseraModulesLib TesseraPlatformLog)
 
 # One library a source folder; its sources are globbed so that adding a file or a
 # module folder needs no edit here. A folder without sources becomes an INTERFACE library.
