@@ -1,6 +1,7 @@
 // Learning the background: convergence from noisy observations (against the variance of
-// a running average, worked out by hand), and, through the module in a cycle, that a
-// robot whose pose is mirrored does not overwrite the model with the wrong side.
+// a running average, worked out by hand), the mirror gate tile by tile, and, through the
+// module in a cycle, that a robot whose pose is mirrored does not overwrite the model with
+// the wrong side.
 #include "BackgroundMatcherScene.h"
 #include "Framework/Cycle.h"
 #include "Modules/Modeling/BackgroundMatcher/BackgroundMatcher.h"
@@ -178,9 +179,12 @@ TEST(BackgroundLearning, MirroredPoseDoesNotOverwriteTheModelWithTheWrongSide)
     }
   }
   {
-    // The check is what protects the model: without it (the matcher never informative
-    // enough to contradict) the same frames write each tile's opposite into it.
-    MatcherCycle robot(wall, {{"modelFile", file.string()}, {"loadModel", true}, {"minInformativeness", 2.0}});
+    // The checks are what protect the model: without them (the matcher never informative
+    // enough to contradict, no mirror gate) the same frames write each tile's opposite into it.
+    MatcherCycle robot(wall, {{"modelFile", file.string()},
+                              {"loadModel", true},
+                              {"minInformativeness", 2.0},
+                              {"mirrorGate", false}});
     wrongSide(robot);
     int overwritten = 0;
     for(int i = 0; i < learned.size(); ++i)
@@ -225,4 +229,59 @@ TEST(BackgroundLearning, DoesNotLearnWhileTheLocalizationIsUnsure)
   EXPECT_EQ(robot.model().learnedCount(), 0);
   for(const LearnedTile& tile : robot.model().tiles)
     ASSERT_EQ(tile.timesSeen, 0);
+}
+
+TEST(BackgroundLearning, MirrorGateKeepsATileFromWhatLooksLikeItsLearnedMirrorTile)
+{
+  // Eight columns: the mirror tile of column c is column c + 4.
+  const BackgroundWall wall = circularWall(8, 1);
+  const std::vector<ColourHistogram> background = randomBackground(wall, 5);
+  BackgroundModel model = learnedModel(wall, background);
+  model.tiles[7] = LearnedTile{}; // tile 3's mirror tile not learned yet
+  const BackgroundModel before = model;
+  auto mix = [&](std::size_t own, std::size_t mirror, float shareOfMirror)
+  {
+    ColourHistogram mixed;
+    for(std::size_t b = 0; b < ColourHistogram::numberOfBins; ++b)
+      mixed.bins[b] = shareOfMirror * background[mirror].bins[b] + (1.f - shareOfMirror) * background[own].bins[b];
+    mixed.pixelCount = background[own].pixelCount;
+    return mixed;
+  };
+  auto halfWay = [&](std::size_t own, std::size_t mirror)
+  { return 0.5f * bhattacharyyaDistance(background[own], background[mirror]); };
+
+  // Tile 0 sees 90 % of its mirror tile's histogram, tile 1 exactly its mirror tile's (the
+  // view of a robot that believes the mirror image of its pose): both within half the
+  // distance of the two tiles from the mirror tile. Tile 2 sees 30 % of its mirror tile's,
+  // beyond that half; tile 3 its unlearned mirror tile's, with nothing to compare it with.
+  const ColourHistogram nearMirror = mix(0, 4, 0.9f), nearOwn = mix(2, 6, 0.3f);
+  ASSERT_LT(bhattacharyyaDistance(nearMirror, background[4]), halfWay(0, 4));
+  ASSERT_GT(bhattacharyyaDistance(nearOwn, background[6]), halfWay(2, 6));
+  View view;
+  view.tiles.isValid = view.histograms.isValid = true;
+  for(int index : {0, 1, 2, 3})
+    view.tiles.tiles.push_back({index, 0, index, {}, 0.f, 5.f});
+  view.histograms.histograms = {nearMirror, background[5], nearOwn, background[7]};
+  BackgroundMatcherParameters parameters;
+  parameters.learningRate = 0.5f; // one observation moves a learned tile half-way
+  learnBackground(model, view.tiles, view.histograms, 1.0, parameters);
+
+  for(std::size_t tile : {0, 1})
+  {
+    EXPECT_EQ(model.tiles[tile].histogram.bins, before.tiles[tile].histogram.bins) << "tile " << tile;
+    EXPECT_EQ(model.tiles[tile].timesSeen, before.tiles[tile].timesSeen) << "tile " << tile;
+  }
+  for(std::size_t b = 0; b < ColourHistogram::numberOfBins; ++b)
+  {
+    // Half-way from the learned histogram to the observation (both sum to 1, so the sum stays 1).
+    EXPECT_NEAR(model.tiles[2].histogram.bins[b], 0.5f * (background[2].bins[b] + nearOwn.bins[b]), 1e-6f);
+    EXPECT_NEAR(model.tiles[3].histogram.bins[b], 0.5f * (background[3].bins[b] + background[7].bins[b]), 1e-6f);
+  }
+  EXPECT_EQ(model.tiles[2].timesSeen, before.tiles[2].timesSeen + 1);
+
+  // Without the gate tile 1 takes in its mirror tile's view like any other.
+  parameters.mirrorGate = false;
+  learnBackground(model, view.tiles, view.histograms, 2.0, parameters);
+  for(std::size_t b = 0; b < ColourHistogram::numberOfBins; ++b)
+    EXPECT_NEAR(model.tiles[1].histogram.bins[b], 0.5f * (background[1].bins[b] + background[5].bins[b]), 1e-6f);
 }

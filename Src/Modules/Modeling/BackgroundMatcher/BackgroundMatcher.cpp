@@ -268,6 +268,24 @@ std::vector<Eigen::Vector2f> tileDirections(const BackgroundWall& wall, const Ei
   return directions;
 }
 
+/**
+ * Whether `seen`, observed where tile `index` is expected, lies nearer its learned mirror tile
+ * (the same row, half the ring on) than half the distance between the two tiles: what a robot
+ * sees that believes the mirror image of its pose. A change of the background rarely comes
+ * that near the one other tile the view could be mistaken for.
+ */
+bool looksLikeMirrorTile(const BackgroundModel& model, int index, const ColourHistogram& seen,
+                         HistogramDistance distance)
+{
+  if(model.columns < 2 || model.columns % 2 != 0)
+    return false;
+  const int mirror = (index / model.columns) * model.columns + (index % model.columns + model.columns / 2) % model.columns;
+  const LearnedTile& opposite = model.tiles[static_cast<std::size_t>(mirror)];
+  const LearnedTile& own = model.tiles[static_cast<std::size_t>(index)];
+  return opposite.learned && histogramDistance(distance, seen, opposite.histogram) <
+                                 0.5f * histogramDistance(distance, own.histogram, opposite.histogram);
+}
+
 void report(const std::string& message)
 {
   std::cerr << "BackgroundMatcher: " << message << std::endl;
@@ -360,6 +378,8 @@ void learnBackground(BackgroundModel& model, const BackgroundTiles& tiles, const
     if(isEmpty(seen) || index < 0 || index >= model.size())
       continue;
     LearnedTile& tile = model.tiles[static_cast<std::size_t>(index)];
+    if(parameters.mirrorGate && tile.learned && looksLikeMirrorTile(model, index, seen, parameters.distance))
+      continue;
     if(gate && tile.learned)
     {
       double& since = (*surprisedSince)[static_cast<std::size_t>(index)];

@@ -64,6 +64,10 @@ struct BackgroundMatcherParameters
   // seconds without a break (an unsurprising look at it ends the stretch). 0: off.
   float surpriseDistance = 0.f;
   float lastingAfter = 120.f; // s
+  // A learned tile is not taught an observation nearer its learned mirror tile (row, column +
+  // columns / 2) than half the distance between the two: a robot that believes the mirror
+  // image of its pose sees each tile's mirror tile where it expects the tile.
+  bool mirrorGate = true;
 
   // Persistence. "" means Locations/<location>/backgroundModel.json below the config
   // root; a relative path is relative to the config root.
@@ -82,7 +86,7 @@ struct BackgroundMatcherParameters
 TESSERA_SERIALIZE(BackgroundMatcherParameters, distance, occlusionPenalty, ringSkipPenalty, maxShift, temperature,
                   minTiles, hierarchical, coarseFactor, coarseCandidates, mirrorWindow, learningRate, learnedAfter,
                   minPoseValidity, minSideConfidence, minInformativeness, maxMirroredProbability, maxPeakDeviation,
-                  surpriseDistance, lastingAfter, modelFile, loadModel, saveModel, saveInterval,
+                  surpriseDistance, lastingAfter, mirrorGate, modelFile, loadModel, saveModel, saveInterval,
                   takeTeammatesTiles, minTeacherSideConfidence)
 
 /**
@@ -98,7 +102,8 @@ OrientationPDF matchBackground(const BackgroundModel& model, const BackgroundWal
 bool contradictsPose(const OrientationPDF& pdf, float orientation, const BackgroundMatcherParameters& parameters);
 
 /**
- * Running average of every observed tile into the model tile it shows at tiles.robotPose.
+ * Running average of every observed tile into the model tile it shows at tiles.robotPose,
+ * except (with parameters.mirrorGate) where it looks like the tile's learned mirror tile.
  * With parameters.surpriseDistance, `surprisedSince` (one time a tile, negative: not
  * surprised; resized to the model) holds when each tile's current stretch of surprises began.
  */
