@@ -37,6 +37,7 @@ struct ScenarioSettings
   FieldDimensions field;                                  // the 2012 field
   std::function<float(std::int64_t frame)> compassOffset; // rad the synthetic density's peak is off the truth
   float compassFloor = 0.02f; // of the synthetic density outside its peak (the peak's maximum is 1)
+  std::function<GamePhase(std::int64_t frame)> phase; // the game's phase each frame; none: PLAYING
 };
 
 class LocalizationScenario
@@ -89,6 +90,8 @@ public:
   void step()
   {
     constexpr float dt = 1.f / 30.f;
+    if(settings.phase)
+      cycle.blackboard().provide<GameState>().phase = settings.phase(frame);
     if(settings.walk)
     {
       // Towards the target: turn at up to 1 rad/s, walk at up to 0.25 m/s when facing it.

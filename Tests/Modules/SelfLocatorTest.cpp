@@ -303,6 +303,27 @@ TEST(SelfLocator, TheCompassTurnsAKnownSideOnlyWhenItKeepsContradictingIt)
   EXPECT_GT(neitherConfidence, 0.9f);
 }
 
+TEST(SelfLocator, TheCompassArguesOutsidePlayingOnlyOnceTheGameHasBeenPlayed)
+{
+  // A known, correct start; from frame 30 on the density is peaked at the mirror image.
+  auto correctAfter = [](std::function<GamePhase(std::int64_t)> phase)
+  {
+    ScenarioSettings settings = startingAt(2, randomStart(2));
+    settings.compass = Compass::synthetic;
+    settings.compassOffset = [](std::int64_t frame) { return frame >= 30 ? pi : 0.f; };
+    settings.phase = std::move(phase);
+    LocalizationScenario scenario(settings);
+    scenario.run(150);
+    return scenario.correctSide();
+  };
+  // READY before the first PLAYING: the rules placed the robot, the side is decided.
+  EXPECT_TRUE(correctAfter([](std::int64_t) { return GamePhase::ready; }));
+  // READY after PLAYING (a goal): the robot walks by its own belief; the compass turns it.
+  EXPECT_FALSE(correctAfter([](std::int64_t frame) { return frame < 10 ? GamePhase::playing : GamePhase::ready; }));
+  // And PLAYING itself, as before.
+  EXPECT_FALSE(correctAfter([](std::int64_t) { return GamePhase::playing; }));
+}
+
 TEST(SelfLocator, AKnownStartOnTheSidelinesKeepsTheSideWithoutTheCompass)
 {
   const int correct = correctSides(10, 150,

@@ -173,7 +173,10 @@ void SelfLocator::followGameState()
   if(parameters->filter.resetOnGameState && lastPhase)
   {
     if(state.phase == GamePhase::initial && *lastPhase != GamePhase::initial)
+    {
       place(InitialPlacement::sidelines);
+      played = false;
+    }
     else if(lastPenalized && !state.penalized)
     {
       // The rules put a robot back on a side line, level with its own penalty mark.
@@ -271,10 +274,14 @@ void SelfLocator::believeSide(const std::optional<Pose2f>& previous, Pose2f mean
 {
   if(previous)
     side.followEstimate(*previous, mean, clusters.jump());
-  // Before PLAYING the rules keep every robot on its own half (placed on its side lines in
-  // INITIAL, walking itself in READY, placed there in SET), so the compass may not argue:
-  // a not yet learned ring turned robots at the start, and then learned the wrong side.
-  if(compass && gameState->phase == GamePhase::playing)
+  // From the placement on the side lines in INITIAL to the first PLAYING the rules decide
+  // the side, so the compass may not argue against a decided belief then: a not yet learned
+  // ring turned robots at the start, and then learned the wrong side. Later (READY after a
+  // goal, when a robot walks to its half by its own belief) and whenever the belief is
+  // undecided, it is the only evidence there is.
+  if(gameState->phase == GamePhase::playing)
+    played = true;
+  if(compass && (played || !side.decided()))
     side.observeCompass(orientationPDF->density, mean.rotation);
   // The teammates' word (TeamSideEvidenceProvider: already weighted, and only in PLAYING).
   if(teamSideEvidence->mirroredLogOdds != 0.f)

@@ -178,6 +178,7 @@ private:
   bool placed = false;
   std::optional<Pose2f> lastOdometry;
   std::optional<GamePhase> lastPhase;
+  bool played = false; // PLAYING since the last INITIAL (or the start)
   bool lastPenalized = false;
   float slowAverage = 0.f, fastAverage = 0.f; // of the per-percept likelihood
   bool averagesStarted = false;
