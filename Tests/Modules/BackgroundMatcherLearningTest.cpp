@@ -181,10 +181,8 @@ TEST(BackgroundLearning, MirroredPoseDoesNotOverwriteTheModelWithTheWrongSide)
   {
     // The checks are what protect the model: without them (the matcher never informative
     // enough to contradict, no mirror gate) the same frames write each tile's opposite into it.
-    MatcherCycle robot(wall, {{"modelFile", file.string()},
-                              {"loadModel", true},
-                              {"minInformativeness", 2.0},
-                              {"mirrorGate", false}});
+    MatcherCycle robot(
+        wall, {{"modelFile", file.string()}, {"loadModel", true}, {"minInformativeness", 2.0}, {"mirrorGate", false}});
     wrongSide(robot);
     int overwritten = 0;
     for(int i = 0; i < learned.size(); ++i)

@@ -56,9 +56,10 @@ TEST(SelfLocatorParameters, TheFileIsOneFlatObjectWithEveryKeyOnce)
                                      "clusterRadius",
                                      "clusterAngle",
                                      "keepClusterRatio",
+                                     "confirmTime",
                                      "validityRate",
                                      "minValidity"};
-  ASSERT_EQ(format.size(), 44u);
+  ASSERT_EQ(format.size(), 45u);
   const SelfLocatorParameters defaults;
   const nlohmann::json flat = defaults;
   std::set<std::string> keys;

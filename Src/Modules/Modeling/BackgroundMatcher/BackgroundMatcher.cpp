@@ -279,7 +279,8 @@ bool looksLikeMirrorTile(const BackgroundModel& model, int index, const ColourHi
 {
   if(model.columns < 2 || model.columns % 2 != 0)
     return false;
-  const int mirror = (index / model.columns) * model.columns + (index % model.columns + model.columns / 2) % model.columns;
+  const int mirror =
+      (index / model.columns) * model.columns + (index % model.columns + model.columns / 2) % model.columns;
   const LearnedTile& opposite = model.tiles[static_cast<std::size_t>(mirror)];
   const LearnedTile& own = model.tiles[static_cast<std::size_t>(index)];
   return opposite.learned && histogramDistance(distance, seen, opposite.histogram) <

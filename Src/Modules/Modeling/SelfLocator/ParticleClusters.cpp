@@ -14,6 +14,7 @@ void ClusterParameters::validate() const
   checkPositive("clusterRadius", clusterRadius);
   checkPositive("clusterAngle", clusterAngle);
   checkRange("keepClusterRatio", keepClusterRatio, 1.0, std::numeric_limits<float>::max());
+  checkNonNegative("confirmTime", confirmTime);
 }
 
 ParticleClusters::ParticleClusters(const ClusterParameters& parameters)
@@ -76,7 +77,14 @@ Pose2f ParticleClusters::meanNear(const std::vector<Particle>& samples, const Po
   return mean;
 }
 
-PoseEstimate ParticleClusters::estimate(std::vector<Particle>& samples, const std::optional<Pose2f>& lastEstimate) const
+namespace
+{
+// s: far below a frame, above the rounding of a float time parameter and of summed frame times
+constexpr double timeTolerance = 1e-4;
+} // namespace
+
+PoseEstimate ParticleClusters::estimate(std::vector<Particle>& samples, const std::optional<Pose2f>& lastEstimate,
+                                        double time)
 {
   for(Particle& particle : samples)
     particle.heading = {std::cos(particle.pose.rotation), std::sin(particle.pose.rotation)};
@@ -95,8 +103,15 @@ PoseEstimate ParticleClusters::estimate(std::vector<Particle>& samples, const st
     }
   }
   Pose2f centre = samples[best].pose;
-  if(lastEstimate && massNear(samples, *lastEstimate) * parameters.keepClusterRatio >= bestMass)
+  if(!lastEstimate || massNear(samples, *lastEstimate) * parameters.keepClusterRatio >= bestMass)
+    outweighedSince.reset();
+  else if(!outweighedSince)
+    outweighedSince = time;
+  if(lastEstimate &&
+     (!outweighedSince || time - *outweighedSince < static_cast<double>(parameters.confirmTime) - timeTolerance))
     centre = *lastEstimate;
+  else
+    outweighedSince.reset();
   centre = meanNear(samples, centre, nullptr);
   PoseEstimate estimate;
   estimate.mean = meanNear(samples, centre, &estimate.covariance);

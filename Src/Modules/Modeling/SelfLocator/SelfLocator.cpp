@@ -262,7 +262,7 @@ float SelfLocator::weigh(const Observations& o, bool compass)
 
 Pose2f SelfLocator::estimate()
 {
-  const PoseEstimate estimate = clusters.estimate(samples, lastEstimate);
+  const PoseEstimate estimate = clusters.estimate(samples, lastEstimate, frameInfo->time);
   lastEstimate = estimate.mean;
   robotPose->pose = estimate.mean;
   robotPose->covariance = estimate.covariance + Eigen::Vector3f(1e-6f, 1e-6f, 1e-6f).asDiagonal().toDenseMatrix();
