@@ -42,6 +42,23 @@ TEST(FieldModel, DistancesToTheMarkingsOfThe2012Field)
   EXPECT_NEAR(field.distanceToMarkings({3.275f, 2.375f}), 0.5f, 1e-5f);
 }
 
+TEST(FieldModel, TheNearestMarkingPointsOfThe2012Field)
+{
+  const FieldModel field{FieldDimensions{}};
+  // The same points as above: the centre mark's bar end, the penalty area's front line, the
+  // circle along the ray from its centre, the corner.
+  EXPECT_TRUE(field.nearestMarkingPoint({0.3f, 0.1f}).isApprox(Eigen::Vector2f(0.05f, 0.f), 1e-5f));
+  EXPECT_TRUE(field.nearestMarkingPoint({1.5f, 1.f}).isApprox(Eigen::Vector2f(2.425f, 1.f), 1e-5f));
+  EXPECT_TRUE(field.nearestMarkingPoint({0.f, 0.8f}).isApprox(Eigen::Vector2f(0.f, 0.8f), 1e-5f)); // centre line
+  EXPECT_TRUE(field.nearestMarkingPoint({0.4f, 0.6f})
+                  .isApprox(Eigen::Vector2f(0.4f, 0.6f) * (0.6f / std::hypot(0.4f, 0.6f)), 1e-5f));
+  EXPECT_TRUE(field.nearestMarkingPoint({3.275f, 2.375f}).isApprox(Eigen::Vector2f(2.975f, 1.975f), 1e-5f));
+  // Always at the distance the model gives.
+  for(const Eigen::Vector2f& p :
+      {Eigen::Vector2f(-1.2f, 0.4f), Eigen::Vector2f(2.1f, -1.3f), Eigen::Vector2f(0.f, 0.f)})
+    EXPECT_NEAR((field.nearestMarkingPoint(p) - p).norm(), field.distanceToMarkings(p), 1e-6f);
+}
+
 TEST(FieldModel, DistancesToTheMarkingsOfTheCurrentField)
 {
   const FieldModel field{currentField()};

@@ -69,6 +69,25 @@ float FieldModel::distanceToMarkings(const Eigen::Vector2f& point) const
   return best;
 }
 
+Eigen::Vector2f FieldModel::nearestMarkingPoint(const Eigen::Vector2f& point) const
+{
+  // The circle's nearest point lies along the ray from its centre (any point of it for the centre itself).
+  const float norm = point.norm();
+  Eigen::Vector2f best =
+      norm > 0.f ? Eigen::Vector2f(point * (circleRadius / norm)) : Eigen::Vector2f(circleRadius, 0.f);
+  float bestDistance = std::abs(norm - circleRadius);
+  for(const FieldLine& l : lines)
+  {
+    const Eigen::Vector2f ab = l.to - l.from;
+    const float lengthSquared = ab.squaredNorm();
+    const float t = lengthSquared > 0.f ? std::clamp((point - l.from).dot(ab) / lengthSquared, 0.f, 1.f) : 0.f;
+    const Eigen::Vector2f onLine = l.from + t * ab;
+    if(const float distance = (onLine - point).norm(); distance < bestDistance)
+      best = onLine, bestDistance = distance;
+  }
+  return best;
+}
+
 std::vector<FieldModel::Sample> FieldModel::sample(float spacing) const
 {
   std::vector<Sample> samples;

@@ -57,6 +57,8 @@ struct FieldModel
 
   /** Exact distance from a field point to the nearest marking's centre line. */
   float distanceToMarkings(const Eigen::Vector2f& point) const;
+  /** The point of the markings' centre lines nearest to a field point (at distanceToMarkings from it). */
+  Eigen::Vector2f nearestMarkingPoint(const Eigen::Vector2f& point) const;
 
   /** Points along every marking (straight ones with their ends), about `spacing` apart. */
   struct Sample
