@@ -2,6 +2,7 @@
 
 #include "Libs/Math/Angle.h"
 #include "Libs/Text/CsvLine.h"
+#include "Platform/Import/TableRow.h"
 
 #include <array>
 #include <cmath>
@@ -32,67 +33,6 @@ std::string joined()
   return list;
 }
 
-/** Reads one line's fields by column name; every error says file, line and column. */
-class RowReader
-{
-public:
-  RowReader(const std::string& where, const std::vector<std::string>& fields,
-            const std::map<std::string, std::size_t>& index)
-      : where(where), fields(fields), index(index)
-  {
-  }
-
-  bool has(const std::string& column) const { return index.contains(column); }
-
-  const std::string& text(const std::string& column) const { return fields[index.at(column)]; }
-
-  [[noreturn]] void fail(const std::string& column, const std::string& message) const
-  {
-    throw ImportError(where + ": column '" + column + "' (" + std::to_string(index.at(column) + 1) + "): " + message);
-  }
-
-  double number(const std::string& column) const
-  {
-    const std::string& t = text(column);
-    if(t.empty())
-      fail(column, "empty, expected a number");
-    char* end = nullptr;
-    const double value = std::strtod(t.c_str(), &end);
-    if(end != t.c_str() + t.size())
-      fail(column, "'" + t + "' is not a number");
-    if(!std::isfinite(value))
-      fail(column, "'" + t + "' is not a finite number");
-    return value;
-  }
-
-  double number(const std::string& column, double low, double high, const std::string& unit) const
-  {
-    const double value = number(column);
-    if(value < low || value > high)
-      fail(column, text(column) + " is outside " + format(low) + " to " + format(high) + " " + unit);
-    return value;
-  }
-
-  template <NamedEnum E> E name(const std::string& column) const
-  {
-    if(const std::optional<E> value = enumFromName<E>(text(column)))
-      return *value;
-    fail(column, "'" + text(column) + "' is none of " + enumNameList<E>());
-  }
-
-private:
-  static std::string format(double value)
-  {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%g", value);
-    return buffer;
-  }
-
-  std::string where;
-  const std::vector<std::string>& fields;
-  const std::map<std::string, std::size_t>& index;
-};
-
 std::map<std::string, std::size_t> readHeader(const std::vector<std::string>& names, const std::string& where)
 {
   std::map<std::string, std::size_t> index;
@@ -115,7 +55,7 @@ std::map<std::string, std::size_t> readHeader(const std::vector<std::string>& na
   return index;
 }
 
-ImageRow readRow(const RowReader& row, int line, const std::filesystem::path& folder, const ImageTableOptions& options)
+ImageRow readRow(const TableRow& row, int line, const std::filesystem::path& folder, const ImageTableOptions& options)
 {
   const double unit = options.degrees ? pi / 180.0 : 1.0;
   const std::string angleUnit = options.degrees ? "deg" : "rad";
@@ -127,8 +67,8 @@ ImageRow readRow(const RowReader& row, int line, const std::filesystem::path& fo
   if(r.image.is_relative())
     r.image = folder / r.image;
   r.time = row.number("time", 0.0, 1e9, "s");
-  double x = row.number("x", -fieldLimit, fieldLimit, "m"), y = row.number("y", -fieldLimit, fieldLimit, "m");
-  double heading = row.number("heading") * unit;
+  const double x = row.number("x", -fieldLimit, fieldLimit, "m"), y = row.number("y", -fieldLimit, fieldLimit, "m");
+  const double heading = row.number("heading") * unit;
   r.headYaw = static_cast<float>(row.number("head_yaw", -headYawLimit / unit, headYawLimit / unit, angleUnit) * unit);
   r.headPitch =
       static_cast<float>(row.number("head_pitch", headPitchLow / unit, headPitchHigh / unit, angleUnit) * unit);
@@ -138,13 +78,7 @@ ImageRow readRow(const RowReader& row, int line, const std::filesystem::path& fo
   r.nao = row.name<NaoVersion>("nao");
   if(row.has("hip_height") && !row.text("hip_height").empty())
     r.hipHeight = static_cast<float>(row.number("hip_height", 0.01, 1.0, "m"));
-  // A mirror about an axis turns the heading's direction vector with it.
-  if(options.flipX)
-    x = -x, heading = pi - heading;
-  if(options.flipY)
-    y = -y, heading = -heading;
-  heading += options.headingOffset * unit;
-  r.pose = Pose2f(normalizeAngle(static_cast<float>(heading)), static_cast<float>(x), static_cast<float>(y));
+  r.pose = tablePose(x, y, heading, options);
   return r;
 }
 } // namespace
@@ -160,36 +94,10 @@ std::vector<ImageRow> parseImageTable(std::istream& text, const std::string& nam
   if(!std::isfinite(options.headingOffset))
     throw ImportError(name + ": the heading offset is not a finite number");
   std::vector<ImageRow> rows;
-  std::map<std::string, std::size_t> index;
-  std::string line;
-  for(int number = 1; std::getline(text, line); ++number)
-  {
-    const std::string where = name + ":" + std::to_string(number);
-    const std::size_t first = line.find_first_not_of(" \t\r");
-    if(first == std::string::npos || line[first] == '#')
-      continue;
-    std::vector<std::string> fields;
-    try
-    {
-      fields = splitCsvLine(line);
-    }
-    catch(const std::invalid_argument& e)
-    {
-      throw ImportError(where + ": " + e.what());
-    }
-    if(index.empty())
-    {
-      index = readHeader(fields, where);
-      continue;
-    }
-    if(fields.size() != index.size())
-      throw ImportError(where + ": " + std::to_string(fields.size()) + " fields, but the header names " +
-                        std::to_string(index.size()) + " columns");
-    rows.push_back(readRow(RowReader(where, fields, index), number, folder, options));
-  }
-  if(text.bad())
-    throw ImportError(name + ": cannot be read");
-  if(index.empty())
+  const bool headed =
+      readTable(text, name, readHeader,
+                [&](const TableRow& row, int line) { rows.push_back(readRow(row, line, folder, options)); });
+  if(!headed)
     throw ImportError(name + ": no header line (expected the columns " + joined() + ")");
   if(rows.empty())
     throw ImportError(name + ": the header is followed by no image");
