@@ -185,7 +185,14 @@ int runRobot(CommandLine& line)
   }
   std::unique_ptr<Logger> logger;
   if(!recordFile.empty())
-    logger = std::make_unique<Logger>(config, recordFile, nlohmann::json{{"app", "tessera"}});
+  {
+    // Where the robot's clock started in wall-clock time, so that a table of true poses stamped
+    // so (motion capture) joins the log's frames (compasseval --log --truth --truth-offset epoch).
+    nlohmann::json recordedWith = {{"app", "tessera"}};
+    if(robot)
+      recordedWith["epochAtStart"] = robot->epochAtStart();
+    logger = std::make_unique<Logger>(config, recordFile, recordedWith);
+  }
   std::cout << "tessera: robot " << config.selection().robot << ", location " << config.selection().location
             << ", scenario " << config.selection().scenario << " (" << config.root().string() << "); "
             << (robot ? robot->describe() : "no cameras, " + std::to_string(parameters.frameRate) + " cycles a second")

@@ -1,12 +1,5 @@
 #include "Platform/Nao/NaoRobot.h"
 
-#include "Platform/Nao/NaoSensors.h"
-#include "Representations/Infrastructure/FrameInfo.h"
-#include "Representations/Infrastructure/Image.h"
-#include "Representations/MotionControl/HeadMotionRequest.h"
-#include "Representations/MotionControl/OdometryData.h"
-
-#include <chrono>
 #include <filesystem>
 #include <sstream>
 
@@ -21,14 +14,6 @@ void NaoPlatformParameters::validate() const
   checkRange("bodyStiffness", bodyStiffness, 0.f, 1.f);
   checkPositive("fallenAngle", fallenAngle);
 }
-
-namespace
-{
-double now()
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-} // namespace
 
 std::string cameraDevice(const std::string& configured, const std::vector<std::string>& candidates)
 {
@@ -45,12 +30,11 @@ std::string cameraDevice(const std::string& configured, const std::vector<std::s
 
 NaoRobot::NaoRobot(const NaoPlatformParameters& parameters, const CameraIntrinsics& intrinsics,
                    const RobotDimensions& dimensions, const NaoRobotOptions& options)
-    : parameters(parameters), intrinsics(intrinsics), dimensions(dimensions), options(options)
+    : parameters(parameters), options(options)
 {
   if(options.cameras.empty())
     throw CameraError("NAO platform: no camera selected");
-  start = now();
-
+  const double start = steadySeconds();
   for(const CameraId id : options.cameras)
   {
     const bool upper = id == CameraId::upper;
@@ -65,9 +49,7 @@ NaoRobot::NaoRobot(const NaoPlatformParameters& parameters, const CameraIntrinsi
     settings.flip = upper ? parameters.flipUpperCamera : parameters.flipLowerCamera;
     cameras.push_back(std::make_unique<NaoCamera>(settings));
   }
-  if(options.lola)
-    body = std::make_unique<LolaBody>(parameters.lolaSocket,
-                                      LolaBodySettings{parameters.headStiffness, parameters.bodyStiffness});
+  sensing = std::make_unique<NaoSensing>(parameters, intrinsics, dimensions, options.lola, start);
 }
 
 std::string NaoRobot::describe() const
@@ -77,7 +59,8 @@ std::string NaoRobot::describe() const
     text << "camera " << (camera->settings().camera == CameraId::upper ? "upper" : "lower") << " "
          << camera->settings().device << " " << camera->settings().width << "x" << camera->settings().height
          << " YUYV; ";
-  text << (body ? "LoLA at " + parameters.lolaSocket : std::string("no LoLA (head straight, robot upright)"));
+  text << (sensing->hasBody() ? "LoLA at " + parameters.lolaSocket
+                              : std::string("no LoLA (head straight, robot upright)"));
   return text.str();
 }
 
@@ -89,34 +72,11 @@ void NaoRobot::writeFrame(Blackboard& blackboard)
   if(!camera.capture(image, parameters.cameraTimeout))
     throw CameraError("camera " + std::string(camera.settings().camera == CameraId::upper ? "upper" : "lower") + " (" +
                       camera.settings().device + "): no frame for " + std::to_string(parameters.cameraTimeout) + " ms");
-  // V4L2 stamps frames with CLOCK_MONOTONIC, the steady clock's source on Linux.
-  const double time = image.timestamp > 0.0 ? image.timestamp - start : now() - start;
-  image.timestamp = time;
-  blackboard.provide<CameraInfo>() = intrinsics[camera.settings().camera];
-  blackboard.provide<FrameInfo>() = FrameInfo{time, frames++};
-
-  InertialData inertial;
-  inertial.timestamp = time;
-  if(body)
-  {
-    // The newest body state, at most one LoLA period (12 ms) from the exposure.
-    const LolaBody::Reading reading = body->latest();
-    blackboard.provide<JointAngles>() = jointAnglesFromLola(reading.sensors, reading.time - start);
-    inertial = inertialDataFromLola(reading.sensors, reading.time - start, parameters.fallenAngle);
-  }
-  else
-    blackboard.provide<JointAngles>() = JointAngles{0.f, 0.f, time};
-  blackboard.provide<InertialData>() = inertial;
-  blackboard.provide<TorsoMatrix>() = torsoMatrixFromInertial(inertial, dimensions);
-  blackboard.provide<OdometryData>() = OdometryData{Pose2f(), time};
+  sensing->write(blackboard, camera.settings().camera);
 }
 
 void NaoRobot::applyRequests(const Blackboard& blackboard)
 {
-  if(body && blackboard.contains(representationName<HeadMotionRequest>()))
-  {
-    const HeadMotionRequest& request = blackboard.get<HeadMotionRequest>();
-    body->setHeadTarget({request.yaw, request.pitch, request.speed});
-  }
+  sensing->applyRequests(blackboard);
 }
 } // namespace tessera

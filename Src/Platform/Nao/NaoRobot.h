@@ -10,6 +10,7 @@
 #include "Framework/Config.h"
 #include "Platform/Nao/LolaBody.h"
 #include "Platform/Nao/NaoCamera.h"
+#include "Platform/Nao/NaoSensing.h"
 #include "Representations/Configuration/RobotDimensions.h"
 #include "Representations/Infrastructure/CameraInfo.h"
 
@@ -67,16 +68,14 @@ public:
 
   /** The devices in use, for the start-up message. */
   std::string describe() const;
+  /** Seconds since 1970 at platform time 0 (NaoSensing). */
+  double epochAtStart() const { return sensing->epochAtStart(); }
 
 private:
   NaoPlatformParameters parameters;
-  CameraIntrinsics intrinsics;
-  RobotDimensions dimensions;
   NaoRobotOptions options;
   std::vector<std::unique_ptr<NaoCamera>> cameras;
-  std::unique_ptr<LolaBody> body;
+  std::unique_ptr<NaoSensing> sensing; // the body and the clock
   std::size_t nextCamera = 0;
-  std::int64_t frames = 0;
-  double start = 0.0; // steady clock seconds at start; platform times count from here
 };
 } // namespace tessera
