@@ -50,7 +50,7 @@ endif()
 # The apps' command-line convention, checked on the built executables.
 set(apps tessera tessera-graph replay)
 if(NOT TESSERA_ROBOT_ONLY)
-  list(APPEND apps logtool logimport simshot simmatch simsweep simrecord tiledebug perceptiondebug compasseval suitereport)
+  list(APPEND apps logtool logimport simshot simmatch simsweep simrecord tiledebug perceptiondebug compasseval cameracalibrate suitereport)
 endif()
 tessera_test(Apps nlohmann_json::nlohmann_json)
 list(JOIN apps "," app_list)

@@ -4,20 +4,22 @@
 
 namespace tessera
 {
+std::map<std::string, std::string> PerceptionRig::imageProviders()
+{
+  return {{"FieldDimensions", "ConfigurationDataProvider"},   {"RobotDimensions", "ConfigurationDataProvider"},
+          {"CameraCalibration", "ConfigurationDataProvider"}, {"CameraIntrinsics", "ConfigurationDataProvider"},
+          {"CameraMatrix", "CameraMatrixProvider"},           {"ColourTable", "ColourTableProvider"},
+          {"FieldBoundary", "FieldBoundaryProvider"}};
+}
+
 ModulesConfig PerceptionRig::modules()
 {
+  std::map<std::string, std::string> providers = imageProviders();
+  providers.insert(
+      {{"GoalPercept", "GoalPerceptor"}, {"LinePercept", "LinePerceptor"}, {"BallPercept", "BallPerceptor"}});
   return ModulesConfig{{"Image", "CameraInfo", "JointAngles", "FrameInfo", "TorsoMatrix", "InertialData",
                         "OdometryData", "GroundTruthRobotPose", "GroundTruthBall"},
-                       {{"FieldDimensions", "ConfigurationDataProvider"},
-                        {"RobotDimensions", "ConfigurationDataProvider"},
-                        {"CameraCalibration", "ConfigurationDataProvider"},
-                        {"CameraIntrinsics", "ConfigurationDataProvider"},
-                        {"CameraMatrix", "CameraMatrixProvider"},
-                        {"ColourTable", "ColourTableProvider"},
-                        {"FieldBoundary", "FieldBoundaryProvider"},
-                        {"GoalPercept", "GoalPerceptor"},
-                        {"LinePercept", "LinePerceptor"},
-                        {"BallPercept", "BallPerceptor"}}};
+                       providers};
 }
 
 PerceptionRig::PerceptionRig(Scene scene, const Config& config, int team, int number, const ModulesConfig& graph)

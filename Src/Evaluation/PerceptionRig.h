@@ -14,6 +14,8 @@ struct PerceptionRig
 {
   /** The module graph: the platform's representations, the configuration's data, the perception. */
   static ModulesConfig modules();
+  /** The providers up to the field boundary: the configuration's data, the camera matrix, the colour table. */
+  static std::map<std::string, std::string> imageProviders();
 
   /**
    * Robot TEAM:NUMBER of `scene` (an error if it has none) with `config`'s parameters, running

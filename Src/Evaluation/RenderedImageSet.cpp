@@ -29,6 +29,14 @@ void RenderedImageSetSetup::validate() const
     fail("headYawRange", "expected 0 to 2.1 rad (the NAO's head yaw limit)");
   if(format != "jpg" && format != "png")
     fail("format", "expected \"jpg\" or \"png\", got \"" + format + "\"");
+  if(!(headPitchLow >= -0.672f && headPitchHigh <= 0.5149f && headPitchLow <= headPitchHigh))
+    fail("headPitch", "expected -0.672 <= low <= high <= 0.5149 rad (the NAO's head pitch limits)");
+  for(const float offset : {cameraOffset.tilt, cameraOffset.roll, cameraOffset.pan})
+    if(!(std::abs(offset) <= 0.5f))
+      fail("cameraOffset", "expected angles within +-0.5 rad");
+  for(const float angle : {openingAngleWidth, openingAngleHeight})
+    if(!(angle >= 0.f && angle < 3.f))
+      fail("openingAngles", "expected 0 (the model's) or an angle below 3 rad");
   if(jpegQuality < 1 || jpegQuality > 100)
     fail("jpegQuality", "expected 1 to 100, got " + std::to_string(jpegQuality));
 }
@@ -43,6 +51,11 @@ int writeRenderedImageSet(const RenderedImageSetSetup& setup)
   CameraIntrinsics intrinsics;
   config.loadInto("cameraIntrinsics", intrinsics);
   const CameraInfo& info = intrinsics.upper;
+  CameraInfo lens = info; // what the camera really sees through
+  if(setup.openingAngleWidth > 0.f)
+    lens.openingAngleWidth = setup.openingAngleWidth;
+  if(setup.openingAngleHeight > 0.f)
+    lens.openingAngleHeight = setup.openingAngleHeight;
   const NaoVersion nao = config.selection().robot == "V6" ? NaoVersion::v6 : NaoVersion::v5;
 
   World world(scene, dimensions);
@@ -57,7 +70,7 @@ int writeRenderedImageSet(const RenderedImageSetSetup& setup)
   std::mt19937 random(setup.seed);
   const float length = scene.field.fieldLength, width = scene.field.fieldWidth;
   std::uniform_real_distribution<float> x(-length / 2.f, length / 2.f), y(-width / 2.f, width / 2.f), angle(-pi, pi),
-      yaw(-setup.headYawRange, setup.headYawRange);
+      yaw(-setup.headYawRange, setup.headYawRange), pitch(setup.headPitchLow, setup.headPitchHigh);
   std::string table = imageTableHeader() + "\n";
   Image image;
   std::vector<std::uint8_t> rgb;
@@ -65,13 +78,17 @@ int writeRenderedImageSet(const RenderedImageSetSetup& setup)
   {
     // Drawn one by one: the order of a constructor's arguments is the compiler's.
     const float a = angle(random), px = x(random), py = y(random), headYaw = yaw(random);
+    // Drawn only when it varies, so that the sets of fixed pitch stay as they were.
+    const float headPitch = setup.headPitchLow < setup.headPitchHigh ? pitch(random) : setup.headPitchLow;
     const Pose2f pose(a, px, py); // the team's field frame
     RobotPlacement placement;
     placement.team = setup.team;
     placement.number = setup.number;
     placement.pose = setup.team == 2 ? pose.mirrored() : pose;
-    placement.head = RobotPlacement::Head{headYaw, 0.f};
+    placement.head = RobotPlacement::Head{headYaw, headPitch};
     const int index = placement.apply(world);
+    if(setup.offCamera)
+      world.robots()[static_cast<std::size_t>(index)].mount.upperCamera = setup.cameraOffset;
 
     const Eigen::Isometry3f torso = world.torsoInRobot(index);
     const Eigen::Matrix3f r = torso.rotation();
@@ -93,11 +110,11 @@ int writeRenderedImageSet(const RenderedImageSetSetup& setup)
     row.image = setup.folder / name;
     const RenderState state = world.renderState();
     const Eigen::Isometry3f camera = world.cameraPose(index, true);
-    renderer.renderCameraRgb(camera, info, state, index, rgb);
+    renderer.renderCameraRgb(camera, lens, state, index, rgb);
     writeRgbImage(row.image, rgb, info.width, info.height, setup.jpegQuality);
     if(log)
     {
-      renderer.renderCamera(camera, info, state, index, image);
+      renderer.renderCamera(camera, lens, state, index, image);
       log->write(importedFrame(row, image, info, dimensions, k));
     }
     table += imageTableLine(row, name) + "\n";

@@ -14,33 +14,39 @@ using namespace tessera;
 
 namespace
 {
-const char* usage =
-    "usage: compasseval [--scene SCENE.json] [--location L] [--wall JSON|FILE] [--player T:N] [--poses N]\n"
-    "                   [--seed N] [--turn RAD] [--head-yaw RAD] [--min-tiles N] [--config DIR] [--out FILE]\n"
-    "Learns the compass's ring at known poses (the field centre and four places round it, 18 body\n"
-    "orientations, head yaw -0.5, 0, 0.5 rad), then at N random poses with random head yaw prints the\n"
-    "share of frames whose density peaks within 10 and 20 deg of the truth, how often it rejects the\n"
-    "mirror image and the peak error's median and p95, with the belief right, turned and mirrored.\n"
-    "  --scene      default Scenes/Lab2012.json\n"
-    "  --location   Config/Locations/<L> (default: the one the scene names)\n"
-    "  --wall       the virtual wall instead of the location's backgroundWallProvider.json: a JSON object,\n"
-    "               e.g. '{\"shape\": \"circle\", \"radius\": 9}', or a file holding one (merged over the defaults)\n"
-    "  --player     the robot that looks, TEAM:NUMBER (default 1:1)\n"
-    "  --poses      random poses (default 200); --seed their seed (default 2012)\n"
-    "  --turn       rad, the turned belief is off by up to this either way (default 0.785)\n"
-    "  --head-yaw   rad, head yaw uniform within this either way (default 1.5)\n"
-    "  --min-tiles  frames seeing fewer tiles are not judged (default 4)\n"
-    "  --out        also writes every number as JSON to FILE\n"
-    "\n"
-    "usage: compasseval --log LOG [--folds K] [--robot R] [--location L] [--wall JSON|FILE] [--min-tiles N]\n"
-    "                   [--config DIR] [--out FILE]\n"
-    "The compass on the images of a log (e.g. logimport's): K folds of consecutive images; each fold's\n"
-    "images are judged by a ring learned from the others' at their true poses (GroundTruthRobotPose, else\n"
-    "the logged RobotPose). Prints each image's peak error, whether the mirror image is rejected and how\n"
-    "many tiles it saw, then the shares within 10 and 20 deg and of mirror rejection with their spread\n"
-    "over the folds.\n"
-    "  --folds      K >= 2 (default 5; capped at the number of images), 0: leave one out\n"
-    "  --robot, --location  Config/Robots/<R>, Config/Locations/<L> (default: what the log's header says)\n";
+const std::string usage =
+    std::string(
+        "usage: compasseval [--scene SCENE.json] [--location L] [--wall JSON|FILE] [--player T:N] [--poses N]\n"
+        "                   [--seed N] [--turn RAD] [--head-yaw RAD] [--min-tiles N] [--config DIR] [--out FILE]\n"
+        "Learns the compass's ring at known poses (the field centre and four places round it, 18 body\n"
+        "orientations, head yaw -0.5, 0, 0.5 rad), then at N random poses with random head yaw prints the\n"
+        "share of frames whose density peaks within 10 and 20 deg of the truth, how often it rejects the\n"
+        "mirror image and the peak error's median and p95, with the belief right, turned and mirrored.\n"
+        "  --scene      default Scenes/Lab2012.json\n"
+        "  --location   Config/Locations/<L> (default: the one the scene names)\n"
+        "  --wall       the virtual wall instead of the location's backgroundWallProvider.json: a JSON object,\n"
+        "               e.g. '{\"shape\": \"circle\", \"radius\": 9}', or a file holding one (merged over the "
+        "defaults)\n"
+        "  --player     the robot that looks, TEAM:NUMBER (default 1:1)\n"
+        "  --poses      random poses (default 200); --seed their seed (default 2012)\n"
+        "  --turn       rad, the turned belief is off by up to this either way (default 0.785)\n"
+        "  --head-yaw   rad, head yaw uniform within this either way (default 1.5)\n"
+        "  --min-tiles  frames seeing fewer tiles are not judged (default 4)\n"
+        "  --out        also writes every number as JSON to FILE\n"
+        "\n"
+        "usage: compasseval --log LOG [--folds K] [--robot R] [--location L] [--wall JSON|FILE] [--min-tiles N]\n"
+        "                   [--calibrate [--opening-angles]] [--truth CSV ...] [--config DIR] [--out FILE]\n"
+        "The compass on the images of a log (e.g. logimport's): K folds of consecutive images; each fold's\n"
+        "images are judged by a ring learned from the others' at their true poses (GroundTruthRobotPose, else\n"
+        "the logged RobotPose). Prints each image's peak error, whether the mirror image is rejected and how\n"
+        "many tiles it saw and how far (median, px) its field lines lie from the markings, then the shares\n"
+        "within 10 and 20 deg and of mirror rejection with their spread over the folds.\n"
+        "  --folds      K >= 2 (default 5; capped at the number of images), 0: leave one out\n"
+        "  --robot, --location  Config/Robots/<R>, Config/Locations/<L> (default: what the log's header says)\n"
+        "  --calibrate  first calibrate each camera's tilt and roll on the images' field lines (as cameracalibrate),\n"
+        "               report each image's residual before and after, and judge the compass with that camera;\n"
+        "               --opening-angles: its opening angles too\n") +
+    poseTableUsage;
 
 nlohmann::json wallOption(const std::string& text)
 {
@@ -71,6 +77,11 @@ int evaluateLog(CommandLine& line, const std::string& log)
     setup.wall = wallOption(*wall);
   setup.minTiles = line.count("--min-tiles", setup.minTiles, 1);
   setup.configRoot = line.value("--config", setup.configRoot.string());
+  setup.calibrate = line.flag("--calibrate");
+  setup.calibration.openingAngles = line.flag("--opening-angles");
+  if(setup.calibration.openingAngles && !setup.calibrate)
+    throw CommandLineError("--opening-angles is a part of --calibrate: give both");
+  setup.truth = takePoseTableOptions(line);
   const std::string out = line.value("--out", "");
   line.positional(0, 0);
   const LogCompassEvaluation e = evaluateCompassOnLog(setup);

@@ -31,11 +31,17 @@ const char* usage = "usage: simshot [--config DIR] SCENE.json [--player TEAM:NUM
                     "\n"
                     "usage: simshot [--config DIR] SCENE.json --images DIR [--poses N] [--seed S] [--head-yaw RAD]\n"
                     "               [--format jpg|png] [--jpeg-quality Q] [--log LOG] [--player TEAM:NUMBER]\n"
-                    "               [--robot R] [--location L]\n"
+                    "               [--robot R] [--location L] [--head-pitch LOW HIGH] [--camera-offset TILT ROLL]\n"
+                    "               [--opening-angles WIDTH HEIGHT]\n"
                     "Takes N (default 100) upper-camera pictures at random poses on the field (seed S, default 1),\n"
                     "head yaw uniform within +-RAD (default 1.5), and writes them with DIR/images.csv, the table\n"
                     "logimport reads (true poses; the NAO version V6 with --robot V6, else V5). JPEG at quality Q\n"
-                    "(default 90) or PNG; --log also writes the same frames as the simulator delivers them.\n";
+                    "(default 90) or PNG; --log also writes the same frames as the simulator delivers them.\n"
+                    "  --head-pitch     rad, head pitch uniform within [LOW, HIGH] (default 0 0)\n"
+                    "  --camera-offset  rad, the upper camera really sits off its mount by this tilt and roll\n"
+                    "                   (instead of the scene's noise), unknown to the table and the log\n"
+                    "  --opening-angles rad, its lens's real opening angles (the table and log keep the model's);\n"
+                    "                   both for testing a camera calibration (cameracalibrate) against known truth\n";
 
 int shootImageSet(CommandLine& line, const std::string& folder)
 {
@@ -51,6 +57,17 @@ int shootImageSet(CommandLine& line, const std::string& folder)
   setup.format = line.choice("--format", {"jpg", "png"}, setup.format);
   setup.jpegQuality = line.count("--jpeg-quality", setup.jpegQuality, 1);
   setup.log = line.value("--log", "");
+  if(const auto pitch = line.numbers("--head-pitch", 2))
+    setup.headPitchLow = static_cast<float>((*pitch)[0]), setup.headPitchHigh = static_cast<float>((*pitch)[1]);
+  if(const auto offset = line.numbers("--camera-offset", 2))
+  {
+    setup.offCamera = true;
+    setup.cameraOffset.tilt = static_cast<float>((*offset)[0]);
+    setup.cameraOffset.roll = static_cast<float>((*offset)[1]);
+  }
+  if(const auto angles = line.numbers("--opening-angles", 2))
+    setup.openingAngleWidth = static_cast<float>((*angles)[0]),
+    setup.openingAngleHeight = static_cast<float>((*angles)[1]);
   setup.scene = line.positional(1, 1).front();
   const int pictures = writeRenderedImageSet(setup);
   std::cout << "simshot: " << pictures << " pictures and images.csv written to " << folder
