@@ -42,6 +42,12 @@ PoseTableSource takePoseTableOptions(CommandLine& line)
   source.options.flipX = line.flag("--flip-x");
   source.options.flipY = line.flag("--flip-y");
   source.options.headingOffset = line.number("--heading-offset", 0.0);
+  const bool tableOptions = source.offset != 0.0 || source.epoch || source.maxGap != PoseTableSource{}.maxGap ||
+                            source.options.degrees || source.options.flipX || source.options.flipY ||
+                            source.options.headingOffset != 0.0;
+  if(source.table.empty() && tableOptions)
+    throw CommandLineError("--truth-offset, --truth-gap, --degrees, --flip-x, --flip-y and --heading-offset are "
+                           "about the table of --truth CSV, which is missing");
   return source;
 }
 

@@ -260,3 +260,36 @@ TEST_F(Apps, LogimportNamesTheLineAndColumnOfAMalformedTableAndWritesNothing)
   EXPECT_FALSE(std::filesystem::exists(folder / "out.log"));
 }
 #endif
+
+#ifdef TESSERA_WITH_SIMULATOR
+TEST_F(Apps, CameracalibrateWritesTheRobotsCalibrationAndRefusesTheDefaultRobot)
+{
+  // Twelve pictures of a camera 1.5 deg further down and 1 deg rolled than its mount says.
+  const std::string log = (folder / "off.log").string();
+  ASSERT_EQ(run("simshot", "Scenes/Lab2012.json --images " + (folder / "images").string() +
+                               " --poses 12 --seed 3 --head-yaw 1.2 --head-pitch 0 0.3 --format png "
+                               "--camera-offset 0.0261799 0.0174533 --log " +
+                               log)
+                .status,
+            0);
+  // The robot Default is every uncalibrated robot's: written only where --out says.
+  const Result refused = run("cameracalibrate", log + " --location Lab2012");
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("the robot is Default"), std::string::npos) << refused.err;
+  EXPECT_FALSE(std::filesystem::exists(folder / "robot" / "cameraCalibration.json"));
+
+  const Result written = run("cameracalibrate", log + " --location Lab2012 --out " + (folder / "robot").string());
+  ASSERT_EQ(written.status, 0) << written.err;
+  EXPECT_NE(written.out.find("tilt"), std::string::npos) << written.out;
+  // The file is a cameraCalibration.json the configuration reads: comment, then the values.
+  std::ifstream file(folder / "robot" / "cameraCalibration.json");
+  std::string comment;
+  std::getline(file, comment);
+  EXPECT_EQ(comment.rfind("// Found by cameracalibrate from " + log, 0), 0u) << comment;
+  const nlohmann::json values = nlohmann::json::parse(file);
+  EXPECT_NEAR(values.at("upperCamera").at("tilt").get<double>(), 0.0261799, 0.0035); // 0.2 deg
+  EXPECT_NEAR(values.at("upperCamera").at("roll").get<double>(), 0.0174533, 0.0035);
+  EXPECT_EQ(values.at("lowerCamera").at("tilt").get<double>(), 0.0);
+  EXPECT_FALSE(std::filesystem::exists(folder / "robot" / "cameraIntrinsics.json")); // only with --opening-angles
+}
+#endif
