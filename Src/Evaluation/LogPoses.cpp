@@ -20,13 +20,13 @@ void PoseTableSource::validate() const
 }
 
 const char* poseTableUsage =
-    "  --truth CSV     true poses over time (columns time,x,y,heading; others ignored, so an image table or a\n"
-    "                  motion-capture export serves), joined to the frames by time: a frame's FrameInfo time is\n"
-    "                  the table's plus --truth-offset S (default 0; 'epoch': the table's times are seconds\n"
-    "                  since 1970, joined by the epochAtStart that tessera --record writes into the log's\n"
-    "                  header), its pose interpolated between the rows\n"
-    "                  around it when at most --truth-gap S apart (default 0.1); --degrees, --flip-x, --flip-y,\n"
-    "                  --heading-offset A as logimport's. Without it: GroundTruthRobotPose, else RobotPose\n";
+    "  --truth CSV  true poses over time (columns time,x,y,heading; others ignored, so an image table or\n"
+    "               a motion-capture export serves), joined to the frames by time: a frame's FrameInfo\n"
+    "               time is the table's plus --truth-offset S (default 0; 'epoch': the table's times are\n"
+    "               seconds since 1970, joined by the epochAtStart that tessera --record writes into the\n"
+    "               log's header), its pose interpolated between the rows around it when they are at most\n"
+    "               --truth-gap S apart (default 0.1); --degrees, --flip-x, --flip-y, --heading-offset A as\n"
+    "               logimport's. Without it: GroundTruthRobotPose, else the logged RobotPose\n";
 
 PoseTableSource takePoseTableOptions(CommandLine& line)
 {
