@@ -175,3 +175,21 @@ TEST_F(CameraCalibrationFromImages, WrongPosesAreRefusedNotFittedAway)
   EXPECT_NE(error.find("do not fit the markings"), std::string::npos) << error;
 }
 } // namespace tessera
+
+namespace tessera
+{
+TEST_F(CameraCalibrationFromImages, ATableInWallClockTimeNeedsALogThatSaysWhenItsClockStarted)
+{
+  // An imported log has no epochAtStart (only tessera --record writes it): said, not guessed.
+  LogCalibrationSetup s = setup("mount");
+  s.truth.table = dir / "mount" / "images.csv"; // an image table serves as a table of poses
+  s.truth.epoch = true;
+  const std::string error = errorOf(s);
+  EXPECT_NE(error.find("--truth-offset epoch needs the log's epochAtStart"), std::string::npos) << error;
+  // In the log's own clock the image table's times are the frames' own: the same calibration.
+  s.truth.epoch = false;
+  const LogCalibration c = calibrateFromLog(s);
+  EXPECT_EQ(c.truth, "table " + s.truth.table.string());
+  EXPECT_NEAR(radToDeg(c.result.calibrated.calibration.upperCamera.tilt), radToDeg(trueTilt), 0.2f);
+}
+} // namespace tessera
