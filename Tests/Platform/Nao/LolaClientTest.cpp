@@ -216,6 +216,7 @@ TEST(LolaBody, AnswersEveryMessageAndMovesTheHeadAsRequested)
   std::vector<float> commandedYaw;
   std::vector<float> headStiffness;
   std::atomic<bool> targetSet{false};
+  std::atomic<int> answers{0}; // read by the fake LoLA
   {
     FakeLola lola(
         [&](int fd)
@@ -231,6 +232,7 @@ TEST(LolaBody, AnswersEveryMessageAndMovesTheHeadAsRequested)
             if(i > 0) // the first answer holds the head where it is
               commandedYaw.push_back(at(map, "Position", 0));
             headStiffness.push_back(at(map, "Stiffness", 0));
+            ++answers;
             // Wait for the target before the next message so that the ramp starts at a known
             // answer.
             while(i == 0 && !targetSet)
@@ -241,7 +243,9 @@ TEST(LolaBody, AnswersEveryMessageAndMovesTheHeadAsRequested)
     LolaBody body(lola.path, {0.6f, 0.f});
     body.setHeadTarget({-0.2f, 0.f, 2.f});
     targetSet = true;
-    for(int wait = 0; wait < 2000 && body.latest().messages < messages; ++wait)
+    // The body counts a message before it answers it: wait for the last answer too, else the body
+    // may stop between the two.
+    for(int wait = 0; wait < 2000 && (body.latest().messages < messages || answers < messages); ++wait)
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     const LolaBody::Reading reading = body.latest();
     EXPECT_EQ(reading.messages, messages);
