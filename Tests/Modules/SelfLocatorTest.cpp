@@ -324,6 +324,25 @@ TEST(SelfLocator, TheCompassArguesOutsidePlayingOnlyOnceTheGameHasBeenPlayed)
   EXPECT_FALSE(correctAfter([](std::int64_t) { return GamePhase::playing; }));
 }
 
+TEST(SelfLocator, BeforeTheFirstPlayingTheCompassDoesNotDecideAnUndecidedBelief)
+{
+  // Undecided from the start, with a density peaked at the mirror image throughout (a ring
+  // learned on the wrong side). Before the first PLAYING the rules keep the robot on its own
+  // half, so the compass may not decide the belief; in PLAYING it does, whatever it says.
+  auto confidenceAfter = [](GamePhase phase)
+  {
+    ScenarioSettings settings = uniformStart(3);
+    settings.compass = Compass::synthetic;
+    settings.compassOffset = [](std::int64_t) { return pi; };
+    settings.phase = [phase](std::int64_t) { return phase; };
+    LocalizationScenario scenario(settings);
+    scenario.run(150);
+    return scenario.sideConfidence();
+  };
+  EXPECT_NEAR(confidenceAfter(GamePhase::ready), 0.5f, 0.1f);
+  EXPECT_GT(std::abs(confidenceAfter(GamePhase::playing) - 0.5f), 0.3f);
+}
+
 TEST(SelfLocator, AKnownStartOnTheSidelinesKeepsTheSideWithoutTheCompass)
 {
   const int correct = correctSides(10, 150,

@@ -275,13 +275,13 @@ void SelfLocator::believeSide(const std::optional<Pose2f>& previous, Pose2f mean
   if(previous)
     side.followEstimate(*previous, mean, clusters.jump());
   // From the placement on the side lines in INITIAL to the first PLAYING the rules decide
-  // the side, so the compass may not argue against a decided belief then: a not yet learned
-  // ring turned robots at the start, and then learned the wrong side. Later (READY after a
-  // goal, when a robot walks to its half by its own belief) and whenever the belief is
-  // undecided, it is the only evidence there is.
+  // the side, so the compass may not argue then, not even for an undecided belief: a not yet
+  // learned ring turned robots at the start, and then learned the wrong side. Later (READY
+  // after a goal, when a robot walks to its half by its own belief) it is the only evidence
+  // there is.
   if(gameState->phase == GamePhase::playing)
     played = true;
-  if(compass && (played || !side.decided()))
+  if(compass && played)
     side.observeCompass(orientationPDF->density, mean.rotation);
   // The teammates' word (TeamSideEvidenceProvider: already weighted, and only in PLAYING).
   if(teamSideEvidence->mirroredLogOdds != 0.f)
