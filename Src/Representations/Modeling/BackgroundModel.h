@@ -35,6 +35,8 @@ struct BackgroundModel
 
   int size() const { return static_cast<int>(tiles.size()); }
   const LearnedTile& tile(int row, int column) const { return tiles[static_cast<std::size_t>(row * columns + column)]; }
+  /** The tile half the ring on in the same row: what a robot at the mirrored pose sees there (BackgroundWall). */
+  const LearnedTile& mirrorTile(int row, int column) const { return tile(row, (column + columns / 2) % columns); }
   int learnedCount() const
   {
     int count = 0;

@@ -61,7 +61,7 @@ bool mirroredRing(const BackgroundModel& model, const SharedBackground& shared, 
     if(tile.teacher != teacher || !usable(tile, model, rules))
       continue;
     const LearnedTile& same = model.tile(tile.row, tile.column);
-    const LearnedTile& opposite = model.tile(tile.row, (tile.column + model.columns / 2) % model.columns);
+    const LearnedTile& opposite = model.mirrorTile(tile.row, tile.column);
     if(!same.learned || !opposite.learned)
       continue;
     asTheyAre += histogramDistance(rules.distance, tile.histogram, same.histogram);

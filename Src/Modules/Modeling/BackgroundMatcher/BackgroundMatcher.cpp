@@ -277,11 +277,7 @@ std::vector<Eigen::Vector2f> tileDirections(const BackgroundWall& wall, const Ei
 bool looksLikeMirrorTile(const BackgroundModel& model, int index, const ColourHistogram& seen,
                          HistogramDistance distance)
 {
-  if(model.columns < 2 || model.columns % 2 != 0)
-    return false;
-  const int mirror =
-      (index / model.columns) * model.columns + (index % model.columns + model.columns / 2) % model.columns;
-  const LearnedTile& opposite = model.tiles[static_cast<std::size_t>(mirror)];
+  const LearnedTile& opposite = model.mirrorTile(index / model.columns, index % model.columns);
   const LearnedTile& own = model.tiles[static_cast<std::size_t>(index)];
   return opposite.learned && histogramDistance(distance, seen, opposite.histogram) <
                                  0.5f * histogramDistance(distance, own.histogram, opposite.histogram);
