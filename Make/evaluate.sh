@@ -10,8 +10,8 @@
 #               DIR/suite.md and DIR/suite.json
 #   --suite     default Scenes/Suite.json
 #   --jobs      matches at once (default: the cores)
-# The defaults take about 25 minutes of 2 cores: 44 matches of 120 s with 4 robots, each about
-# 68 CPU-s (measured: 34 CPU-s for 60 s of Lab2012 with 4 robots, 18 CPU-s with 2).
+# The defaults take about 32 minutes of 2 cores: 56 matches (14 venues) of 120 s with 4 robots, each
+# about 68 CPU-s (measured: 34 CPU-s for 60 s of Lab2012 with 4 robots, 18 CPU-s with 2).
 # A venue whose reports are already in DIR with the same options is not played again
 # (delete DIR to start over); so an interrupted run picks up where it stopped.
 set -euo pipefail

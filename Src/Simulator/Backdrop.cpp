@@ -16,6 +16,17 @@ namespace
 // without the two fighting over depth; the walls reach down to it.
 constexpr float floorBelowCarpet = 0.01f; // m
 
+/**
+ * Where the panorama was taken: above the room's centre, not the field's. A photographer
+ * stands in the middle of the room; a field laid out off-centre in it does not move the
+ * room's walls or what is on them, so from the field centre the faces meet at their seams
+ * with the kinks a real room's corners show from anywhere but its middle.
+ */
+Eigen::Vector3f photoCentre(const BackdropSpec& spec)
+{
+  return {spec.room.centre.x(), spec.room.centre.y(), spec.centreHeight};
+}
+
 /** A box room's six faces; each photo has twice the panorama's finest resolution on it. */
 std::vector<RoomFace> roomFaces(const BackdropSpec& spec, int panoramaWidth)
 {
@@ -29,7 +40,9 @@ std::vector<RoomFace> roomFaces(const BackdropSpec& spec, int panoramaWidth)
       {{hx, -hy, z0}, {-2.f * hx, 0.f, 0.f}, up},                     // -y
       {{-hx, -hy, z0}, {2.f * hx, 0.f, 0.f}, {0.f, 2.f * hy, 0.f}},   // floor, seen from above
       {{-hx, hy, top}, {2.f * hx, 0.f, 0.f}, {0.f, -2.f * hy, 0.f}}}; // ceiling, seen from below
-  const Eigen::Vector3f eye(0.f, 0.f, spec.centreHeight);
+  for(RoomFace& f : faces)
+    f.corner += Eigen::Vector3f(spec.room.centre.x(), spec.room.centre.y(), 0.f);
+  const Eigen::Vector3f eye = photoCentre(spec);
   const float perRadian = static_cast<float>(panoramaWidth) / (2.f * pi);
   for(RoomFace& f : faces)
   {
@@ -68,7 +81,7 @@ Backdrop::Backdrop(const BackdropSpec& spec) : spec_(spec), base(loadRgb(spec.fi
   if(spec.shape != BackdropShape::box)
     return;
   faces_ = roomFaces(spec, base.cols);
-  const Eigen::Vector3f eye(0.f, 0.f, spec.centreHeight);
+  const Eigen::Vector3f eye = photoCentre(spec);
   const float w = static_cast<float>(base.cols), h = static_cast<float>(base.rows);
   for(const RoomFace& f : faces_)
   {

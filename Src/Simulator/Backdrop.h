@@ -42,7 +42,8 @@ public:
   const std::vector<RoomFace>& faces() const { return faces_; }
   /**
    * Face i's photo (RGB) cut from a composed panorama: each texel shows what the panorama shows
-   * in its direction from the photo's centre (0, 0, centreHeight), bilinearly interpolated.
+   * in its direction from the photo's centre, centreHeight above the room's centre (which need
+   * not be the field's), bilinearly interpolated.
    */
   cv::Mat facePhoto(const cv::Mat& panorama, std::size_t i) const;
 

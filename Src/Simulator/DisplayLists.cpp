@@ -98,16 +98,17 @@ GLuint compileGoals(const FieldDimensions& f)
 
 GLuint compileWalls(const RoomWalls& walls)
 {
-  const float hx = 0.5f * walls.size.x(), hy = 0.5f * walls.size.y(), h = walls.height;
+  const Eigen::Vector2f low = walls.low(), high = walls.high();
+  const float h = walls.height;
   const float t = wallThickness;
   return compileList(
       [&]
       {
         colour(wallGrey);
-        box({hx, -hy - t, 0.f}, {hx + t, hy + t, h});
-        box({-hx - t, -hy - t, 0.f}, {-hx, hy + t, h});
-        box({-hx, hy, 0.f}, {hx, hy + t, h});
-        box({-hx, -hy - t, 0.f}, {hx, -hy, h});
+        box({high.x(), low.y() - t, 0.f}, {high.x() + t, high.y() + t, h});
+        box({low.x() - t, low.y() - t, 0.f}, {low.x(), high.y() + t, h});
+        box({low.x(), high.y(), 0.f}, {high.x(), high.y() + t, h});
+        box({low.x(), low.y() - t, 0.f}, {high.x(), low.y(), h});
       });
 }
 

@@ -41,7 +41,8 @@ Eigen::Vector2f overviewArea(const Scene& scene)
 {
   Eigen::Vector2f half(scene.field.carpetHalfLength(), scene.field.carpetHalfWidth());
   if(scene.walls)
-    half = half.cwiseMax(0.5f * scene.walls->size + Eigen::Vector2f::Constant(wallThickness));
+    half = half.cwiseMax(scene.walls->high().cwiseAbs().cwiseMax(scene.walls->low().cwiseAbs()) +
+                         Eigen::Vector2f::Constant(wallThickness));
   return half + Eigen::Vector2f::Constant(0.3f);
 }
 
@@ -196,9 +197,10 @@ void Renderer::drawCamera(const Eigen::Isometry3f& cameraPose, const CameraInfo&
   // the focal lengths of CameraInfo: a point at camera coordinates (x, y, z) lands on
   // pixel (cx - fx y / x, cy - fy z / x), pixel centres at half-integers.
   const BackdropSpec& b = scene.backdrop;
-  const float reach = b.shape == BackdropShape::box
-                          ? Eigen::Vector3f(0.5f * b.room.size.x(), 0.5f * b.room.size.y(), b.room.height).norm()
-                          : b.radius;
+  // The farthest corner of a box room from the field centre (the room may be off-centre).
+  const Eigen::Vector2f corner = b.room.high().cwiseAbs().cwiseMax(b.room.low().cwiseAbs());
+  const float reach =
+      b.shape == BackdropShape::box ? Eigen::Vector3f(corner.x(), corner.y(), b.room.height).norm() : b.radius;
   const double near = 0.01, far = 4.0 * reach + 10.0;
   const double fx = info.focalLength(), fy = info.focalLengthHeight();
   const double cx = info.opticalCenter().x(), cy = info.opticalCenter().y();

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 namespace tessera
@@ -218,16 +219,38 @@ Eigen::Vector2f vector2(Reader& r, const std::string& key, Eigen::Vector2f fallb
     r.fail(key, "expected finite [x, y] in metres, got " + v.dump());
   return value;
 }
-/** A rectangle of walls (keys 'size' [length, width] and 'height', m) that encloses the carpet. */
+std::string metres(float value)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", static_cast<double>(value));
+  return text;
+}
+
+/**
+ * A rectangle of walls (keys 'size' [length, width], 'centre' [x, y] and 'height', m) that
+ * encloses the carpet with room to spare: robots waiting out a penalty stand 0.35 m beyond the
+ * carpet's side line (Referee), their footprints 0.11 m round.
+ */
 RoomWalls roomWalls(Reader& r, const FieldDimensions& field)
 {
+  constexpr float margin = 0.5f; // m between the carpet and every wall
   RoomWalls walls;
   if(!r.has("size"))
     r.fail("size", "missing: the inner [length, width] of the walls, m");
   walls.size = vector2(r, "size", walls.size);
-  if(!(walls.size.x() > 2.f * field.carpetHalfLength() && walls.size.y() > 2.f * field.carpetHalfWidth()))
-    r.fail("size", "the walls must enclose the carpet (" + std::to_string(2.f * field.carpetHalfLength()) + " x " +
-                       std::to_string(2.f * field.carpetHalfWidth()) + " m)");
+  walls.centre = vector2(r, "centre", walls.centre);
+  const Eigen::Vector2f carpet(field.carpetHalfLength(), field.carpetHalfWidth());
+  const Eigen::Vector2f needed = 2.f * (carpet + Eigen::Vector2f::Constant(margin));
+  const std::string rule = "the walls must enclose the carpet (" + metres(2.f * carpet.x()) + " x " +
+                           metres(2.f * carpet.y()) + " m, centred on the field) with " + metres(margin) +
+                           " m to spare on every side";
+  if(!(walls.size.x() >= needed.x() && walls.size.y() >= needed.y()))
+    r.fail("size", rule + ": at least " + metres(needed.x()) + " x " + metres(needed.y()) + " m");
+  const Eigen::Vector2f low = walls.low(), high = walls.high();
+  if(!(high.x() >= carpet.x() + margin && -low.x() >= carpet.x() + margin && high.y() >= carpet.y() + margin &&
+       -low.y() >= carpet.y() + margin))
+    r.fail("centre", rule + "; with this centre they stand at x " + metres(low.x()) + " .. " + metres(high.x()) +
+                         ", y " + metres(low.y()) + " .. " + metres(high.y()) + " m");
   walls.height = r.require<float>("height");
   if(!(walls.height > 0.f))
     r.fail("height", "must be positive");
@@ -296,8 +319,9 @@ void peopleFitTheVenue(const Reader& p, const Scene& scene)
   const Eigen::Vector2f path(scene.field.carpetHalfLength() + spec.distance,
                              scene.field.carpetHalfWidth() + spec.distance);
   const Eigen::Vector2f reach = path + Eigen::Vector2f(deepest, 0.f);
-  if(scene.walls &&
-     !(reach.x() + 0.2f < 0.5f * scene.walls->size.x() && reach.y() + 0.2f < 0.5f * scene.walls->size.y()))
+  // The people's places are centred on the field, the walls need not be: the nearer wall counts.
+  const Eigen::Vector2f room = scene.walls ? scene.walls->high().cwiseMin(-scene.walls->low()) : Eigen::Vector2f();
+  if(scene.walls && !(reach.x() + 0.2f < room.x() && reach.y() + 0.2f < room.y()))
     p.fail("distance", "the people's path (" + std::to_string(path.x()) + " x " + std::to_string(path.y()) +
                            " m half-size, crowds up to " + std::to_string(deepest) +
                            " m deeper) must stay 0.2 m inside the walls");
@@ -407,7 +431,8 @@ Scene loadScene(const std::filesystem::path& file, const std::filesystem::path& 
     if(scene.backdrop.shape == BackdropShape::box)
       w.fail("", "a box backdrop's walls are the room's own (backdrop.size, backdrop.height)");
     scene.walls = roomWalls(w, scene.field);
-    const float corner = 0.5f * scene.walls->size.norm();
+    const Eigen::Vector2f low = scene.walls->low(), high = scene.walls->high();
+    const float corner = low.cwiseAbs().cwiseMax(high.cwiseAbs()).norm();
     if(!(corner < scene.backdrop.radius))
       w.fail("size", "the walls' corners (" + std::to_string(corner) +
                          " m from the centre) must stand inside the backdrop's radius (" +

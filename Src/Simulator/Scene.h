@@ -40,11 +40,19 @@ enum class BackdropShape
 TESSERA_ENUM(BackdropShape, {BackdropShape::sphere, "sphere"}, {BackdropShape::cylinder, "cylinder"},
              {BackdropShape::box, "box"})
 
-/** Walls around the field: a rectangle centred on the field centre that stops the ball and the robots. */
+/**
+ * Walls around the field: an axis-parallel rectangle that stops the ball and the robots. Its
+ * centre need not be the field's: a real venue's walls stand nearer the field on one side.
+ */
 struct RoomWalls
 {
-  Eigen::Vector2f size = Eigen::Vector2f::Zero(); // inner length (along x) and width (along y), m
-  float height = 0.f;                             // m
+  Eigen::Vector2f size = Eigen::Vector2f::Zero();   // inner length (along x) and width (along y), m
+  Eigen::Vector2f centre = Eigen::Vector2f::Zero(); // of the rectangle, global frame, m
+  float height = 0.f;                               // m
+
+  /** The inner faces' corner at -x, -y and the one at +x, +y (global frame, m). */
+  Eigen::Vector2f low() const { return centre - 0.5f * size; }
+  Eigen::Vector2f high() const { return centre + 0.5f * size; }
 };
 
 /** A region of the panorama covered by a crop of another photo from time `from` to `to` (s). */
@@ -67,7 +75,7 @@ struct BackdropSpec
   BackdropShape shape = BackdropShape::sphere;
   float radius = 8.f;        // m, around the field centre (sphere, cylinder)
   RoomWalls room;            // box: the room's walls, whose inner faces show the photo
-  float centreHeight = 1.2f; // m, the height the photo was taken at (a box: where above the field centre)
+  float centreHeight = 1.2f; // m, the height the photo was taken at (a box: above the room's centre)
   float rotation = 0.f;      // rad: azimuth of the photo's centre column in the global frame
   std::vector<BackdropChange> changes;
   std::vector<std::filesystem::path> changeFiles; // resolved, parallel to changes

@@ -44,9 +44,10 @@ void addCarpetAndGoals(OdeScene& ode, const FieldDimensions& f)
 /** Thick static boxes outside the walls' inner faces stop the ball, the faces stop the footprints. */
 void addWalls(OdeScene& ode, const RoomWalls& walls)
 {
-  const float hx = 0.5f * walls.size.x(), hy = 0.5f * walls.size.y(), h = walls.height;
+  const Eigen::Vector2f low = walls.low(), high = walls.high();
+  const float h = walls.height;
   const float t = 0.5f; // thick enough that no ball passes through in a step
-  const Eigen::Vector2f corners[4] = {{hx, -hy}, {hx, hy}, {-hx, hy}, {-hx, -hy}};
+  const Eigen::Vector2f corners[4] = {{high.x(), low.y()}, high, {low.x(), high.y()}, low};
   for(int k = 0; k < 4; ++k)
   {
     const Eigen::Vector2f a = corners[k], b = corners[(k + 1) % 4];

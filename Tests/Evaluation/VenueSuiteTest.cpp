@@ -1,8 +1,9 @@
 // The venue suite (Scenes/Suite.json) and its table: every scene loads with its panorama, the
 // suite spans both rule sets and all three backdrop shapes, each venue's wall stands where its
-// backdrop is (worked out from the scene's geometry, not read from the wall files' comments),
-// bad suite files name the file and key, and the table's figures on matches whose answers are
-// known by construction.
+// backdrop is (worked out from the scene's geometry, not read from the wall files' comments) or,
+// in an off-centre room, is the wall a team sets up without measuring, and the suite has such
+// rooms of several sizes with walls 4 to 20 m away; bad suite files name the file and key, and
+// the table's figures on matches whose answers are known by construction.
 #include "Evaluation/SuiteReport.h"
 #include "Framework/Config.h"
 #include "Modules/Configuration/BackgroundWallProvider/BackgroundWallProvider.h"
@@ -66,8 +67,12 @@ TEST(VenueSuite, SpansBothRuleSetsAndEveryBackdropShapeOnDifferentPanoramas)
   {
     SCOPED_TRACE(v.venue);
     const Scene scene = loadScene(v.sceneFile, {}, configRoot); // the photo must be in Assets/Backdrops
-    EXPECT_TRUE(photos.insert(scene.backdrop.photo).second) << "panorama used twice: " << scene.backdrop.photo;
-    EXPECT_EQ(scene.backdrop.photo, v.venue); // the row is named after the panorama
+    // The row is named after the panorama; a panorama used again (an off-centre room) adds "-<what>".
+    const bool again = !photos.insert(scene.backdrop.photo).second;
+    if(again)
+      EXPECT_EQ(v.venue.rfind(scene.backdrop.photo + "-", 0), 0u) << "panorama used twice: " << scene.backdrop.photo;
+    else
+      EXPECT_EQ(v.venue.substr(0, v.venue.find('-')), scene.backdrop.photo);
     shapes.insert(scene.backdrop.shape);
     goals.insert(scene.field.goalColour);
   }
@@ -83,7 +88,15 @@ TEST(VenueSuite, EachVenuesWallStandsWhereItsBackdropIs)
     const Scene scene = loadScene(v.sceneFile, {}, configRoot);
     BackgroundWallProviderParameters wall;
     Config::fromRoot(configRoot, {"Default", scene.location, "Default"}).loadInto("backgroundWallProvider", wall);
-    if(scene.backdrop.shape == BackdropShape::box)
+    if(scene.backdrop.shape == BackdropShape::box && !scene.backdrop.room.centre.isZero())
+    {
+      // An off-centre room: the wall is what a team sets up without measuring it.
+      const nlohmann::json team = readJsonFile(configRoot / "Walls" / "teamRectangle.json");
+      const auto teamWall = mergeStrict(nlohmann::json(BackgroundWallProviderParameters{}), team, "teamRectangle.json")
+                                .get<BackgroundWallProviderParameters>();
+      EXPECT_EQ(nlohmann::json(wall), nlohmann::json(teamWall));
+    }
+    else if(scene.backdrop.shape == BackdropShape::box)
     {
       // The rectangle lies on the room's walls: half the room less half the carpet, both ways.
       ASSERT_EQ(wall.shape, WallShape::rectangle);
@@ -96,6 +109,34 @@ TEST(VenueSuite, EachVenuesWallStandsWhereItsBackdropIs)
       EXPECT_FLOAT_EQ(wall.radius, scene.backdrop.radius);
     }
   }
+}
+
+TEST(VenueSuite, HasOffCentreRoomsOfSeveralSizesWithWallsFourToTwentyMetresAway)
+{
+  std::set<GoalColour> goals;
+  float nearest = 1e9f, farthest = 0.f;
+  std::set<int> sizes; // the rooms' areas, m^2 rounded
+  for(const SuiteVenue& v : loadSuite(suiteFile).venues)
+  {
+    const Scene scene = loadScene(v.sceneFile, {}, configRoot);
+    const RoomWalls& room = scene.backdrop.room;
+    if(scene.backdrop.shape != BackdropShape::box || room.centre.isZero())
+      continue;
+    SCOPED_TRACE(v.venue);
+    // The walls' distances from the field centre, along x and y: they differ around the field.
+    const float distances[4] = {room.high().x(), -room.low().x(), room.high().y(), -room.low().y()};
+    EXPECT_GT(*std::max_element(distances, distances + 4) - *std::min_element(distances, distances + 4), 0.9f);
+    EXPECT_NE(distances[0], distances[1]);
+    EXPECT_NE(distances[2], distances[3]);
+    nearest = std::min(nearest, *std::min_element(distances, distances + 4));
+    farthest = std::max(farthest, *std::max_element(distances, distances + 4));
+    sizes.insert(static_cast<int>(std::lround(room.size.prod())));
+    goals.insert(scene.field.goalColour);
+  }
+  EXPECT_GE(sizes.size(), 3u);
+  EXPECT_EQ(goals, (std::set<GoalColour>{GoalColour::white, GoalColour::yellow}));
+  EXPECT_LE(nearest, 4.f);
+  EXPECT_GE(farthest, 20.f);
 }
 
 TEST(VenueSuite, ABadSuiteNamesTheFileAndKey)

@@ -58,6 +58,25 @@ Scene labWithOneRobot(const Pose2f& pose)
   return scene;
 }
 
+/**
+ * The upper camera's image (RGB, 640 x 480) of one nominal robot at `pose`, head pitched by
+ * `pitch`, in `scene` with its backdrop photo replaced by `photo`, shown as it is (no camera automatics).
+ */
+std::vector<std::uint8_t> viewWithPhoto(Scene scene, const std::filesystem::path& photo, const Pose2f& pose,
+                                        float pitch)
+{
+  scene.backdrop.file = photo;
+  scene.robots = {{1, 1, pose, 0.f, 0.f}};
+  scene.noise.enabled = false; // the pinhole model is the nominal robot: no camera mount error
+  scene.camera.autoExposure = scene.camera.autoWhiteBalance = false;
+  World world(scene);
+  world.robots()[0].headPitch = pitch;
+  Renderer renderer(scene);
+  std::vector<std::uint8_t> rgb;
+  renderer.renderCameraRgb(world.cameraPose(0, true), CameraInfo{}, world.renderState(), 0, rgb);
+  return rgb;
+}
+
 Rgb at(const std::vector<std::uint8_t>& rgb, int width, int x, int y)
 {
   const std::size_t i = (static_cast<std::size_t>(y) * width + x) * 3;
@@ -163,16 +182,9 @@ TEST(Renderer, BoxRoomWallShowsThePhotoWhereThePinholeModelSays)
 
   const Pose2f pose(0.1f, 1.5f, 0.4f);
   const float pitch = -0.35f; // looking up at the wall
-  Scene scene = loadScene(TESSERA_SOURCE_DIR "/Scenes/LabRoom2012.json");
-  scene.backdrop.file = dir / "marker.png";
-  scene.robots = {{1, 1, pose, 0.f, 0.f}};
-  scene.noise.enabled = false; // the pinhole model is the nominal robot: no camera mount error
-  World world(scene);
-  world.robots()[0].headPitch = pitch;
-  Renderer renderer(scene);
+  const Scene scene = loadScene(TESSERA_SOURCE_DIR "/Scenes/LabRoom2012.json");
   const CameraInfo info;
-  std::vector<std::uint8_t> rgb;
-  renderer.renderCameraRgb(world.cameraPose(0, true), info, world.renderState(), 0, rgb);
+  const std::vector<std::uint8_t> rgb = viewWithPhoto(scene, dir / "marker.png", pose, pitch);
   std::filesystem::remove_all(dir);
 
   // Where the marker's direction from the photo's centre (1.3 m above the field centre) meets
@@ -200,6 +212,58 @@ TEST(Renderer, BoxRoomWallShowsThePhotoWhereThePinholeModelSays)
   const Rgb grey = at(rgb, info.width, static_cast<int>(expected.x()), static_cast<int>(expected.y()) - 60);
   EXPECT_EQ(grey.r, 128); // the backdrop is unlit: exactly the photo
   EXPECT_EQ(grey.g, 128);
+}
+
+TEST(Renderer, OffCentreRoomsCornerStandsWhereThePinholeModelSays)
+{
+  // WorkshopRoom2012: a room of 10.4 x 7.9 m centred on (0.5, -0.25), its +x and +y walls meeting
+  // in the vertical edge at (5.7, 3.7). A panorama red up to the azimuth of that edge as seen
+  // from the photo's centre (the room's centre, 1.3 m up: azimuth atan2(3.95, 5.2)) and blue
+  // beyond it puts the colour edge on the room's corner, if the faces stand where the room is and
+  // their photos are cut from its centre (cut from the field centre, the edge would fall on the
+  // +y wall at x = 3.7 / tan(0.6496) = 4.87 m).
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "tessera-offcentre-test";
+  std::filesystem::create_directories(dir);
+  const int w = 2048, h = 1024;
+  const float cornerAzimuth = std::atan2(3.95f, 5.2f);
+  cv::Mat photo(h, w, CV_8UC3, cv::Scalar(128, 128, 128));
+  for(int u = 0; u < w; ++u)
+  {
+    const float az = pi * (1.f - 2.f * (u + 0.5f) / w); // Backdrop.h's mapping, rotation 0
+    if(az > 0.f && az < 1.4f)
+      photo.col(u).setTo(az < cornerAzimuth ? cv::Scalar(0, 0, 255) : cv::Scalar(255, 0, 0)); // BGR
+  }
+  cv::imwrite((dir / "split.png").string(), photo);
+
+  const Pose2f pose(0.5f, 0.65f, 1.5f); // 5.5 m from the corner, which lies 0.09 rad right of straight ahead
+  const float pitch = -0.2f;
+  const Scene scene = loadScene(TESSERA_SOURCE_DIR "/Scenes/WorkshopRoom2012.json");
+  ASSERT_EQ(scene.backdrop.room.centre, Eigen::Vector2f(0.5f, -0.25f));
+  const CameraInfo info;
+  const std::vector<std::uint8_t> rgb = viewWithPhoto(scene, dir / "split.png", pose, pitch);
+  std::filesystem::remove_all(dir);
+
+  const Pinhole pinhole{pose, scene.walk.standHipHeight, pitch, RobotDimensions{}, info};
+  // Red and blue, or (the texels at a face's edge are interpolated) a blend of the two.
+  auto redness = [](const Rgb& c) { return c.r + c.b > 200 && c.g < 40 ? c.r - c.b : 0; };
+  for(const float z : {0.6f, 1.2f, 2.0f})
+  {
+    SCOPED_TRACE(z);
+    const Eigen::Vector2f corner = pinhole.project({5.7f, 3.7f, z});
+    ASSERT_GT(corner.x(), 60.f);
+    ASSERT_LT(corner.x(), info.width - 60.f);
+    ASSERT_GT(corner.y(), 0.f);
+    ASSERT_LT(corner.y(), info.height - 1.f);
+    // Left of the edge the +y wall (blue), right of it the +x wall (red): the column where the
+    // colour turns from more blue to more red.
+    const int row = static_cast<int>(corner.y());
+    int edge = -1;
+    for(int x = static_cast<int>(corner.x()) - 50; x < static_cast<int>(corner.x()) + 50; ++x)
+      if(redness(at(rgb, info.width, x - 1, row)) < 0 && redness(at(rgb, info.width, x, row)) > 0)
+        edge = x;
+    ASSERT_GE(edge, 0) << "no blue-red edge in row " << row << " near column " << corner.x();
+    EXPECT_NEAR(edge, corner.x(), 1.5);
+  }
 }
 
 TEST(Renderer, SameStateGivesBitIdenticalImages)

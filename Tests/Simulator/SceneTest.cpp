@@ -82,12 +82,49 @@ TEST(Scene, ShippedScenesLoad)
 
 TEST_F(SceneFile, PlainWallsAroundASphere)
 {
-  const Scene scene =
-      loadScene(write(R"({"backdrop": {"photo": "plain"}, "walls": {"size": [8, 6], "height": 0.4}})"), dir, config);
+  const Scene scene = loadScene(
+      write(R"({"backdrop": {"photo": "plain"}, "walls": {"size": [8.6, 6.6], "height": 0.4}})"), dir, config);
   EXPECT_EQ(scene.backdrop.shape, BackdropShape::sphere);
   ASSERT_TRUE(scene.walls);
-  EXPECT_FLOAT_EQ(scene.walls->size.y(), 6.f);
+  EXPECT_FLOAT_EQ(scene.walls->size.y(), 6.6f);
   EXPECT_FLOAT_EQ(scene.walls->height, 0.4f);
+  EXPECT_TRUE(scene.walls->centre.isZero()); // centred on the field unless the scene says otherwise
+}
+
+TEST_F(SceneFile, AnOffCentreRoomMustHoldTheCarpetWithRoomToSpare)
+{
+  // The 2012 carpet is 7.4 x 5.4 m: a room needs its walls 4.2 and 3.2 m (0.5 m beyond it) from the centre.
+  const std::string box = R"({"backdrop": {"photo": "plain", "shape": "box", "size": [9.4, 7.4], "height": 3, )";
+  const Scene scene = loadScene(write(box + R"("centre": [0.4, -0.3]}})"), dir, config);
+  ASSERT_TRUE(scene.walls);
+  EXPECT_EQ(scene.walls->centre, Eigen::Vector2f(0.4f, -0.3f));
+  EXPECT_EQ(scene.backdrop.room.centre, scene.walls->centre);
+  EXPECT_NEAR(scene.walls->high().x(), 5.1f, 1e-5f); // 0.4 + 9.4 / 2
+  EXPECT_NEAR(scene.walls->low().x(), -4.3f, 1e-5f);
+  EXPECT_NEAR(scene.walls->high().y(), 3.4f, 1e-5f); // -0.3 + 7.4 / 2
+  EXPECT_NEAR(scene.walls->low().y(), -4.0f, 1e-5f);
+
+  std::string e = errorOf(box + R"("centre": [0.6, 0]}})"); // the -x wall 4.1 m out: 0.4 m beyond the carpet
+  EXPECT_NE(e.find("scene.json"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'backdrop.centre'"), std::string::npos) << e;
+  EXPECT_NE(e.find("0.50 m to spare"), std::string::npos) << e;
+  EXPECT_NE(e.find("x -4.10 .. 5.30"), std::string::npos) << e;
+  e = errorOf(box + R"("centre": [0, -0.6]}})");
+  EXPECT_NE(e.find("key 'backdrop.centre'"), std::string::npos) << e;
+  e = errorOf(box + R"("centre": [0, 0, 1]}})");
+  EXPECT_NE(e.find("key 'backdrop.centre'"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected [x, y]"), std::string::npos) << e;
+  // Too small even when centred: the size is what is wrong.
+  e = errorOf(R"({"backdrop": {"photo": "plain", "shape": "box", "size": [8.2, 7.4], "height": 3}})");
+  EXPECT_NE(e.find("key 'backdrop.size'"), std::string::npos) << e;
+  EXPECT_NE(e.find("at least 8.40 x 6.40 m"), std::string::npos) << e;
+  // Plain walls around a sphere follow the same rule, and their corners must stay inside the sphere.
+  e = errorOf(R"({"backdrop": {"photo": "plain"}, "walls": {"size": [8.6, 6.6], "centre": [0, 0.2], "height": 1}})");
+  EXPECT_NE(e.find("key 'walls.centre'"), std::string::npos) << e;
+  e = errorOf(
+      R"({"backdrop": {"photo": "plain", "radius": 8}, "walls": {"size": [12, 7], "centre": [1.5, 0], "height": 1}})");
+  EXPECT_NE(e.find("key 'walls.size'"), std::string::npos) << e; // the corner (7.5, 3.5) is 8.28 m out
+  EXPECT_NE(e.find("backdrop's radius"), std::string::npos) << e;
 }
 
 TEST_F(SceneFile, MinimalSceneGetsDefaults)
@@ -204,7 +241,7 @@ TEST_F(SceneFile, ErrorsNameFileAndKey)
   EXPECT_NE(e.find("key 'walls'"), std::string::npos) << e;
   e = errorOf(R"({"backdrop": {"photo": "plain", "size": [9.4, 7.4]}})");
   EXPECT_NE(e.find("backdrop.size"), std::string::npos) << e;
-  e = errorOf(R"({"backdrop": {"photo": "plain"}, "walls": {"size": [8, 6], "height": "high"}})");
+  e = errorOf(R"({"backdrop": {"photo": "plain"}, "walls": {"size": [8.6, 6.6], "height": "high"}})");
   EXPECT_NE(e.find("walls.height"), std::string::npos) << e;
   e = errorOf(R"({"backdrop": {"photo": "plain"}, "walls": {"size": [14, 10], "height": 1}})");
   EXPECT_NE(e.find("walls.size"), std::string::npos) << e;

@@ -214,6 +214,42 @@ TEST(World, BallRolledAtARoomWallBouncesBackFromIt)
   EXPECT_LT(world.ball().position.x(), wall - r);
 }
 
+TEST(World, BallRolledAtAnOffCentreRoomWallStopsWhereThatWallStands)
+{
+  // WorkshopRoom2012: a room of 10.4 x 7.9 m centred on (0.5, -0.25), so its +x wall's inner face
+  // stands at 0.5 + 5.2 = 5.7 m and its -y wall's at -0.25 - 3.95 = -4.2 m (centred: 5.2 and -3.95).
+  Scene scene = loadScene(TESSERA_SOURCE_DIR "/Scenes/WorkshopRoom2012.json");
+  scene.robots.clear();
+  const float r = scene.field.ballRadius;
+  struct Roll
+  {
+    Eigen::Vector2f from, velocity, outwards;
+    float wall; // the inner face's coordinate along `outwards`
+  };
+  for(const Roll& roll :
+      {Roll{{3.5f, 0.3f}, {2.5f, 0.f}, {1.f, 0.f}, 5.7f}, Roll{{1.f, -2.f}, {0.f, -2.5f}, {0.f, -1.f}, 4.2f}})
+  {
+    SCOPED_TRACE(roll.outwards.transpose());
+    World world(scene);
+    // About 2.2 m to the wall at 0.7 m/s^2: v^2 = 2.5^2 - 2 * 0.7 * 2.2, some 1.8 m/s on impact.
+    world.setBall(roll.from, roll.velocity);
+    float nearest = -1e9f, fastestBack = 0.f;
+    for(int i = 0; i < 1200; ++i)
+    {
+      world.step();
+      const BallState b = world.ball();
+      nearest = std::max(nearest, b.position.head<2>().dot(roll.outwards));
+      fastestBack = std::min(fastestBack, b.velocity.head<2>().dot(roll.outwards));
+      // Contacts are found once the ball overlaps the wall: at most one step's travel deep.
+      ASSERT_LT(b.position.head<2>().dot(roll.outwards), roll.wall - r + 0.02f) << "step " << i;
+    }
+    // It rolled on past where a centred room's wall would stand, reached the true one and came back.
+    EXPECT_GT(nearest, roll.wall - r);
+    EXPECT_LT(fastestBack, -0.3f);
+    EXPECT_LT(world.ball().position.head<2>().dot(roll.outwards), roll.wall - r);
+  }
+}
+
 TEST(World, CannotWalkThroughARoomWall)
 {
   Scene scene = loadScene(TESSERA_SOURCE_DIR "/Scenes/LabRoom2012.json");
