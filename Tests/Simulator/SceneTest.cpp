@@ -125,6 +125,13 @@ TEST_F(SceneFile, AnOffCentreRoomMustHoldTheCarpetWithRoomToSpare)
       R"({"backdrop": {"photo": "plain", "radius": 8}, "walls": {"size": [12, 7], "centre": [1.5, 0], "height": 1}})");
   EXPECT_NE(e.find("key 'walls.size'"), std::string::npos) << e; // the corner (7.5, 3.5) is 8.28 m out
   EXPECT_NE(e.find("backdrop's radius"), std::string::npos) << e;
+  // People walk 0.5 m beyond the carpet, 4.2 m from the centre along x: inside a centred room
+  // (walls at 4.7 m), not within 0.2 m of the -x wall of one shifted by 0.4 m (at 4.3 m).
+  const std::string people = R"(, "people": {"walkers": 2, "distance": 0.5}})";
+  EXPECT_NO_THROW(loadScene(write(box + R"("centre": [0, 0]})" + people), dir, config));
+  e = errorOf(box + R"("centre": [0.4, 0]})" + people);
+  EXPECT_NE(e.find("key 'people.distance'"), std::string::npos) << e;
+  EXPECT_NE(e.find("inside the walls"), std::string::npos) << e;
 }
 
 TEST_F(SceneFile, MinimalSceneGetsDefaults)
