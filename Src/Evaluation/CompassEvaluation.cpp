@@ -4,6 +4,7 @@
 #include "Framework/Config.h"
 #include "Framework/ConfigError.h"
 #include "Libs/Math/Angle.h"
+#include "Representations/Configuration/BackgroundWall.h"
 #include "Representations/Modeling/BackgroundModel.h"
 #include "Representations/Modeling/OrientationPDF.h"
 #include "Representations/Modeling/RobotPose.h"
@@ -29,6 +30,8 @@ void CompassEvaluationSetup::validate() const
     fail("learningTurns", "must be at least 1");
   if(learningHeadYaws.empty())
     fail("learningHeadYaws", "name at least one head yaw");
+  if(learningLooks < 0 || learningLooks > 100)
+    fail("learningLooks", "expected 0 (one a depth of the wall) to 100");
   if(poses < 1)
     fail("poses", "must be at least 1");
   if(!(headYawRange >= 0.f && headYawRange <= 2.1f))
@@ -150,13 +153,19 @@ CompassEvaluation evaluateCompass(const CompassEvaluationSetup& setup)
   const std::vector<Eigen::Vector2f> places =
       setup.learningPlaces.empty() ? learningGrid(length, width) : setup.learningPlaces;
   const float step = 360.f / static_cast<float>(setup.learningTurns);
+  // By default on a wall of several depths each view is looked at once a depth (as many frames
+  // in a row), so that TileProjector's probes show every depth of it (the wall is known after a frame).
+  int looks = std::max(setup.learningLooks, 1);
   for(const Eigen::Vector2f& place : places)
     for(int turn = 0; turn < setup.learningTurns; ++turn)
       for(const float yaw : setup.learningHeadYaws)
-      {
-        const Pose2f pose(normalizeAngle(degToRad(step * static_cast<float>(turn))), place);
-        frame(rig, pose, yaw, pose, 1.f);
-      }
+        for(int look = 0; look < looks; ++look)
+        {
+          const Pose2f pose(normalizeAngle(degToRad(step * static_cast<float>(turn))), place);
+          frame(rig, pose, yaw, pose, 1.f);
+          if(setup.learningLooks == 0)
+            looks = rig.get<BackgroundWall>().depths();
+        }
   const BackgroundModel& model = rig.get<BackgroundModel>();
   e.learnedTiles = model.learnedCount();
   e.ringTiles = model.size();

@@ -94,7 +94,7 @@ private:
 
   static ModulesConfig modules()
   {
-    return ModulesConfig{{"Image", "CameraInfo", "JointAngles", "TorsoMatrix", "RobotPose"},
+    return ModulesConfig{{"Image", "CameraInfo", "JointAngles", "TorsoMatrix", "RobotPose", "BackgroundModel"},
                          {{"FieldDimensions", "ConfigurationDataProvider"},
                           {"RobotDimensions", "ConfigurationDataProvider"},
                           {"CameraCalibration", "ConfigurationDataProvider"},

@@ -49,7 +49,7 @@ struct ProjectionScene
 
   static ModulesConfig modules()
   {
-    return ModulesConfig{{"CameraInfo", "JointAngles", "TorsoMatrix", "RobotPose"},
+    return ModulesConfig{{"CameraInfo", "JointAngles", "TorsoMatrix", "RobotPose", "BackgroundModel"},
                          {{"FieldDimensions", "ConfigurationDataProvider"},
                           {"RobotDimensions", "ConfigurationDataProvider"},
                           {"CameraCalibration", "ConfigurationDataProvider"},

@@ -227,10 +227,32 @@ TEST(BackgroundPersistence, LoadNamesWhatIsWrong)
   EXPECT_NE(file.message.find("tiles[0].histogram.bins: expected an array of 14"), std::string::npos) << file.message;
 
   j = good;
-  j["formatVersion"] = 2;
+  j["formatVersion"] = BackgroundModel::currentFormatVersion + 1;
   file = loadWith(j);
   EXPECT_EQ(file.status, BackgroundModelFile::Status::incompatible);
   EXPECT_FALSE(file.mayOverwrite());
+
+  j = good;
+  j["columnDepth"][3] = 1; // the wall of this model has one depth only
+  file = loadWith(j);
+  EXPECT_NE(file.message.find("columnDepth[3]: expected an index into depthScales"), std::string::npos)
+      << file.message;
+
+  j = good;
+  j["depthScales"] = {1.0, 2.0}; // two depths, but no depth tiles
+  file = loadWith(j);
+  EXPECT_NE(file.message.find("depthTiles: expected an array of"), std::string::npos) << file.message;
+
+  // Format 1 knew no depths: such a model still loads, every column at the wall as set up.
+  j = good;
+  j["formatVersion"] = 1;
+  j.erase("depthScales");
+  j.erase("columnDepth");
+  j.erase("depthTiles");
+  file = loadWith(j);
+  EXPECT_EQ(file.status, BackgroundModelFile::Status::loaded) << file.message;
+  EXPECT_EQ(file.model.columnDepth, std::vector<int>(static_cast<std::size_t>(file.model.columns), 0));
+  EXPECT_EQ(file.model.formatVersion, BackgroundModel::currentFormatVersion);
 
   j = good;
   j.erase("formatVersion");

@@ -49,7 +49,7 @@ class TileProjectorTest : public ::testing::Test
 protected:
   explicit TileProjectorTest(const BackgroundWallProviderParameters& wall = handWall())
       : cycle(configWith(wall),
-              ModulesConfig{{"CameraMatrix", "CameraInfo", "RobotPose", "FieldDimensions"},
+              ModulesConfig{{"CameraMatrix", "CameraInfo", "RobotPose", "FieldDimensions", "BackgroundModel"},
                             {{"BackgroundWall", "BackgroundWallProvider"}, {"BackgroundTiles", "TileProjector"}}})
   {
     cycle.blackboard().provide<CameraInfo>() = simpleCamera();
@@ -289,9 +289,10 @@ TEST_F(TileProjectorTest, TilesThatWouldShowTheFieldAreNeverProjected)
   //  tile 2 at x = 3.8, z -0.2 .. 0.8: below the ground, meets it at 3.8 * 0.5 / 0.7 = 2.71 m: dropped;
   //  tile 3 at x = 2, z 0.5 .. 1.5: on the carpet but never below the camera, so its pixels
   //    are at or above the horizon and show what lies beyond: kept.
-  Cycle local(Config::fromRoot(TESSERA_SOURCE_DIR "/Config"),
-              ModulesConfig{{"CameraMatrix", "CameraInfo", "RobotPose", "FieldDimensions", "BackgroundWall"},
-                            {{"BackgroundTiles", "TileProjector"}}});
+  Cycle local(
+      Config::fromRoot(TESSERA_SOURCE_DIR "/Config"),
+      ModulesConfig{{"CameraMatrix", "CameraInfo", "RobotPose", "FieldDimensions", "BackgroundWall", "BackgroundModel"},
+                    {{"BackgroundTiles", "TileProjector"}}});
   BackgroundWall& wall = local.blackboard().provide<BackgroundWall>();
   wall.rows = 1;
   wall.columns = 4;
@@ -312,4 +313,95 @@ TEST_F(TileProjectorTest, TilesThatWouldShowTheFieldAreNeverProjected)
   const BackgroundTiles& tiles = local.blackboard().get<BackgroundTiles>();
   ASSERT_EQ(tiles.tiles.size(), 2u);
   EXPECT_EQ(tiles.tiles[0].index + tiles.tiles[1].index, 1 + 3);
+}
+
+namespace
+{
+BackgroundWallProviderParameters handWallOfTwoDepths()
+{
+  BackgroundWallProviderParameters p = handWall();
+  p.depthScales = {1.f, 2.f};
+  return p;
+}
+
+class TileProjectorDepthTest : public TileProjectorTest
+{
+protected:
+  TileProjectorDepthTest() : TileProjectorTest(handWallOfTwoDepths())
+  {
+    // The knowledge base keeps column 2 at twice its distance, every other column as set up.
+    BackgroundModel& model = cycle.blackboard().provide<BackgroundModel>();
+    model.rows = 1;
+    model.columns = 24;
+    model.depthScales = {1.f, 2.f};
+    model.columnDepth.assign(24, 0);
+    model.columnDepth[2] = 1;
+  }
+
+  static const VisibleTile* findIn(const std::vector<VisibleTile>& tiles, int index)
+  {
+    for(const VisibleTile& t : tiles)
+      if(t.index == index)
+        return &t;
+    return nullptr;
+  }
+};
+} // namespace
+
+TEST_F(TileProjectorDepthTest, AColumnStandsAtTheDepthTheKnowledgeBaseKeeps)
+{
+  // Tile 2 at twice its distance: y in [-1.2, 1.2] at x = 8, z still 0.5 .. 1.5:
+  //   u = 320 - 320 * y / 8 = 272 and 368 (the same width in the image), v = 240 - 320 * (z - 0.5) / 8 = 240, 200.
+  const BackgroundTiles& tiles = project(Pose2f(0.f, 0.f, 0.f));
+  const VisibleTile* t = find(tiles, 2);
+  ASSERT_NE(t, nullptr);
+  EXPECT_EQ(t->depth, 1);
+  const Eigen::Vector2f expected[4] = {{272.f, 240.f}, {368.f, 240.f}, {368.f, 200.f}, {272.f, 200.f}};
+  for(std::size_t k = 0; k < 4; ++k)
+  {
+    EXPECT_NEAR(t->quad[k].x(), expected[k].x(), 1e-3f);
+    EXPECT_NEAR(t->quad[k].y(), expected[k].y(), 1e-3f);
+  }
+  EXPECT_NEAR(t->distance, 8.f, 1e-5f);
+  // Its neighbour stays where it is set up: tile 3 spans y in [0.6, 1.8] at x = 4, v from 240 to 160.
+  ASSERT_NE(find(tiles, 3), nullptr);
+  EXPECT_EQ(find(tiles, 3)->depth, 0);
+  EXPECT_NEAR(find(tiles, 3)->quad[2].y(), 160.f, 1e-3f);
+}
+
+TEST_F(TileProjectorDepthTest, ProbesShowTheOtherColumnsAtEachDepthInTurn)
+{
+  // Frame 1 probes depth 0: only column 2 stands elsewhere, so it alone is probed, as set up
+  // (v from 240 to 160, as in the hand projection of the wall as set up).
+  const BackgroundTiles& first = project(Pose2f(0.f, 0.f, 0.f));
+  EXPECT_EQ(first.probeDepth, 0);
+  ASSERT_EQ(first.probes.size(), 1u);
+  EXPECT_EQ(first.probes[0].index, 2);
+  EXPECT_NEAR(first.probes[0].quad[2].y(), 160.f, 1e-3f);
+  // Frame 2 probes depth 1: every column but 2, at twice its distance. Tile 1 (y in [-1.8, -0.6])
+  // becomes y in [-3.6, -1.2] at x = 8: u = 320 + 320 * 3.6 / 8 = 464 and 368. Tiles 0 and 4 reach
+  // |y| = 6 at x = 8, u = 320 -+ 240: inside; so the probes are tiles 0, 1, 3, 4, by bearing.
+  const BackgroundTiles& second = project(Pose2f(0.f, 0.f, 0.f));
+  EXPECT_EQ(second.probeDepth, 1);
+  ASSERT_EQ(second.probes.size(), 4u);
+  EXPECT_EQ(findIn(second.probes, 2), nullptr);
+  const VisibleTile* t = findIn(second.probes, 1);
+  ASSERT_NE(t, nullptr);
+  EXPECT_EQ(t->depth, 1);
+  EXPECT_NEAR(t->quad[0].x(), 368.f, 1e-3f);
+  EXPECT_NEAR(t->quad[1].x(), 464.f, 1e-3f);
+  EXPECT_EQ(second.probes.front().index, 0);
+  // The tiles themselves do not change with the probes.
+  EXPECT_EQ(second.tiles.size(), 5u);
+  EXPECT_EQ(project(Pose2f(0.f, 0.f, 0.f)).probeDepth, 0);
+}
+
+TEST_F(TileProjectorTest, AWallOfOneDepthIsNeverProbed)
+{
+  for(int frame = 0; frame < 3; ++frame)
+  {
+    const BackgroundTiles& tiles = project(Pose2f(0.f, 0.f, 0.f));
+    EXPECT_EQ(tiles.probeDepth, -1);
+    EXPECT_TRUE(tiles.probes.empty());
+  }
 }

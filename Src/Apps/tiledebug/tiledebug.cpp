@@ -137,15 +137,15 @@ int drawTileDebug(CommandLine& line)
   const Config config = Config::fromOptions(options, loaded ? loaded->location : std::string());
 
   // The compass's first two steps, fed as the platform would feed them.
-  Cycle cycle(config,
-              ModulesConfig{{"Image", "CameraInfo", "JointAngles", "TorsoMatrix", "RobotPose", "FieldDimensions"},
-                            {{"RobotDimensions", "ConfigurationDataProvider"},
-                             {"CameraCalibration", "ConfigurationDataProvider"},
-                             {"CameraIntrinsics", "ConfigurationDataProvider"},
-                             {"BackgroundWall", "BackgroundWallProvider"},
-                             {"CameraMatrix", "CameraMatrixProvider"},
-                             {"BackgroundTiles", "TileProjector"},
-                             {"TileHistograms", "HistogramProvider"}}});
+  Cycle cycle(config, ModulesConfig{{"Image", "CameraInfo", "JointAngles", "TorsoMatrix", "RobotPose",
+                                     "FieldDimensions", "BackgroundModel"},
+                                    {{"RobotDimensions", "ConfigurationDataProvider"},
+                                     {"CameraCalibration", "ConfigurationDataProvider"},
+                                     {"CameraIntrinsics", "ConfigurationDataProvider"},
+                                     {"BackgroundWall", "BackgroundWallProvider"},
+                                     {"CameraMatrix", "CameraMatrixProvider"},
+                                     {"BackgroundTiles", "TileProjector"},
+                                     {"TileHistograms", "HistogramProvider"}}});
   Blackboard& b = cycle.blackboard();
   const CameraInfo info = b.get<CameraIntrinsics>()[camera];
   b.provide<CameraInfo>() = info;

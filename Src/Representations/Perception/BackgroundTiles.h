@@ -1,6 +1,8 @@
 // The wall tiles visible in this frame (Bader et al. 2012, Sec. 4.1): those wholly in
 // the image and in front of the camera, projected with the camera matrix at the
-// estimated robot pose. Tiles partly in view are dropped.
+// estimated robot pose. Tiles partly in view are dropped. Each column stands at the depth the
+// knowledge base keeps for it; on a probe frame the `probes` show the columns at another
+// depth, for learning which depth is right (BackgroundModel).
 #pragma once
 
 #include "Framework/Representation.h"
@@ -24,8 +26,9 @@ struct VisibleTile
       Eigen::Vector2f::Zero()}; // image corners (pixels), in the wall tile's corner order
   float bearing = 0.f;          // of the tile centre in the robot frame (rad, left positive)
   float distance = 0.f;         // of the tile centre from the robot, on the ground plane (m)
+  int depth = 0;                // BackgroundWall::depthScales[depth] is where its column stood
 };
-TESSERA_SERIALIZE(VisibleTile, index, row, column, quad, bearing, distance)
+TESSERA_SERIALIZE(VisibleTile, index, row, column, quad, bearing, distance, depth)
 
 struct BackgroundTiles
 {
@@ -33,6 +36,9 @@ struct BackgroundTiles
   CameraId camera = CameraId::upper;
   Pose2f robotPose;               // the pose estimate the tiles were projected from
   std::vector<VisibleTile> tiles; // ordered by bearing, increasing (right to left in the image)
+  // A probe frame: the columns not at depth probeDepth, seen at it (ordered as tiles); -1: none.
+  int probeDepth = -1;
+  std::vector<VisibleTile> probes;
 };
-TESSERA_REPRESENTATION(BackgroundTiles, isValid, camera, robotPose, tiles)
+TESSERA_REPRESENTATION(BackgroundTiles, isValid, camera, robotPose, tiles, probeDepth, probes)
 } // namespace tessera

@@ -11,7 +11,8 @@ namespace tessera
 struct TileHistograms
 {
   bool isValid = false;
-  std::vector<ColourHistogram> histograms; // histograms[i] belongs to BackgroundTiles::tiles[i]
+  std::vector<ColourHistogram> histograms;      // histograms[i] belongs to BackgroundTiles::tiles[i]
+  std::vector<ColourHistogram> probeHistograms; // probeHistograms[i] to BackgroundTiles::probes[i]
 };
-TESSERA_REPRESENTATION(TileHistograms, isValid, histograms)
+TESSERA_REPRESENTATION(TileHistograms, isValid, histograms, probeHistograms)
 } // namespace tessera

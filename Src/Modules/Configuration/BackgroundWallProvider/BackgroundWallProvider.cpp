@@ -36,6 +36,14 @@ void BackgroundWallProviderParameters::validate() const
     checkPart("rows[" + std::to_string(r) + "]", rows[r]);
   if(ceiling.enabled)
     checkPart("ceiling", ceiling);
+  checkCount("depthScales", static_cast<int>(depthScales.size()), 1, maxDepths);
+  for(std::size_t k = 0; k < depthScales.size(); ++k)
+  {
+    const std::string key = "depthScales[" + std::to_string(k) + "]";
+    checkRange(key, depthScales[k], 1.f, maxDepthScale);
+    if(k > 0 && !(depthScales[k] > depthScales[k - 1]))
+      throw ValueError(key, "must be above the depth before it");
+  }
 }
 
 namespace
@@ -139,6 +147,7 @@ BackgroundWall makeBackgroundWall(const BackgroundWallProviderParameters& p, con
       tile.centre = 0.25f * (tile.corners[0] + tile.corners[1] + tile.corners[2] + tile.corners[3]);
       wall.tiles.push_back(tile);
     }
+  wall.depthScales = p.depthScales;
   return wall;
 }
 

@@ -4,7 +4,9 @@
 // `tileWidth` wide and into `rows` (bottom and top height each), with an optional
 // ceiling row that leans inwards from the wall's top. Columns run counter-clockwise
 // seen from above; their number is even and the wall is point-symmetric about the field
-// centre, so tile (row, column) mirrors tile (row, column + columns / 2).
+// centre, so tile (row, column) mirrors tile (row, column + columns / 2). With more than one
+// of `depthScales` the robot learns for each column which depth shows the same background
+// from everywhere (BackgroundModel): for a wall set up without measuring the venue.
 #pragma once
 
 #include "Framework/Module.h"
@@ -58,14 +60,19 @@ struct BackgroundWallProviderParameters
   float tileWidth = 0.5f; // wanted width; each side (or the circle) gets a whole number of tiles
   std::vector<WallRow> rows = std::vector<WallRow>(1); // one row of WallRow{} by default
   CeilingRow ceiling;
+  // Depths a column may stand at, as factors of its distance from the centre: increasing,
+  // the first (where every column starts) >= 1. One: the wall stands where it is set up.
+  std::vector<float> depthScales = {1.f};
 
-  /** The shape's size > 0, tiles > 0 wide, some rows or a ceiling, each valid. */
+  /** The shape's size > 0, tiles > 0 wide, some rows or a ceiling, each valid; depths as above. */
   void validate() const;
 
   // Along one side of the rectangle or half the circle (a 9 x 6 m field in 0.5 m tiles: about 25).
   static constexpr int maxTilesAlongASide = 1000;
+  static constexpr int maxDepths = 16; // each depth is a ring to learn
+  static constexpr float maxDepthScale = 100.f;
 };
-TESSERA_SERIALIZE(BackgroundWallProviderParameters, shape, offset, radius, tileWidth, rows, ceiling)
+TESSERA_SERIALIZE(BackgroundWallProviderParameters, shape, offset, radius, tileWidth, rows, ceiling, depthScales)
 
 /**
  * The wall for these parameters around this field. Throws ConfigError naming `origin`

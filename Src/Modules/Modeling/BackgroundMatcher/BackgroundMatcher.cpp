@@ -34,6 +34,7 @@ void BackgroundMatcherParameters::validate() const
   checkNonNegative("lastingAfter", lastingAfter);
   checkNonNegative("saveInterval", saveInterval);
   checkRange("minTeacherSideConfidence", minTeacherSideConfidence, 0.f, 1.f);
+  checkPart("depth", depth);
 }
 
 namespace
@@ -255,14 +256,17 @@ void addHierarchicalCosts(const Ring& fine, const std::vector<RowObservation>& r
   }
 }
 
-/** Unit vectors from `position` to every wall tile's centre, on the ground. */
-std::vector<Eigen::Vector2f> tileDirections(const BackgroundWall& wall, const Eigen::Vector2f& position)
+/** Unit vectors from `position` to every wall tile's centre (at its column's depth), on the ground. */
+std::vector<Eigen::Vector2f> tileDirections(const BackgroundWall& wall, const BackgroundModel& model,
+                                            const Eigen::Vector2f& position)
 {
+  const bool depths = model.columnDepth.size() == static_cast<std::size_t>(wall.columns);
   std::vector<Eigen::Vector2f> directions;
   directions.reserve(wall.tiles.size());
   for(const WallTile& tile : wall.tiles)
   {
-    const Eigen::Vector2f towards = tile.centre.head<2>() - position;
+    const Eigen::Vector3f centre = depths ? wall.atDepth(tile.centre, model.depthOf(tile.column)) : tile.centre;
+    const Eigen::Vector2f towards = centre.head<2>() - position;
     directions.push_back(towards.squaredNorm() > 0.f ? towards.normalized() : Eigen::Vector2f::UnitX());
   }
   return directions;
@@ -279,8 +283,7 @@ bool looksLikeMirrorTile(const BackgroundModel& model, int index, const ColourHi
 {
   const LearnedTile& opposite = model.mirrorTile(index / model.columns, index % model.columns);
   const LearnedTile& own = model.tiles[static_cast<std::size_t>(index)];
-  return opposite.learned && histogramDistance(distance, seen, opposite.histogram) <
-                                 0.5f * histogramDistance(distance, own.histogram, opposite.histogram);
+  return opposite.learned && nearerTheMirror(seen, own.histogram, opposite.histogram, distance);
 }
 
 void report(const std::string& message)
@@ -341,10 +344,10 @@ OrientationPDF matchBackground(const BackgroundModel& model, const BackgroundWal
     addRingCosts(ring, rows, parameters, offsetCosts, {}, matched);
 
   const Pose2f& estimate = tiles.robotPose;
-  const std::vector<float> atEstimate =
-      impliedOrientations(tileDirections(wall, estimate.translation), wall.columns, ringIndices, bearings, matched);
-  const std::vector<float> atMirror =
-      impliedOrientations(tileDirections(wall, -estimate.translation), wall.columns, ringIndices, bearings, matched);
+  const std::vector<float> atEstimate = impliedOrientations(tileDirections(wall, model, estimate.translation),
+                                                            wall.columns, ringIndices, bearings, matched);
+  const std::vector<float> atMirror = impliedOrientations(tileDirections(wall, model, -estimate.translation),
+                                                          wall.columns, ringIndices, bearings, matched);
   pdf.density = orientationDensity(offsetCosts, parameters.temperature, atEstimate, atMirror, estimate.rotation);
   pdf.peak = peakOrientation(pdf.density);
   pdf.mirroredProbability = mirroredProbability(pdf.density, estimate.rotation, parameters.mirrorWindow);
@@ -391,17 +394,8 @@ void learnBackground(BackgroundModel& model, const BackgroundTiles& tiles, const
       }
     }
     // The plain mean of the first 1 / learningRate observations, a running average after.
-    const float rate = std::max(parameters.learningRate, 1.f / static_cast<float>(tile.timesSeen + 1));
-    float sum = 0.f;
-    for(std::size_t b = 0; b < ColourHistogram::numberOfBins; ++b)
-    {
-      tile.histogram.bins[b] += rate * (seen.bins[b] - tile.histogram.bins[b]);
-      sum += tile.histogram.bins[b];
-    }
-    if(sum > 0.f)
-      for(float& bin : tile.histogram.bins)
-        bin /= sum;
-    tile.histogram.pixelCount += rate * (seen.pixelCount - tile.histogram.pixelCount);
+    blendHistogram(tile.histogram, seen,
+                   std::max(parameters.learningRate, 1.f / static_cast<float>(tile.timesSeen + 1)));
     ++tile.timesSeen;
     tile.lastSeen = time;
     tile.learned = tile.timesSeen >= parameters.learnedAfter;
@@ -483,6 +477,8 @@ void BackgroundMatcher::update()
   if(mayLearn())
   {
     learnBackground(model, *backgroundTiles, *tileHistograms, frameInfo->time, *parameters, &surprisedSince);
+    learnWallDepths(model, *backgroundTiles, *tileHistograms, backgroundTiles->robotPose.translation, frameInfo->time,
+                    parameters->depth, {parameters->distance, parameters->learningRate, parameters->learnedAfter});
     *backgroundModel = model;
     unsaved = true;
   }

@@ -10,6 +10,8 @@
 // matcher does not contradict the pose, what is seen updates the knowledge base, so it
 // follows a background that changes during a game.
 // Persistence: the knowledge base is loaded at start and saved, atomically, per location.
+// Depth: on a wall of several depths, each column's depth is learned from parallax, and the
+// ring's tiles follow it (Tools/Background/WallDepthLearning.h).
 // Sharing: with takeTeammatesTiles, what teammates taught (SharedBackground) fills in the tiles
 // not yet learned, before matching (Tools/Background/BackgroundSharing.h).
 #pragma once
@@ -26,6 +28,7 @@
 #include "Representations/Modeling/SideConfidence.h"
 #include "Representations/Perception/BackgroundTiles.h"
 #include "Representations/Perception/TileHistograms.h"
+#include "Tools/Background/WallDepthLearning.h"
 
 #include <filesystem>
 #include <string>
@@ -80,6 +83,10 @@ struct BackgroundMatcherParameters
   bool takeTeammatesTiles = false;
   float minTeacherSideConfidence = 0.95f;
 
+  // On a wall of several depths (BackgroundWall::depthScales): learning where each column's
+  // background stands (Tools/Background/WallDepthLearning.h).
+  WallDepthLearningParameters depth;
+
   /** Penalties, windows and times >= 0, the temperature > 0, factors >= 1, probabilities in [0, 1]. */
   void validate() const;
 };
@@ -87,7 +94,7 @@ TESSERA_SERIALIZE(BackgroundMatcherParameters, distance, occlusionPenalty, ringS
                   minTiles, hierarchical, coarseFactor, coarseCandidates, mirrorWindow, learningRate, learnedAfter,
                   minPoseValidity, minSideConfidence, minInformativeness, maxMirroredProbability, maxPeakDeviation,
                   surpriseDistance, lastingAfter, mirrorGate, modelFile, loadModel, saveModel, saveInterval,
-                  takeTeammatesTiles, minTeacherSideConfidence)
+                  takeTeammatesTiles, minTeacherSideConfidence, depth)
 
 /**
  * The density over orientation that the observed tiles give against the model, seen from

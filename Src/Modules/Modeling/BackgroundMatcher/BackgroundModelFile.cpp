@@ -66,6 +66,36 @@ void checkModel(const nlohmann::json& j)
     if(!member(tiles[i], "learned", where).is_boolean())
       throw BadModel(where + ".learned: expected true or false");
   }
+  // Format 1 knew no depths: its wall stood where it was set up.
+  if(member(j, "formatVersion", "").get<int>() < 2)
+    return;
+  const nlohmann::json& scales = member(j, "depthScales", "");
+  if(!scales.is_array() || scales.empty())
+    throw BadModel("depthScales: expected an array of at least one number");
+  for(std::size_t k = 0; k < scales.size(); ++k)
+    if(!scales[k].is_number() || !(scales[k].get<double>() >= 1.0))
+      throw BadModel("depthScales[" + std::to_string(k) + "]: expected a number >= 1");
+  const nlohmann::json& depths = member(j, "columnDepth", "");
+  if(!depths.is_array() || depths.size() != static_cast<std::size_t>(columns))
+    throw BadModel("columnDepth: expected an array of columns = " + std::to_string(columns) + " depths");
+  for(std::size_t c = 0; c < depths.size(); ++c)
+    if(!depths[c].is_number_integer() || depths[c].get<int>() < 0 || depths[c].get<std::size_t>() >= scales.size())
+      throw BadModel("columnDepth[" + std::to_string(c) + "]: expected an index into depthScales");
+  const nlohmann::json& depthTiles = member(j, "depthTiles", "");
+  const std::size_t expected = scales.size() > 1 ? scales.size() * tiles.size() : 0;
+  if(!depthTiles.is_array() || depthTiles.size() != expected)
+    throw BadModel("depthTiles: expected an array of " + std::to_string(expected) + " tiles (depths * rows * columns)");
+  for(std::size_t i = 0; i < depthTiles.size(); ++i)
+  {
+    const std::string where = "depthTiles[" + std::to_string(i) + "]";
+    checkHistogram(member(depthTiles[i], "histogram", where), where + ".histogram");
+    if(!member(depthTiles[i], "timesSeen", where).is_number_integer() || depthTiles[i]["timesSeen"].get<int>() < 0)
+      throw BadModel(where + ".timesSeen: expected an integer >= 0");
+    for(const char* key : {"error", "weight"})
+      if(!member(depthTiles[i], key, where).is_number() || !(depthTiles[i][key].get<double>() >= 0.0))
+        throw BadModel(where + "." + key + ": expected a number >= 0");
+    member(depthTiles[i], "taughtFrom", where);
+  }
 }
 
 /** The first number of the model that is not finite, as "tiles[i].histogram...", or "". */
@@ -82,6 +112,17 @@ std::string nonFinite(const BackgroundModel& model)
       return where + ".histogram.pixelCount";
     if(!std::isfinite(t.lastSeen))
       return where + ".lastSeen";
+  }
+  for(std::size_t i = 0; i < model.depthTiles.size(); ++i)
+  {
+    const DepthTile& t = model.depthTiles[i];
+    const std::string where = "depthTiles[" + std::to_string(i) + "]";
+    for(std::size_t b = 0; b < t.histogram.bins.size(); ++b)
+      if(!std::isfinite(t.histogram.bins[b]))
+        return where + ".histogram.bins[" + std::to_string(b) + "]";
+    if(!std::isfinite(t.histogram.pixelCount) || !t.taughtFrom.allFinite() || !std::isfinite(t.error) ||
+       !std::isfinite(t.weight))
+      return where;
   }
   return model.tile0Centre.allFinite() ? "" : "tile0Centre";
 }
@@ -125,7 +166,8 @@ BackgroundModelFile BackgroundModelFile::load(const std::filesystem::path& file)
   try
   {
     const nlohmann::json& version = member(j, "formatVersion", "");
-    if(!version.is_number_integer() || version.get<int>() != BackgroundModel::currentFormatVersion)
+    if(!version.is_number_integer() || version.get<int>() < 1 ||
+       version.get<int>() > BackgroundModel::currentFormatVersion)
     {
       result.status = Status::incompatible;
       result.message = file.string() + ": background model format version " + version.dump() + ", this code reads " +
@@ -135,6 +177,9 @@ BackgroundModelFile BackgroundModelFile::load(const std::filesystem::path& file)
     }
     checkModel(j);
     result.model = j.get<BackgroundModel>();
+    if(result.model.columnDepth.empty())
+      result.model.columnDepth.assign(static_cast<std::size_t>(result.model.columns), 0);
+    result.model.formatVersion = BackgroundModel::currentFormatVersion;
     result.status = Status::loaded;
     result.message = file.string() + ": background model loaded (" + std::to_string(result.model.learnedCount()) +
                      " of " + std::to_string(result.model.size()) + " tiles learned)";
@@ -158,13 +203,21 @@ BackgroundModel emptyBackgroundModel(const BackgroundWall& wall)
   model.columns = wall.columns;
   model.tile0Centre = wall.tiles.empty() ? Eigen::Vector3f::Zero() : wall.tiles.front().centre;
   model.tiles.resize(wall.tiles.size());
+  model.depthScales = wall.depthScales;
+  model.columnDepth.assign(static_cast<std::size_t>(wall.columns), 0);
+  if(wall.depths() > 1)
+    model.depthTiles.resize(static_cast<std::size_t>(wall.depths()) * wall.tiles.size());
   return model;
 }
 
 bool fitsWall(const BackgroundModel& model, const BackgroundWall& wall)
 {
   return model.rows == wall.rows && model.columns == wall.columns && model.size() == wall.size() &&
-         !wall.tiles.empty() && (model.tile0Centre - wall.tiles.front().centre).norm() < 0.01f;
+         !wall.tiles.empty() && (model.tile0Centre - wall.tiles.front().centre).norm() < 0.01f &&
+         model.depthScales == wall.depthScales &&
+         (model.columnDepth.empty() || model.columnDepth.size() == static_cast<std::size_t>(wall.columns)) &&
+         model.depthTiles.size() ==
+             (wall.depths() > 1 ? static_cast<std::size_t>(wall.depths()) * wall.tiles.size() : 0);
 }
 
 void saveBackgroundModel(const BackgroundModel& model, const std::filesystem::path& link, const void* writer)

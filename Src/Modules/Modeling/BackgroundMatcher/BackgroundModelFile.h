@@ -39,7 +39,7 @@ struct BackgroundModelFile
 /** An empty model (nothing learned) of the wall's shape. */
 BackgroundModel emptyBackgroundModel(const BackgroundWall& wall);
 
-/** Whether a model was learned on this wall (rows, columns, centre of tile 0 within 1 cm). */
+/** Whether a model was learned on this wall (rows, columns, centre of tile 0 within 1 cm, the same depths). */
 bool fitsWall(const BackgroundModel& model, const BackgroundWall& wall);
 
 /**

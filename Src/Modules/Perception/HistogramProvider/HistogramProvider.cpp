@@ -21,6 +21,7 @@ void HistogramProvider::update()
 {
   TileHistograms& out = *tileHistograms;
   out.histograms.clear();
+  out.probeHistograms.clear();
   // Tiles projected for the other camera's image would cover the wrong pixels.
   out.isValid = backgroundTiles->isValid && !image->empty() && image->camera == backgroundTiles->camera;
   if(!out.isValid)
@@ -34,6 +35,9 @@ void HistogramProvider::update()
   }
   // Tiles seen but none of their pixels sampled: nothing was measured.
   out.isValid = anyPixel || out.histograms.empty();
+  out.probeHistograms.reserve(backgroundTiles->probes.size());
+  for(const VisibleTile& tile : backgroundTiles->probes)
+    out.probeHistograms.push_back(polygonHistogram(*image, tile.quad, *classifier, parameters->pixelStep));
 }
 
 MAKE_MODULE(HistogramProvider)

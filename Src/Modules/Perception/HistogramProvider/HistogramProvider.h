@@ -1,7 +1,8 @@
 // Provides TileHistograms: the 14-bin colour histogram (Bader et al. 2012, Sec. 4.2) of
 // each visible background tile, computed directly on the YUV422 Image over the pixels
 // whose centres lie inside the tile's quad, optionally on every pixelStep-th row and
-// column only, normalized. The thresholds of the colour classes are parameters.
+// column only, normalized, and likewise of each probe tile (the wall seen at another depth).
+// The thresholds of the colour classes are parameters.
 #pragma once
 
 #include "Framework/Module.h"

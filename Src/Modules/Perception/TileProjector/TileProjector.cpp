@@ -12,6 +12,7 @@ void TileProjectorParameters::validate() const
   checkNonNegative("minTilePixels", minTilePixels);
   checkNonNegative("imageMargin", imageMargin);
   checkPositive("minDepth", minDepth);
+  checkAtLeast("probeInterval", probeInterval, 0);
 }
 
 namespace
@@ -34,6 +35,8 @@ void TileProjector::update()
 {
   BackgroundTiles& out = *backgroundTiles;
   out.tiles.clear();
+  out.probes.clear();
+  out.probeDepth = -1;
   out.camera = cameraInfo->camera;
   out.robotPose = robotPose->pose;
   // A camera matrix of the other camera would put the tiles at the wrong pixels.
@@ -54,13 +57,13 @@ void TileProjector::update()
     const Eigen::Vector2f onField = pose * inRobot;
     return std::abs(onField.x()) <= carpetX && std::abs(onField.y()) <= carpetY;
   };
-  for(const WallTile& tile : backgroundWall->tiles)
+  const BackgroundWall& wall = *backgroundWall;
+  const auto project = [&](const WallTile& tile, int depth) -> std::optional<VisibleTile>
   {
     VisibleTile visible;
-    bool inView = true;
-    for(std::size_t k = 0; k < 4 && inView; ++k)
+    for(std::size_t k = 0; k < 4; ++k)
     {
-      const Eigen::Vector3f corner = fieldToRobot(tile.corners[k], pose);
+      const Eigen::Vector3f corner = fieldToRobot(wall.atDepth(tile.corners[k], depth), pose);
       // A ray to a corner below the camera descends and meets the ground beyond it; there
       // it must be off the carpet, or the tile would show the field. (Rays to corners at or
       // above the camera never meet the ground.) The wall provider builds no such tile; a
@@ -68,27 +71,48 @@ void TileProjector::update()
       if(corner.z() < camera.z())
       {
         const float t = camera.z() / (camera.z() - corner.z());
-        inView = !overCarpet(Eigen::Vector2f(camera.head<2>() + t * (corner - camera).head<2>()));
+        if(overCarpet(Eigen::Vector2f(camera.head<2>() + t * (corner - camera).head<2>())))
+          return std::nullopt;
       }
-      const std::optional<Eigen::Vector2f> pixel =
-          inView ? cameraToImage(toCamera * (corner - camera), *cameraInfo, p.minDepth) : std::nullopt;
-      inView = pixel && pixel->x() >= minX && pixel->x() <= maxX && pixel->y() >= minY && pixel->y() <= maxY;
-      if(inView)
-        visible.quad[k] = *pixel;
+      const std::optional<Eigen::Vector2f> pixel = cameraToImage(toCamera * (corner - camera), *cameraInfo, p.minDepth);
+      if(!pixel || pixel->x() < minX || pixel->x() > maxX || pixel->y() < minY || pixel->y() > maxY)
+        return std::nullopt;
+      visible.quad[k] = *pixel;
     }
-    if(!inView || 0.5f * std::abs(doubleArea(visible.quad)) < p.minTilePixels)
-      continue;
-    const Eigen::Vector3f centre = fieldToRobot(tile.centre, pose);
+    if(0.5f * std::abs(doubleArea(visible.quad)) < p.minTilePixels)
+      return std::nullopt;
+    const Eigen::Vector3f centre = fieldToRobot(wall.atDepth(tile.centre, depth), pose);
     visible.index = tile.index;
     visible.row = tile.row;
     visible.column = tile.column;
+    visible.depth = depth;
     visible.bearing = std::atan2(centre.y(), centre.x());
     visible.distance = centre.head<2>().norm();
-    out.tiles.push_back(visible);
+    return visible;
+  };
+  // The depth the knowledge base keeps for each column; the wall as set up while it has none.
+  const BackgroundModel& model = *backgroundModel;
+  const bool modelDepths = model.columns == wall.columns &&
+                           model.columnDepth.size() == static_cast<std::size_t>(wall.columns) &&
+                           model.depthScales.size() == wall.depthScales.size();
+  const auto depthOf = [&](int column)
+  { return modelDepths ? std::clamp(model.columnDepth[static_cast<std::size_t>(column)], 0, wall.depths() - 1) : 0; };
+  for(const WallTile& tile : wall.tiles)
+    if(const std::optional<VisibleTile> visible = project(tile, depthOf(tile.column)))
+      out.tiles.push_back(*visible);
+  // Every probeInterval-th frame the other columns at one depth, the depths in turn.
+  if(wall.depths() > 1 && p.probeInterval > 0 && frameCount++ % p.probeInterval == 0)
+  {
+    out.probeDepth = probesMade++ % wall.depths();
+    for(const WallTile& tile : wall.tiles)
+      if(depthOf(tile.column) != out.probeDepth)
+        if(const std::optional<VisibleTile> visible = project(tile, out.probeDepth))
+          out.probes.push_back(*visible);
   }
-  std::sort(out.tiles.begin(), out.tiles.end(),
-            [](const VisibleTile& a, const VisibleTile& b)
-            { return a.bearing != b.bearing ? a.bearing < b.bearing : a.row < b.row; });
+  const auto byBearing = [](const VisibleTile& a, const VisibleTile& b)
+  { return a.bearing != b.bearing ? a.bearing < b.bearing : a.row < b.row; };
+  std::sort(out.tiles.begin(), out.tiles.end(), byBearing);
+  std::sort(out.probes.begin(), out.probes.end(), byBearing);
 }
 
 MAKE_MODULE(TileProjector)
