@@ -8,20 +8,24 @@
 # replay starts from an empty model; by then the tiles in view are learned, as during a
 # match) and their number.
 #
-#   Util/compassInstructions.sh [BIN]     BIN: the apps' folder (default Build/Release/bin)
+#   Util/compassInstructions.sh [BIN [SCENE...]]   BIN: the apps' folder (default Build/Release/bin);
+#                                                  SCENE: only these venues (default Scenes/*.json)
 #
 # callgrind runs the host (x86-64) build: this kernel cannot execute 32-bit binaries, so
 # valgrind's x86 tool cannot run the NAO V4 build (which qemu-i386 runs for Make/verify-nao.sh).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bin="$(cd "${1:-$root/Build/Release/bin}" && pwd)"
+shift || true
+scenes=("$@")
 command -v valgrind >/dev/null || { echo "compassInstructions: valgrind is not installed" >&2; exit 2; }
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 cd "$root"
+[ ${#scenes[@]} -gt 0 ] || scenes=(Scenes/*.json)
 modules="TileProjector HistogramProvider BackgroundMatcher"
 printf '%-13s %-26s %-26s %-26s %-26s %s\n' venue $modules together frames
-for scene in Scenes/*.json; do
+for scene in "${scenes[@]}"; do
   venue="$(basename "$scene" .json)"
   "$bin/simrecord" "$scene" --player 2:3 --frames 45 --walk 0.25 0 0.5 --out "$work/$venue.log" \
     --robot Default --scenario Oracle >/dev/null
