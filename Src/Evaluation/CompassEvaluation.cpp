@@ -169,6 +169,10 @@ CompassEvaluation evaluateCompass(const CompassEvaluationSetup& setup)
   const BackgroundModel& model = rig.get<BackgroundModel>();
   e.learnedTiles = model.learnedCount();
   e.ringTiles = model.size();
+  e.depthScales = model.depthScales;
+  e.columnsAtDepth.assign(model.depthScales.size(), 0);
+  for(int column = 0; column < model.columns; ++column)
+    ++e.columnsAtDepth[static_cast<std::size_t>(model.depthOf(column))];
 
   // Random poses on the field, nothing learned from here on (side confidence 0.5 is below
   // any learning gate). Three beliefs each: the truth, turned, mirrored.
@@ -210,6 +214,13 @@ std::string compassEvaluationText(const CompassEvaluation& e)
   out << e.scene << ", location " << e.location << ", wall " << e.wall.dump() << "\n"
       << "ring: " << e.learnedTiles << " of " << e.ringTiles << " tiles learned; " << e.frames << " of " << e.poses
       << " poses judged (" << e.tiles << " tiles seen on average)\n";
+  if(e.depthScales.size() > 1)
+  {
+    out << "columns at depth:";
+    for(std::size_t k = 0; k < e.depthScales.size() && k < e.columnsAtDepth.size(); ++k)
+      out << (k > 0 ? "," : "") << " " << std::setprecision(2) << e.depthScales[k] << " x " << e.columnsAtDepth[k];
+    out << std::setprecision(1) << "\n";
+  }
   const auto line = [&](const char* name, const BeliefResult& b, const char* mirror)
   {
     out << "  " << name << ": peak within 10 deg " << 100.0 * b.withinTen << " %, within 20 deg "

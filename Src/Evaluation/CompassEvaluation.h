@@ -55,13 +55,15 @@ struct CompassEvaluation
   std::string scene, location;
   nlohmann::json wall;                 // the BackgroundWall parameters used
   int learnedTiles = 0, ringTiles = 0; // of the ring after learning
+  std::vector<float> depthScales;      // of the wall (BackgroundWall::depthScales)
+  std::vector<int> columnsAtDepth;     // after learning, how many columns stand at each depth
   int poses = 0;
   int frames = 0;     // of the poses, those whose frame (belief = truth) is valid with >= minTiles tiles
   double tiles = 0.0; // seen on average in those frames
   BeliefResult truth, turned, mirrored;
 };
-TESSERA_SERIALIZE(CompassEvaluation, scene, location, wall, learnedTiles, ringTiles, poses, frames, tiles, truth,
-                  turned, mirrored)
+TESSERA_SERIALIZE(CompassEvaluation, scene, location, wall, learnedTiles, ringTiles, depthScales, columnsAtDepth, poses,
+                  frames, tiles, truth, turned, mirrored)
 
 /** The field centre and, at a quarter of the length and a fifth of the width from it, four places round it (m). */
 std::vector<Eigen::Vector2f> learningGrid(float fieldLength, float fieldWidth);

@@ -13,9 +13,10 @@ namespace tessera
 {
 namespace
 {
-CompassEvaluation evaluate(const nlohmann::json& wall, const char* name)
+CompassEvaluation evaluate(const nlohmann::json& wall, const char* name, int looks = 0)
 {
   CompassEvaluationSetup setup;
+  setup.learningLooks = looks;
   setup.scene = TESSERA_SOURCE_DIR "/Scenes/Lab2012.json";
   setup.configRoot = TESSERA_SOURCE_DIR "/Config";
   setup.location = "Default"; // the wall is the test's: the override, or Locations/Default's
@@ -58,5 +59,25 @@ TEST(BackgroundMatcherLab2012, WallInFrontOfTheBackdropSuffersFromParallax)
   const CompassEvaluation e = evaluate(nullptr, "default wall (rectangle 0.5 m beyond the carpet)");
   EXPECT_GE(e.truth.withinTen, 0.30);
   EXPECT_GE(e.truth.mirrorRejected, 0.75);
+}
+TEST(BackgroundMatcherLab2012, AWallOfSeveralDepthsLearnsWhereTheBackdropStands)
+{
+  // A circle of 5 m, 3 m in front of the panorama's sphere of 8 m, that may stand at 1, 1.6
+  // (8 m: where the photo is) or 2.4 times its distance: most columns learn to stand at 8 m,
+  // where a tile shows the same background from everywhere (a column whose background looks
+  // alike at every depth has no reason to move), and the compass gains what the wall on the
+  // backdrop gives: the same circle without depths, each view looked at as often, finds the
+  // orientation within 10 deg in about 70 % of frames.
+  const nlohmann::json circle = nlohmann::json::parse(R"({"shape": "circle", "radius": 5.0})");
+  nlohmann::json depths = circle;
+  depths["depthScales"] = {1.0, 1.6, 2.4};
+  const CompassEvaluation e = evaluate(depths, "circle of 5 m, depths 5, 8 and 12 m");
+  ASSERT_EQ(e.columnsAtDepth.size(), 3u);
+  EXPECT_GT(e.columnsAtDepth[1], e.columnsAtDepth[0] + e.columnsAtDepth[2]);
+  EXPECT_GE(e.truth.withinTen, 0.90);
+  EXPECT_GE(e.truth.mirrorRejected, 0.99);
+  EXPECT_GE(e.mirrored.mirrorRejected, 0.99);
+  const CompassEvaluation fixed = evaluate(circle, "circle of 5 m, one depth", 3);
+  EXPECT_LE(fixed.truth.withinTen, e.truth.withinTen - 0.1);
 }
 } // namespace tessera
