@@ -30,8 +30,8 @@ void CompassEvaluationSetup::validate() const
     fail("learningTurns", "must be at least 1");
   if(learningHeadYaws.empty())
     fail("learningHeadYaws", "name at least one head yaw");
-  if(learningLooks < 0 || learningLooks > 100)
-    fail("learningLooks", "expected 0 (one a depth of the wall) to 100");
+  if(learningLooks < 1 || learningLooks > 100)
+    fail("learningLooks", "expected 1 to 100");
   if(poses < 1)
     fail("poses", "must be at least 1");
   if(!(headYawRange >= 0.f && headYawRange <= 2.1f))
@@ -120,6 +120,10 @@ Config compassConfig(const std::filesystem::path& configRoot, const ConfigSelect
   Config config = Config::fromRoot(configRoot, selection);
   // The ring starts empty and stays in memory: what is judged is what this run learned.
   config.setOverride("backgroundMatcher", {{"loadModel", false}, {"saveModel", false}});
+  // On a wall of several depths every learning view shows every depth (a robot on the field
+  // sees one in turn, over many more frames), so that a depth is learned from as many views as
+  // the ring and the ring's learning is that of a wall of one depth.
+  config.setOverride("tileProjector", {{"probeAllDepths", true}});
   if(!wall.is_null())
     config.setOverride("backgroundWallProvider", wall);
   return config;
@@ -153,18 +157,13 @@ CompassEvaluation evaluateCompass(const CompassEvaluationSetup& setup)
   const std::vector<Eigen::Vector2f> places =
       setup.learningPlaces.empty() ? learningGrid(length, width) : setup.learningPlaces;
   const float step = 360.f / static_cast<float>(setup.learningTurns);
-  // By default on a wall of several depths each view is looked at once a depth (as many frames
-  // in a row), so that TileProjector's probes show every depth of it (the wall is known after a frame).
-  int looks = std::max(setup.learningLooks, 1);
   for(const Eigen::Vector2f& place : places)
     for(int turn = 0; turn < setup.learningTurns; ++turn)
       for(const float yaw : setup.learningHeadYaws)
-        for(int look = 0; look < looks; ++look)
+        for(int look = 0; look < setup.learningLooks; ++look)
         {
           const Pose2f pose(normalizeAngle(degToRad(step * static_cast<float>(turn))), place);
           frame(rig, pose, yaw, pose, 1.f);
-          if(setup.learningLooks == 0)
-            looks = rig.get<BackgroundWall>().depths();
         }
   const BackgroundModel& model = rig.get<BackgroundModel>();
   e.learnedTiles = model.learnedCount();

@@ -28,13 +28,12 @@ struct CompassEvaluationSetup
   std::vector<Eigen::Vector2f> learningPlaces; // m, field frame; empty: learningGrid() of the scene's field
   int learningTurns = 18;                      // body orientations at each place, evenly spaced over 360 deg
   std::vector<float> learningHeadYaws = {-0.5f, 0.f, 0.5f}; // rad, at each place and orientation
-  int learningLooks =
-      0;           // frames in a row at each learning view; 0: one a depth of the wall (BackgroundWall::depthScales)
-  int poses = 200; // random poses judged
-  std::uint32_t seed = 2012; // of the random poses
-  float headYawRange = 1.5f; // rad, head yaw uniform in +-range
-  float turnRange = 0.785f;  // rad, the turned belief: truth + uniform in +-range
-  int minTiles = 4;          // a frame with fewer tiles seen is not judged
+  int learningLooks = 1;                                    // frames in a row at each learning view
+  int poses = 200;                                          // random poses judged
+  std::uint32_t seed = 2012;                                // of the random poses
+  float headYawRange = 1.5f;                                // rad, head yaw uniform in +-range
+  float turnRange = 0.785f;                                 // rad, the turned belief: truth + uniform in +-range
+  int minTiles = 4;                                         // a frame with fewer tiles seen is not judged
 
   /** Ranges checked, the key named in the error. */
   void validate() const;

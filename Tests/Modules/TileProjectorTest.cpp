@@ -374,7 +374,7 @@ TEST_F(TileProjectorDepthTest, ProbesShowTheOtherColumnsAtEachDepthInTurn)
   // Frame 1 probes depth 0: only column 2 stands elsewhere, so it alone is probed, as set up
   // (v from 240 to 160, as in the hand projection of the wall as set up).
   const BackgroundTiles& first = project(Pose2f(0.f, 0.f, 0.f));
-  EXPECT_EQ(first.probeDepth, 0);
+  EXPECT_EQ(first.probeDepths, std::vector<int>{0});
   ASSERT_EQ(first.probes.size(), 1u);
   EXPECT_EQ(first.probes[0].index, 2);
   EXPECT_NEAR(first.probes[0].quad[2].y(), 160.f, 1e-3f);
@@ -382,7 +382,7 @@ TEST_F(TileProjectorDepthTest, ProbesShowTheOtherColumnsAtEachDepthInTurn)
   // becomes y in [-3.6, -1.2] at x = 8: u = 320 + 320 * 3.6 / 8 = 464 and 368. Tiles 0 and 4 reach
   // |y| = 6 at x = 8, u = 320 -+ 240: inside; so the probes are tiles 0, 1, 3, 4, by bearing.
   const BackgroundTiles& second = project(Pose2f(0.f, 0.f, 0.f));
-  EXPECT_EQ(second.probeDepth, 1);
+  EXPECT_EQ(second.probeDepths, std::vector<int>{1});
   ASSERT_EQ(second.probes.size(), 4u);
   EXPECT_EQ(findIn(second.probes, 2), nullptr);
   const VisibleTile* t = findIn(second.probes, 1);
@@ -393,7 +393,7 @@ TEST_F(TileProjectorDepthTest, ProbesShowTheOtherColumnsAtEachDepthInTurn)
   EXPECT_EQ(second.probes.front().index, 0);
   // The tiles themselves do not change with the probes.
   EXPECT_EQ(second.tiles.size(), 5u);
-  EXPECT_EQ(project(Pose2f(0.f, 0.f, 0.f)).probeDepth, 0);
+  EXPECT_EQ(project(Pose2f(0.f, 0.f, 0.f)).probeDepths, std::vector<int>{0});
 }
 
 TEST_F(TileProjectorTest, AWallOfOneDepthIsNeverProbed)
@@ -401,7 +401,7 @@ TEST_F(TileProjectorTest, AWallOfOneDepthIsNeverProbed)
   for(int frame = 0; frame < 3; ++frame)
   {
     const BackgroundTiles& tiles = project(Pose2f(0.f, 0.f, 0.f));
-    EXPECT_EQ(tiles.probeDepth, -1);
+    EXPECT_TRUE(tiles.probeDepths.empty());
     EXPECT_TRUE(tiles.probes.empty());
   }
 }

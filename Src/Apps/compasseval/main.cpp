@@ -33,8 +33,8 @@ const std::string usage =
         "  --turn       rad, the turned belief is off by up to this either way (default 0.785)\n"
         "  --head-yaw   rad, head yaw uniform within this either way (default 1.5)\n"
         "  --min-tiles  frames seeing fewer tiles are not judged (default 4)\n"
-        "  --looks      frames in a row at each learning view (default 0: one a depth of the wall, so that\n"
-        "               every depth of a wall of several depthScales is probed in each view)\n"
+        "  --looks      frames in a row at each learning view (default 1; a wall of several depthScales shows\n"
+        "               every depth in each)\n"
         "  --out        also writes every number as JSON to FILE\n"
         "\n"
         "usage: compasseval --log LOG [--folds K] [--robot R] [--location L] [--wall JSON|FILE] [--min-tiles N]\n"
@@ -120,7 +120,7 @@ int evaluate(CommandLine& line)
   setup.turnRange = static_cast<float>(line.number("--turn", setup.turnRange));
   setup.headYawRange = static_cast<float>(line.number("--head-yaw", setup.headYawRange));
   setup.minTiles = line.count("--min-tiles", setup.minTiles, 1);
-  setup.learningLooks = line.count("--looks", setup.learningLooks, 0);
+  setup.learningLooks = line.count("--looks", setup.learningLooks, 1);
   setup.configRoot = line.value("--config", setup.configRoot.string());
   const std::string out = line.value("--out", "");
   line.positional(0, 0);

@@ -2,7 +2,7 @@
 // the image and in front of the camera, projected with the camera matrix at the
 // estimated robot pose. Tiles partly in view are dropped. Each column stands at the depth the
 // knowledge base keeps for it; on a probe frame the `probes` show the columns at another
-// depth, for learning which depth is right (BackgroundModel).
+// depth or several, for learning which depth is right (BackgroundModel).
 #pragma once
 
 #include "Framework/Representation.h"
@@ -36,9 +36,10 @@ struct BackgroundTiles
   CameraId camera = CameraId::upper;
   Pose2f robotPose;               // the pose estimate the tiles were projected from
   std::vector<VisibleTile> tiles; // ordered by bearing, increasing (right to left in the image)
-  // A probe frame: the columns not at depth probeDepth, seen at it (ordered as tiles); -1: none.
-  int probeDepth = -1;
+  // A probe frame: the depths probed, and every column not at one of them seen at it (ordered
+  // by bearing); none on other frames.
+  std::vector<int> probeDepths;
   std::vector<VisibleTile> probes;
 };
-TESSERA_REPRESENTATION(BackgroundTiles, isValid, camera, robotPose, tiles, probeDepth, probes)
+TESSERA_REPRESENTATION(BackgroundTiles, isValid, camera, robotPose, tiles, probeDepths, probes)
 } // namespace tessera

@@ -86,19 +86,23 @@ DepthMoves learnWallDepths(BackgroundModel& model, const BackgroundTiles& tiles,
                            const DepthLearningRules& rules)
 {
   DepthMoves moves;
-  const int depth = tiles.probeDepth;
   const int depths = static_cast<int>(model.depthScales.size());
-  if(depth < 0 || depth >= depths || model.depthTiles.size() != static_cast<std::size_t>(depths * model.size()))
+  if(tiles.probeDepths.empty() || model.depthTiles.size() != static_cast<std::size_t>(depths * model.size()))
     return moves;
+  std::vector<char> probed(static_cast<std::size_t>(depths), 0);
+  for(const int depth : tiles.probeDepths)
+    if(depth >= 0 && depth < depths)
+      probed[static_cast<std::size_t>(depth)] = 1;
   model.columnDepth.resize(static_cast<std::size_t>(model.columns), 0);
   std::vector<char> seenColumns(static_cast<std::size_t>(model.columns), 0);
   const auto learn = [&](const VisibleTile& tile, const ColourHistogram& seen)
   {
-    if(tile.depth != depth || isEmpty(seen) || tile.index < 0 || tile.index >= model.size())
+    if(tile.depth < 0 || tile.depth >= depths || !probed[static_cast<std::size_t>(tile.depth)] || isEmpty(seen) ||
+       tile.index < 0 || tile.index >= model.size())
       return;
-    DepthTile& own = model.depthTile(depth, tile.index);
-    const DepthTile& opposite = model.depthTile(depth, (tile.index / model.columns) * model.columns +
-                                                           (tile.column + model.columns / 2) % model.columns);
+    DepthTile& own = model.depthTile(tile.depth, tile.index);
+    const DepthTile& opposite = model.depthTile(tile.depth, (tile.index / model.columns) * model.columns +
+                                                                (tile.column + model.columns / 2) % model.columns);
     if(parameters.mirrorGate && own.timesSeen >= rules.learnedAfter && opposite.timesSeen >= rules.learnedAfter &&
        nearerTheMirror(seen, own.histogram, opposite.histogram, rules.distance))
       return;

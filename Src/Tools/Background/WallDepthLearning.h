@@ -43,8 +43,8 @@ struct DepthMoves
 };
 
 /**
- * On a probe frame (tiles.probeDepth >= 0): teaches the depth tiles at the probe depth what
- * the probes and the tiles of columns already at that depth show, seen from `position`, then
+ * On a probe frame (tiles.probeDepths not empty): teaches the depth tiles at each probed depth
+ * what the probes and the tiles of columns already at that depth show, seen from `position`, then
  * moves each column seen to its best depth (see above). Nothing without depth tiles.
  */
 DepthMoves learnWallDepths(BackgroundModel& model, const BackgroundTiles& tiles, const TileHistograms& histograms,

@@ -53,7 +53,7 @@ TEST(WallDepthLearning, AViewWeighsByHowFarFromWhereTheTileWasLearnedItWasTaken)
   WallDepthLearningParameters parameters; // baseline 1 m, forgetting 0.01
   const DepthLearningRules rules;         // Bhattacharyya, rate 0.05
   BackgroundTiles tiles;
-  tiles.probeDepth = 1;
+  tiles.probeDepths = {1};
   tiles.probes = {tileAt(0, 1)};
   TileHistograms histograms;
 
@@ -72,7 +72,7 @@ TEST(WallDepthLearning, AViewWeighsByHowFarFromWhereTheTileWasLearnedItWasTaken)
   EXPECT_NEAR(t.histogram[0], 0.75f, 1e-6f);
   // The other depth learned nothing; the tile of another depth's probe frame is not taught here.
   EXPECT_EQ(model.depthTile(0, 0).timesSeen, 0);
-  tiles.probeDepth = 0;
+  tiles.probeDepths = {0};
   learnWallDepths(model, tiles, histograms, Eigen::Vector2f(0.5f, 0.f), 0.2, parameters, rules);
   EXPECT_EQ(model.depthTile(0, 0).timesSeen, 0);
   EXPECT_EQ(model.depthTile(1, 0).timesSeen, 2);
@@ -122,7 +122,8 @@ std::vector<int> learnOnACylinder(float radius, int frames)
     const Eigen::Vector2f position(coordinate(random), coordinate(random));
     BackgroundTiles tiles;
     TileHistograms histograms;
-    tiles.probeDepth = frame % static_cast<int>(scales.size());
+    const int probed = frame % static_cast<int>(scales.size());
+    tiles.probeDepths = {probed};
     const auto seen = [&](int column, int depth)
     {
       const float angle = 2.f * pi * static_cast<float>(column) / columns;
@@ -135,10 +136,10 @@ std::vector<int> learnOnACylinder(float radius, int frames)
       const int depth = model.depthOf(column);
       tiles.tiles.push_back(tileAt(column, depth));
       histograms.histograms.push_back(seen(column, depth));
-      if(depth != tiles.probeDepth)
+      if(depth != probed)
       {
-        tiles.probes.push_back(tileAt(column, tiles.probeDepth));
-        histograms.probeHistograms.push_back(seen(column, tiles.probeDepth));
+        tiles.probes.push_back(tileAt(column, probed));
+        histograms.probeHistograms.push_back(seen(column, probed));
       }
     }
     learnWallDepths(model, tiles, histograms, position, 0.1 * frame, parameters, rules);

@@ -36,7 +36,7 @@ void TileProjector::update()
   BackgroundTiles& out = *backgroundTiles;
   out.tiles.clear();
   out.probes.clear();
-  out.probeDepth = -1;
+  out.probeDepths.clear();
   out.camera = cameraInfo->camera;
   out.robotPose = robotPose->pose;
   // A camera matrix of the other camera would put the tiles at the wrong pixels.
@@ -100,14 +100,19 @@ void TileProjector::update()
   for(const WallTile& tile : wall.tiles)
     if(const std::optional<VisibleTile> visible = project(tile, depthOf(tile.column)))
       out.tiles.push_back(*visible);
-  // Every probeInterval-th frame the other columns at one depth, the depths in turn.
+  // Every probeInterval-th frame the other columns at one depth, the depths in turn (or at all).
   if(wall.depths() > 1 && p.probeInterval > 0 && frameCount++ % p.probeInterval == 0)
   {
-    out.probeDepth = probesMade++ % wall.depths();
-    for(const WallTile& tile : wall.tiles)
-      if(depthOf(tile.column) != out.probeDepth)
-        if(const std::optional<VisibleTile> visible = project(tile, out.probeDepth))
-          out.probes.push_back(*visible);
+    if(p.probeAllDepths)
+      for(int depth = 0; depth < wall.depths(); ++depth)
+        out.probeDepths.push_back(depth);
+    else
+      out.probeDepths.push_back(probesMade++ % wall.depths());
+    for(const int depth : out.probeDepths)
+      for(const WallTile& tile : wall.tiles)
+        if(depthOf(tile.column) != depth)
+          if(const std::optional<VisibleTile> visible = project(tile, depth))
+            out.probes.push_back(*visible);
   }
   const auto byBearing = [](const VisibleTile& a, const VisibleTile& b)
   { return a.bearing != b.bearing ? a.bearing < b.bearing : a.row < b.row; };

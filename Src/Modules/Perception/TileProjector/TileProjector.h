@@ -7,8 +7,8 @@
 // hand-made. Without a valid pose or camera matrix nothing valid is provided: the tiles
 // would land at arbitrary places. Each column stands at the depth the knowledge base
 // (BackgroundModel, last frame's) keeps for it; on a wall of several depths, every
-// probeInterval-th frame also projects the other columns at one depth, the depths in turn,
-// so that the knowledge base can tell which depth is right.
+// probeInterval-th frame also projects the other columns at one depth, the depths in turn
+// (with probeAllDepths at every depth), so that the knowledge base can tell which depth is right.
 #pragma once
 
 #include "Framework/Module.h"
@@ -28,11 +28,12 @@ struct TileProjectorParameters
   float imageMargin = 0.f;     // a tile must stay this many pixels inside the image border
   float minDepth = 0.1f;       // every corner must be this far in front of the camera (m)
   int probeInterval = 1;       // frames between probes of another depth (0: none)
+  bool probeAllDepths = false; // a probe shows every depth at once (an evaluation's cost), not one in turn
 
   /** Sizes >= 0, the depth > 0, the interval >= 0. */
   void validate() const;
 };
-TESSERA_SERIALIZE(TileProjectorParameters, minTilePixels, imageMargin, minDepth, probeInterval)
+TESSERA_SERIALIZE(TileProjectorParameters, minTilePixels, imageMargin, minDepth, probeInterval, probeAllDepths)
 
 class TileProjector : public Module
 {
