@@ -87,14 +87,18 @@ void histogramDistances(HistogramDistance kind, const ColourHistogram& a, const 
   // Each loop over c does for histogram c what the single distance above does, bin by
   // bin in the same order; branches became selects, so that the loops vectorize.
   constexpr std::size_t n = ColourHistogram::numberOfBins;
-  std::vector<float> massB(kind == HistogramDistance::l1 || kind == HistogramDistance::chiSquare ? 0 : count, 0.f);
-  std::fill(distances, distances + count, 0.f);
   float massA = 0.f;
+  for(std::size_t i = 0; i < n; ++i)
+    massA += a[i];
+  // The masses only tell two empty histograms apart; with any mass in a, no c needs its own.
+  const bool needMassB =
+      massA == 0.f && (kind == HistogramDistance::bhattacharyya || kind == HistogramDistance::intersection);
+  std::vector<float> massB(needMassB ? count : 0, 0.f);
+  std::fill(distances, distances + count, 0.f);
   for(std::size_t i = 0; i < n; ++i)
   {
     const float ai = a[i];
     const float* const b = bins + i * count;
-    massA += ai;
     switch(kind)
     {
     case HistogramDistance::chiSquare:
@@ -107,29 +111,27 @@ void histogramDistances(HistogramDistance kind, const ColourHistogram& a, const 
       break;
     case HistogramDistance::bhattacharyya:
       for(std::size_t c = 0; c < count; ++c)
-      {
         distances[c] += std::sqrt(ai * b[c]); // the coefficient, for now
-        massB[c] += b[c];
-      }
       break;
     case HistogramDistance::intersection:
       for(std::size_t c = 0; c < count; ++c)
-      {
         distances[c] += std::min(ai, b[c]); // what the two have in common, for now
-        massB[c] += b[c];
-      }
       break;
     case HistogramDistance::l1:
       for(std::size_t c = 0; c < count; ++c)
         distances[c] += std::abs(ai - b[c]);
       break;
     }
+    if(needMassB)
+      for(std::size_t c = 0; c < count; ++c)
+        massB[c] += b[c];
   }
+  const auto bothEmpty = [&](std::size_t c) { return needMassB && massB[c] == 0.f; };
   if(kind == HistogramDistance::bhattacharyya)
     for(std::size_t c = 0; c < count; ++c)
-      distances[c] = massA == 0.f && massB[c] == 0.f ? 0.f : std::sqrt(std::max(0.f, 1.f - distances[c]));
+      distances[c] = bothEmpty(c) ? 0.f : std::sqrt(std::max(0.f, 1.f - distances[c]));
   else if(kind == HistogramDistance::intersection)
     for(std::size_t c = 0; c < count; ++c)
-      distances[c] = massA == 0.f && massB[c] == 0.f ? 0.f : std::max(0.f, 1.f - distances[c]);
+      distances[c] = bothEmpty(c) ? 0.f : std::max(0.f, 1.f - distances[c]);
 }
 } // namespace tessera

@@ -41,21 +41,33 @@ void scanPolygon(std::span<const Eigen::Vector2f> corners, int width, int height
   if(n > maxPolygonCorners)
     throw std::invalid_argument("scanPolygon: at most " + std::to_string(maxPolygonCorners) + " corners");
 
+  // ceil(num / den) and floor(num / den) for den > 0.
+  const auto ceilDiv = [](std::int64_t num, std::int64_t den)
+  { return num >= 0 ? (num + den - 1) / den : -((-num) / den); };
+  const auto floorDiv = [&](std::int64_t num, std::int64_t den) { return -ceilDiv(-num, den); };
+
+  // An edge crosses the centre line of row r (y = r * s + s / 2) at x = xLow + dx * (y - yLow) / dy;
+  // the first pixel whose centre is at or right of it is ceil(num / den) with num = (xLow - s / 2) * dy
+  // + dx * (y - yLow) and den = dy * s. From row to row num grows by dx * s, so the crossing is
+  // stepped exactly in integers, Bresenham-like: pixel = ceil(num / den) and error = pixel * den - num
+  // in [0, den), with dx * s = pixelStep * den + errorStep, 0 <= errorStep < den. No division per row.
   struct Edge
   {
-    std::int64_t xLow, yLow, dx, dy; // from the lower end (smaller y), dy > 0
+    int firstRow, endRow; // the rows whose centre lies in [yLow, yHigh), clipped to the image
+    std::int64_t pixel, error, den, pixelStep, errorStep;
   };
   std::array<Edge, maxPolygonCorners> edges;
   std::size_t edgeCount = 0;
-  std::int64_t minY = INT64_MAX, maxY = INT64_MIN;
+  // Rows whose centre r * s + s / 2 lies in [low, high).
+  const auto rowsFrom = [&](std::int64_t y)
+  { return static_cast<int>(std::clamp<std::int64_t>(ceilDiv(y - s / 2, s), 0, height)); };
+  int firstRow = height, endRow = 0;
   for(std::size_t k = 0; k < n; ++k)
   {
     const Eigen::Vector2f& a = corners[k];
     const Eigen::Vector2f& b = corners[(k + 1) % n];
     std::int64_t xa = toPolygonFixedPoint(a.x()), ya = toPolygonFixedPoint(a.y());
     std::int64_t xb = toPolygonFixedPoint(b.x()), yb = toPolygonFixedPoint(b.y());
-    minY = std::min(minY, ya);
-    maxY = std::max(maxY, ya);
     if(ya == yb)
       continue; // a horizontal edge never crosses a row centre under the half-open rule
     if(ya > yb)
@@ -63,29 +75,40 @@ void scanPolygon(std::span<const Eigen::Vector2f> corners, int width, int height
       std::swap(xa, xb);
       std::swap(ya, yb);
     }
-    edges[edgeCount++] = {xa, ya, xb - xa, yb - ya};
+    Edge e;
+    e.firstRow = rowsFrom(ya);
+    e.endRow = rowsFrom(yb);
+    if(e.firstRow >= e.endRow)
+      continue; // crosses no row centre of the image
+    const std::int64_t dx = xb - xa, dy = yb - ya;
+    e.den = dy * s;
+    const std::int64_t num = (xa - s / 2) * dy + dx * (std::int64_t{e.firstRow} * s + s / 2 - ya);
+    e.pixel = ceilDiv(num, e.den);
+    e.error = e.pixel * e.den - num;
+    e.pixelStep = floorDiv(dx * s, e.den);
+    e.errorStep = dx * s - e.pixelStep * e.den;
+    firstRow = std::min(firstRow, e.firstRow);
+    endRow = std::max(endRow, e.endRow);
+    edges[edgeCount++] = e;
   }
 
-  // ceil(num / den) for den > 0.
-  const auto ceilDiv = [](std::int64_t num, std::int64_t den)
-  { return num >= 0 ? (num + den - 1) / den : -((-num) / den); };
-  // Rows whose centre r * s + s / 2 lies in [minY, maxY).
-  const int firstRow = static_cast<int>(std::clamp<std::int64_t>(ceilDiv(minY - s / 2, s), 0, height));
-  const int endRow = static_cast<int>(std::clamp<std::int64_t>(ceilDiv(maxY - s / 2, s), 0, height));
   std::array<std::int64_t, maxPolygonCorners> crossings;
   for(int row = firstRow; row < endRow; ++row)
   {
-    const std::int64_t centreY = row * s + s / 2;
     std::size_t count = 0;
     for(std::size_t k = 0; k < edgeCount; ++k)
     {
-      const Edge& e = edges[k];
-      if(centreY < e.yLow || centreY >= e.yLow + e.dy)
+      Edge& e = edges[k];
+      if(row < e.firstRow || row >= e.endRow)
         continue;
-      // The edge crosses the row at x = xLow + dx * (centreY - yLow) / dy; the first pixel
-      // whose centre is at or right of it is ceil((x - s / 2) / s).
-      const std::int64_t num = (e.xLow - s / 2) * e.dy + e.dx * (centreY - e.yLow);
-      const std::int64_t pixel = ceilDiv(num, e.dy * s);
+      const std::int64_t pixel = e.pixel;
+      e.pixel += e.pixelStep;
+      e.error -= e.errorStep;
+      if(e.error < 0)
+      {
+        e.error += e.den;
+        ++e.pixel;
+      }
       std::size_t at = count++;
       for(; at > 0 && crossings[at - 1] > pixel; --at)
         crossings[at] = crossings[at - 1];

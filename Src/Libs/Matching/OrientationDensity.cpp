@@ -58,20 +58,30 @@ std::vector<float> impliedOrientations(std::span<const Eigen::Vector2f> directio
                                 std::to_string(bearings.size()) + " bearings, " + std::to_string(directions.size()) +
                                 " directions, " + std::to_string(matchedColumns.size()) + " matches for " +
                                 std::to_string(columns) + " columns");
-  // Rotating a tile's direction by -bearing gives the robot's heading that the match implies.
-  std::vector<float> cosines(n), sines(n);
-  std::vector<int> rowStart(n), column0(n);
+  // Rotating a tile's direction by -bearing gives the robot's heading that the match implies:
+  // each observed tile's heading at every column of its row, computed once in a loop the
+  // compiler makes SIMD; the offsets then only add them up, tile by tile.
+  const std::size_t rowLength = static_cast<std::size_t>(columns);
+  std::vector<float> headingX(n * rowLength), headingY(n * rowLength);
+  std::vector<int> column0(n);
   for(std::size_t j = 0; j < n; ++j)
   {
-    cosines[j] = std::cos(bearings[j]);
-    sines[j] = std::sin(bearings[j]);
-    rowStart[j] = ringIndices[j] / columns * columns;
+    const float c = std::cos(bearings[j]), s = std::sin(bearings[j]);
+    const Eigen::Vector2f* const row =
+        directions.data() + static_cast<std::size_t>(ringIndices[j] / columns) * rowLength;
+    float* const x = headingX.data() + j * rowLength;
+    float* const y = headingY.data() + j * rowLength;
+    for(std::size_t column = 0; column < rowLength; ++column)
+    {
+      x[column] = c * row[column].x() + s * row[column].y();
+      y[column] = c * row[column].y() - s * row[column].x();
+    }
     column0[j] = ringIndices[j] % columns;
   }
   auto heading = [&](std::size_t j, int column) -> Eigen::Vector2f
   {
-    const Eigen::Vector2f& v = directions[static_cast<std::size_t>(rowStart[j] + column)];
-    return {cosines[j] * v.x() + sines[j] * v.y(), cosines[j] * v.y() - sines[j] * v.x()};
+    const std::size_t at = j * rowLength + static_cast<std::size_t>(column);
+    return {headingX[at], headingY[at]};
   };
 
   std::vector<float> orientations(static_cast<std::size_t>(columns));

@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cstdlib>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -139,8 +140,10 @@ void addAlignmentCosts(const ObservedRun& run, int columns, const AlignmentPenal
   // Per tile and drift, the match cost each lane reads (ring column firstColumn + d + s).
   std::vector<float> laneMatchCost(static_cast<std::size_t>(shifts) * lanes, 0.f);
   // How each state was reached, moves[(j * shifts + s) * lanes + lane]: the previous
-  // drift's index for a match, occludedMove for none.
-  std::vector<int> moves(backtrack ? static_cast<std::size_t>(m * shifts) * lanes : 0);
+  // drift's index for a match, occludedMove for none. Every entry is written by its step
+  // before the backtracking reads it, so it is left uninitialized (tens of kB a frame).
+  const std::unique_ptr<int[]> moves =
+      std::make_unique_for_overwrite<int[]>(backtrack ? static_cast<std::size_t>(m * shifts) * lanes : 0);
   for(int j = 0; j < m; ++j)
   {
     const float* matchCost = run.costs.data() + static_cast<std::size_t>(j) * columns;
@@ -166,7 +169,7 @@ void addAlignmentCosts(const ObservedRun& run, int columns, const AlignmentPenal
       const int allowed = lastPrevious + 1;
       if(backtrack)
         stepLanes<true>(allowed, s, maxShift, driftTo, cost.data(), lanes, match, penalties.occlusion, to,
-                        moves.data() + static_cast<std::size_t>(j * shifts + s) * lanes);
+                        moves.get() + static_cast<std::size_t>(j * shifts + s) * lanes);
       else
         stepLanes<false>(allowed, s, maxShift, driftTo, cost.data(), lanes, match, penalties.occlusion, to, nullptr);
     }
@@ -185,14 +188,21 @@ void addAlignmentCosts(const ObservedRun& run, int columns, const AlignmentPenal
     offsetCosts[static_cast<std::size_t>(d)] += cost[static_cast<std::size_t>(state) * lanes + lane];
     if(!backtrack)
       continue;
-    for(int j = m - 1; j >= 0; --j)
+    // Back from the last tile: the index steps down a tile at a time instead of being multiplied out
+    // (unsigned, so that stepping below the first tile at the end is defined).
+    const std::size_t tileMoves = static_cast<std::size_t>(shifts) * lanes;
+    std::size_t tileMove = static_cast<std::size_t>(m - 1) * tileMoves + lane;
+    int* const matched = matchedColumns.data() + static_cast<std::size_t>(d) * static_cast<std::size_t>(m);
+    for(int j = m - 1; j >= 0; --j, tileMove -= tileMoves)
     {
-      const int move = moves[static_cast<std::size_t>(j * shifts + state) * lanes + lane];
-      int& matched =
-          matchedColumns[static_cast<std::size_t>(d) * static_cast<std::size_t>(m) + static_cast<std::size_t>(j)];
-      matched = move == occludedMove ? -1 : columnAt(firstColumn[j] + d + state);
-      if(move != occludedMove)
+      const int move = moves[tileMove + static_cast<std::size_t>(state) * lanes];
+      if(move == occludedMove)
+        matched[j] = -1;
+      else
+      {
+        matched[j] = columnAt(firstColumn[static_cast<std::size_t>(j)] + d + state);
         state = move;
+      }
     }
   }
 }

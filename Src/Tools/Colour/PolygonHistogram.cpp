@@ -28,46 +28,49 @@ void countPolygon(const Image& image, std::span<const Eigen::Vector2f> polygon, 
   constexpr int pairKeys = (ColourClassifier::achromatic + 1) * classes * classes;
   std::array<std::uint32_t, pairKeys> pairsA{}, pairsB{};
   std::array<std::uint32_t, 16> singles{}; // pixels counted alone: span ends and subsampled pixels
-  const auto pairKey = [&](const std::uint8_t* p)
-  { return (chroma[p[1] << 8 | p[3]] * classes + lumaClass[p[0]]) * classes + lumaClass[p[2]]; };
-  scanPolygon(polygon, image.width, image.height,
-              [&](int row, int begin, int end)
-              {
-                if(row % pixelStep != 0)
-                  return;
-                const std::uint8_t* const line = pixels + static_cast<std::size_t>(row) * rowBytes;
-                if(pixelStep == 1)
+  // Unsigned arithmetic throughout: no sign extension of the indices in the inner loop.
+  const auto pairKey = [&](const std::uint8_t* p) -> std::size_t
+  {
+    const std::size_t code = chroma[std::size_t{p[1]} << 8 | p[3]];
+    return (code * classes + lumaClass[p[0]]) * classes + lumaClass[p[2]];
+  };
+  const auto single = [&](const std::uint8_t* pair, std::size_t luma)
+  { ++singles[bins[std::size_t{chroma[std::size_t{pair[1]} << 8 | pair[3]]} << 8 | pair[luma]]]; };
+  if(pixelStep == 1)
+    scanPolygon(polygon, image.width, image.height,
+                [&](int row, int begin, int end)
                 {
-                  int x = begin;
-                  if(x & 1) // the second pixel of a pair: Y at 2x, Cb at 2x - 1, Cr at 2x + 1
+                  const std::uint8_t* const line = pixels + static_cast<std::size_t>(row) * rowBytes;
+                  const std::uint8_t* p = line + 2 * static_cast<std::size_t>(begin & ~1);
+                  const std::uint8_t* const pairsEnd = line + 2 * static_cast<std::size_t>(end & ~1);
+                  if(begin & 1) // the span starts with the second pixel of a pair: Y at byte 2
                   {
-                    const std::uint8_t* p = line + 2 * x - 2;
-                    ++singles[bins[chroma[p[1] << 8 | p[3]] << 8 | p[2]]];
-                    ++x;
+                    single(p, 2);
+                    p += 4;
                   }
-                  for(; x + 3 < end; x += 4)
+                  for(; p + 4 < pairsEnd; p += 8)
                   {
-                    ++pairsA[static_cast<std::size_t>(pairKey(line + 2 * x))];
-                    ++pairsB[static_cast<std::size_t>(pairKey(line + 2 * x + 4))];
+                    ++pairsA[pairKey(p)];
+                    ++pairsB[pairKey(p + 4)];
                   }
-                  if(x + 1 < end)
+                  if(p < pairsEnd)
                   {
-                    ++pairsA[static_cast<std::size_t>(pairKey(line + 2 * x))];
-                    x += 2;
+                    ++pairsA[pairKey(p)];
+                    p += 4;
                   }
-                  if(x < end) // the first pixel of a pair
-                  {
-                    const std::uint8_t* p = line + 2 * x;
-                    ++singles[bins[chroma[p[1] << 8 | p[3]] << 8 | p[0]]];
-                  }
-                  return;
-                }
-                for(int x = (begin + pixelStep - 1) / pixelStep * pixelStep; x < end; x += pixelStep)
+                  if(end & 1) // ... and ends with the first pixel of a pair: Y at byte 0
+                    single(p, 0);
+                });
+  else
+    scanPolygon(polygon, image.width, image.height,
+                [&](int row, int begin, int end)
                 {
-                  const std::uint8_t* pair = line + 2 * (x & ~1);
-                  ++singles[bins[chroma[pair[1] << 8 | pair[3]] << 8 | pair[(x & 1) * 2]]];
-                }
-              });
+                  if(row % pixelStep != 0)
+                    return;
+                  const std::uint8_t* const line = pixels + static_cast<std::size_t>(row) * rowBytes;
+                  for(int x = (begin + pixelStep - 1) / pixelStep * pixelStep; x < end; x += pixelStep)
+                    single(line + 2 * static_cast<std::size_t>(x & ~1), static_cast<std::size_t>(x & 1) * 2);
+                });
   for(int key = 0; key < pairKeys; ++key)
   {
     const std::uint32_t n = pairsA[static_cast<std::size_t>(key)] + pairsB[static_cast<std::size_t>(key)];

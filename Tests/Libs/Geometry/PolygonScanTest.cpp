@@ -1,5 +1,8 @@
-// Scan conversion: pixel-centre coverage worked out by hand, the half-open edge rule, clipping.
+// Scan conversion: pixel-centre coverage worked out by hand, the half-open edge rule, clipping,
+// and equality with a pixel-by-pixel reference on random polygons.
 #include "Libs/Geometry/PolygonScan.h"
+
+#include "PolygonReference.h"
 
 #include <gtest/gtest.h>
 
@@ -111,4 +114,65 @@ TEST(PolygonScan, CountApproachesArea)
   const float area = 0.5f * std::abs(d1.x() * d2.y() - d1.y() * d2.x());
   const int count = total(coverage(quad, 640, 480));
   EXPECT_NEAR(static_cast<float>(count), area, 0.02f * area);
+}
+
+namespace
+{
+/** The coverage by definition (PolygonReference.h), pixel by pixel. */
+std::vector<int> referenceCoverage(const std::vector<Eigen::Vector2f>& polygon, int width, int height)
+{
+  std::vector<int> mask(static_cast<std::size_t>(width * height), 0);
+  for(int y = 0; y < height; ++y)
+    for(int x = 0; x < width; ++x)
+      mask[static_cast<std::size_t>(y * width + x)] = test::referenceInside(polygon, x, y) ? 1 : 0;
+  return mask;
+}
+} // namespace
+
+TEST(PolygonScan, EqualsThePixelByPixelDefinitionOnRandomPolygons)
+{
+  // Convex and self-intersecting polygons of 3 to 16 corners, partly or wholly outside the
+  // image, with corners on the pixel grid or at pixel centres (the tie rules), degenerate
+  // ones (repeated corners, all on a line, zero height) and nearly horizontal edges far
+  // beyond the image (the row-to-row stepping of a steep crossing).
+  std::mt19937 rng(20);
+  for(int trial = 0; trial < 400; ++trial)
+  {
+    const int width = std::uniform_int_distribution<int>(1, 70)(rng);
+    const int height = std::uniform_int_distribution<int>(1, 50)(rng);
+    const int corners = std::uniform_int_distribution<int>(3, 16)(rng);
+    std::uniform_real_distribution<float> x(-0.5f * width, 1.5f * width), y(-0.5f * height, 1.5f * height);
+    std::vector<Eigen::Vector2f> polygon;
+    for(int k = 0; k < corners; ++k)
+    {
+      Eigen::Vector2f corner(x(rng), y(rng));
+      switch(trial % 8)
+      {
+      case 1:
+        corner = corner.array().round();
+        break;
+      case 2:
+        corner = corner.array().floor() + 0.5f;
+        break;
+      case 3: // a sliver: every corner within a tenth of a pixel of one row
+        corner.y() = 0.37f * height + 0.1f * static_cast<float>(k % 2);
+        break;
+      case 4: // on a line
+        corner = Eigen::Vector2f(0.3f, 0.7f) + (corner.x() / width) * Eigen::Vector2f(width, 0.6f * height);
+        break;
+      case 5: // corners far away, edges nearly horizontal across the image
+        if(k % 2 == 0)
+          corner.x() += (k % 4 == 0 ? 1.f : -1.f) * 1e5f;
+        break;
+      case 6: // repeated corners
+        if(k > 0 && k % 2 == 1)
+          corner = polygon.back();
+        break;
+      default:
+        break;
+      }
+      polygon.push_back(corner);
+    }
+    ASSERT_EQ(coverage(polygon, width, height), referenceCoverage(polygon, width, height)) << "trial " << trial;
+  }
 }

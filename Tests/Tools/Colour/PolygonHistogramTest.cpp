@@ -4,6 +4,8 @@
 // pixel straight from the paper's definition.
 #include "Tools/Colour/PolygonHistogram.h"
 
+#include "../../Libs/Geometry/PolygonReference.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -38,37 +40,13 @@ std::size_t referenceBin(const ColourThresholds& t, int y, int cb, int cr)
   return static_cast<std::size_t>(2 + 4 * layer + (cr >= 128 ? 2 : 0) + (cb >= 128 ? 1 : 0));
 }
 
-/** Is the pixel centre (x + 1/2, y + 1/2) inside (even-odd), corners snapped to 1/256 px. */
-bool referenceInside(const std::vector<Eigen::Vector2f>& polygon, int x, int y)
-{
-  const auto snap = [](float c) { return static_cast<std::int64_t>(std::llround(double(c) * 256.0)); };
-  const std::int64_t px = x * 256 + 128, py = y * 256 + 128;
-  bool inside = false;
-  for(std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++)
-  {
-    std::int64_t xi = snap(polygon[i].x()), yi = snap(polygon[i].y());
-    std::int64_t xj = snap(polygon[j].x()), yj = snap(polygon[j].y());
-    if((yi > py) == (yj > py))
-      continue;
-    if(yi > yj)
-    {
-      std::swap(xi, xj);
-      std::swap(yi, yj);
-    }
-    // Crossing strictly right of the centre: xi + (xj - xi)(py - yi)/(yj - yi) > px.
-    if((xi - px) * (yj - yi) + (xj - xi) * (py - yi) > 0)
-      inside = !inside;
-  }
-  return inside;
-}
-
 BinCounts referenceCounts(const Image& image, const std::vector<Eigen::Vector2f>& polygon, const ColourThresholds& t,
                           int step)
 {
   BinCounts counts{};
   for(int y = 0; y < image.height; y += step)
     for(int x = 0; x < image.width; x += step)
-      if(referenceInside(polygon, x, y))
+      if(test::referenceInside(polygon, x, y))
         ++counts[referenceBin(t, image.y(x, y), image.u(x, y), image.v(x, y))];
   return counts;
 }
@@ -176,6 +154,10 @@ TEST(PolygonHistogram, EqualsTheSlowReferenceOnRandomQuadsAndImages)
           corner = corner.array().round();
         else if(q % 4 == 2)
           corner = corner.array().floor() + 0.5f;
+        else if(q == 3 && k == 3) // degenerate: a repeated corner (a triangle)
+          corner = quad[2];
+        else if(q == 7 && k >= 2) // degenerate: all on one line (no area)
+          corner = quad[0] + static_cast<float>(k) * (quad[1] - quad[0]);
         quad.push_back(corner);
       }
       for(int step : {1, 2, 3})

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 
@@ -62,25 +63,23 @@ void matchCosts(const ColourHistogram& observed, const float* ringBins, std::spa
   const bool comparable = !isEmpty(observed) && std::find(learned.begin(), learned.end(), 1) != learned.end();
   if(comparable)
     histogramDistances(parameters.distance, observed, ringBins, columns, distances);
+  // One pass: the learned columns' costs, and what the unlearned ones will cost (summed in
+  // column order, as the mean is defined).
   bool unlearnedNeeded = false;
-  for(std::size_t c = 0; c < columns; ++c)
-    if(needed.empty() || needed[c])
-    {
-      if(learned[c] && comparable)
-        costs[c] = distances[c];
-      else
-        unlearnedNeeded = true;
-    }
-  if(!unlearnedNeeded)
-    return;
   float sum = 0.f;
   int count = 0;
   for(std::size_t c = 0; c < columns; ++c)
     if(learned[c] && comparable)
     {
+      if(needed.empty() || needed[c])
+        costs[c] = distances[c];
       sum += std::min(distances[c], parameters.occlusionPenalty);
       ++count;
     }
+    else
+      unlearnedNeeded = unlearnedNeeded || needed.empty() || needed[c];
+  if(!unlearnedNeeded)
+    return;
   const float noEvidence = count > 0 ? sum / static_cast<float>(count) : parameters.occlusionPenalty;
   for(std::size_t c = 0; c < columns; ++c)
     if(!learned[c] || !comparable)
@@ -160,7 +159,11 @@ void addRingCosts(const Ring& ring, const std::vector<RowObservation>& rows,
       continue;
     }
     const std::size_t m = observation.columns.size();
-    rowMatched.assign(m * columns, -1);
+    // With all offsets the alignment writes every entry; only offsets it skips keep -1.
+    if(offsets.empty())
+      rowMatched.resize(m * columns);
+    else
+      rowMatched.assign(m * columns, -1);
     addAlignmentCosts(run, ring.columns, penalties, offsetCosts, offsets, rowMatched);
     for(std::size_t d = 0; d < columns; ++d)
       for(std::size_t j = 0; j < m; ++j)
@@ -336,10 +339,16 @@ OrientationPDF matchBackground(const BackgroundModel& model, const BackgroundWal
   }
 
   std::vector<float> offsetCosts(static_cast<std::size_t>(wall.columns), 0.f);
-  // Offsets the alignment did not evaluate keep -1: no matches, the undrifted tiles count.
-  std::vector<int> matched(observed * static_cast<std::size_t>(wall.columns), -1);
+  // Every observed tile's match at every offset. The full alignment writes them all; offsets the
+  // hierarchical one does not evaluate keep -1: no matches, the undrifted tiles count.
+  const std::size_t matches = observed * static_cast<std::size_t>(wall.columns);
+  const std::unique_ptr<int[]> matchedStorage = std::make_unique_for_overwrite<int[]>(matches);
+  const std::span<int> matched(matchedStorage.get(), matches);
   if(parameters.hierarchical && parameters.coarseFactor > 1 && wall.columns % parameters.coarseFactor == 0)
+  {
+    std::fill(matched.begin(), matched.end(), -1);
     addHierarchicalCosts(ring, rows, parameters, offsetCosts, matched);
+  }
   else
     addRingCosts(ring, rows, parameters, offsetCosts, {}, matched);
 
