@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <numeric>
 #include <stdexcept>
@@ -62,15 +63,17 @@ std::vector<float> impliedOrientations(std::span<const Eigen::Vector2f> directio
   // each observed tile's heading at every column of its row, computed once in a loop the
   // compiler makes SIMD; the offsets then only add them up, tile by tile.
   const std::size_t rowLength = static_cast<std::size_t>(columns);
-  std::vector<float> headingX(n * rowLength), headingY(n * rowLength);
+  // Written in full before they are read: left uninitialized (zeroing them would cost as much again).
+  const std::unique_ptr<float[]> headingX = std::make_unique_for_overwrite<float[]>(n * rowLength);
+  const std::unique_ptr<float[]> headingY = std::make_unique_for_overwrite<float[]>(n * rowLength);
   std::vector<int> column0(n);
   for(std::size_t j = 0; j < n; ++j)
   {
     const float c = std::cos(bearings[j]), s = std::sin(bearings[j]);
     const Eigen::Vector2f* const row =
         directions.data() + static_cast<std::size_t>(ringIndices[j] / columns) * rowLength;
-    float* const x = headingX.data() + j * rowLength;
-    float* const y = headingY.data() + j * rowLength;
+    float* const x = headingX.get() + j * rowLength;
+    float* const y = headingY.get() + j * rowLength;
     for(std::size_t column = 0; column < rowLength; ++column)
     {
       x[column] = c * row[column].x() + s * row[column].y();

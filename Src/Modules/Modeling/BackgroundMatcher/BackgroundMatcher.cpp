@@ -124,7 +124,12 @@ void addRingCosts(const Ring& ring, const std::vector<RowObservation>& rows,
                   std::span<const int> offsets, std::span<int> matched = {})
 {
   const std::size_t observed = matched.size() / static_cast<std::size_t>(ring.columns);
-  std::vector<int> rowMatched;
+  // Room for the matches of the longest row, uninitialized (see below).
+  std::size_t longestRow = 0;
+  for(const RowObservation& observation : rows)
+    longestRow = std::max(longestRow, observation.columns.size());
+  const std::unique_ptr<int[]> rowMatchedStorage =
+      std::make_unique_for_overwrite<int[]>(matched.empty() ? 0 : longestRow * static_cast<std::size_t>(ring.columns));
   std::vector<char> needed;
   std::vector<float> distances(static_cast<std::size_t>(ring.columns));
   const AlignmentPenalties penalties{parameters.occlusionPenalty, parameters.ringSkipPenalty, parameters.maxShift};
@@ -160,10 +165,9 @@ void addRingCosts(const Ring& ring, const std::vector<RowObservation>& rows,
     }
     const std::size_t m = observation.columns.size();
     // With all offsets the alignment writes every entry; only offsets it skips keep -1.
-    if(offsets.empty())
-      rowMatched.resize(m * columns);
-    else
-      rowMatched.assign(m * columns, -1);
+    const std::span<int> rowMatched(rowMatchedStorage.get(), m * columns);
+    if(!offsets.empty())
+      std::fill(rowMatched.begin(), rowMatched.end(), -1);
     addAlignmentCosts(run, ring.columns, penalties, offsetCosts, offsets, rowMatched);
     for(std::size_t d = 0; d < columns; ++d)
       for(std::size_t j = 0; j < m; ++j)
