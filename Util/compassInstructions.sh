@@ -9,7 +9,7 @@
 # match) and their number.
 #
 #   Util/compassInstructions.sh [BIN [SCENE...]]   BIN: the apps' folder (default Build/Release/bin);
-#                                                  SCENE: only these venues (default Scenes/*.json)
+#                                                  SCENE: only these venues (default Scenes/*.json but Suite.json)
 #
 # callgrind runs the host (x86-64) build: this kernel cannot execute 32-bit binaries, so
 # valgrind's x86 tool cannot run the NAO V4 build (which qemu-i386 runs for Make/verify-nao.sh).
@@ -22,7 +22,8 @@ command -v valgrind >/dev/null || { echo "compassInstructions: valgrind is not i
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 cd "$root"
-[ ${#scenes[@]} -gt 0 ] || scenes=(Scenes/*.json)
+# Every scene, not the venue suite (Scenes/Suite.json lists scenes, it is none itself).
+[ ${#scenes[@]} -gt 0 ] || mapfile -t scenes < <(ls Scenes/*.json | grep -v '/Suite\.json$')
 modules="TileProjector HistogramProvider BackgroundMatcher"
 printf '%-13s %-26s %-26s %-26s %-26s %s\n' venue $modules together frames
 for scene in "${scenes[@]}"; do

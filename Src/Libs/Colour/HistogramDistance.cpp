@@ -99,6 +99,13 @@ void histogramDistances(HistogramDistance kind, const ColourHistogram& a, const 
   {
     const float ai = a[i];
     const float* const b = bins + i * count;
+    if(needMassB)
+      for(std::size_t c = 0; c < count; ++c)
+        massB[c] += b[c];
+    // An empty bin of a adds sqrt(0 * b) = +0 or min(0, b) = 0 to every sum: nothing, for b's
+    // bins finite and >= 0. A tile's histogram leaves about half of its bins empty.
+    if(ai == 0.f && (kind == HistogramDistance::bhattacharyya || kind == HistogramDistance::intersection))
+      continue;
     switch(kind)
     {
     case HistogramDistance::chiSquare:
@@ -122,9 +129,6 @@ void histogramDistances(HistogramDistance kind, const ColourHistogram& a, const 
         distances[c] += std::abs(ai - b[c]);
       break;
     }
-    if(needMassB)
-      for(std::size_t c = 0; c < count; ++c)
-        massB[c] += b[c];
   }
   const auto bothEmpty = [&](std::size_t c) { return needMassB && massB[c] == 0.f; };
   if(kind == HistogramDistance::bhattacharyya)

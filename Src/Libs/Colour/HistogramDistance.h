@@ -45,7 +45,8 @@ std::vector<float> binMajor(std::span<const ColourHistogram> histograms);
  * The distance of the given kind from `a` to each of the `count` histograms held bin by
  * bin in `bins` (binMajor), into distances[0 .. count): exactly the numbers
  * histogramDistance gives one by one (the same operations in the same order for each
- * pair), computed for all at once in loops that the compiler makes SIMD.
+ * pair, but for terms of an empty bin of `a` that add nothing), computed for all at once in
+ * loops that the compiler makes SIMD. For histograms: bins finite and >= 0.
  */
 void histogramDistances(HistogramDistance kind, const ColourHistogram& a, const float* bins, std::size_t count,
                         float* distances);
