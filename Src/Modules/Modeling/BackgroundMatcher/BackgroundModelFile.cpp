@@ -98,6 +98,15 @@ void checkModel(const nlohmann::json& j)
   }
 }
 
+/** The first number of a histogram that is not finite, as "<where>.histogram...", or "". */
+std::string nonFinite(const ColourHistogram& histogram, const std::string& where)
+{
+  for(std::size_t b = 0; b < histogram.bins.size(); ++b)
+    if(!std::isfinite(histogram.bins[b]))
+      return where + ".histogram.bins[" + std::to_string(b) + "]";
+  return std::isfinite(histogram.pixelCount) ? "" : where + ".histogram.pixelCount";
+}
+
 /** The first number of the model that is not finite, as "tiles[i].histogram...", or "". */
 std::string nonFinite(const BackgroundModel& model)
 {
@@ -105,11 +114,8 @@ std::string nonFinite(const BackgroundModel& model)
   {
     const LearnedTile& t = model.tiles[i];
     const std::string where = "tiles[" + std::to_string(i) + "]";
-    for(std::size_t b = 0; b < t.histogram.bins.size(); ++b)
-      if(!std::isfinite(t.histogram.bins[b]))
-        return where + ".histogram.bins[" + std::to_string(b) + "]";
-    if(!std::isfinite(t.histogram.pixelCount))
-      return where + ".histogram.pixelCount";
+    if(const std::string bad = nonFinite(t.histogram, where); !bad.empty())
+      return bad;
     if(!std::isfinite(t.lastSeen))
       return where + ".lastSeen";
   }
@@ -117,11 +123,9 @@ std::string nonFinite(const BackgroundModel& model)
   {
     const DepthTile& t = model.depthTiles[i];
     const std::string where = "depthTiles[" + std::to_string(i) + "]";
-    for(std::size_t b = 0; b < t.histogram.bins.size(); ++b)
-      if(!std::isfinite(t.histogram.bins[b]))
-        return where + ".histogram.bins[" + std::to_string(b) + "]";
-    if(!std::isfinite(t.histogram.pixelCount) || !t.taughtFrom.allFinite() || !std::isfinite(t.error) ||
-       !std::isfinite(t.weight))
+    if(const std::string bad = nonFinite(t.histogram, where); !bad.empty())
+      return bad;
+    if(!t.taughtFrom.allFinite() || !std::isfinite(t.error) || !std::isfinite(t.weight))
       return where;
   }
   return model.tile0Centre.allFinite() ? "" : "tile0Centre";
