@@ -12,7 +12,6 @@
 #include "Libs/Colour/ColourHistogram.h"
 
 #include <Eigen/Core>
-#include <limits>
 #include <vector>
 
 namespace tessera
@@ -37,9 +36,6 @@ struct DepthTile
   // was learned says nothing about depth), and the weights.
   float error = 0.f;
   float weight = 0.f;
-
-  /** The mean weighted distance; infinite before any view from elsewhere. */
-  float meanError() const { return weight > 0.f ? error / weight : std::numeric_limits<float>::infinity(); }
 };
 TESSERA_SERIALIZE(DepthTile, histogram, timesSeen, taughtFrom, error, weight)
 
@@ -65,7 +61,11 @@ struct BackgroundModel
   const LearnedTile& tile(int row, int column) const { return tiles[static_cast<std::size_t>(row * columns + column)]; }
   /** The tile half the ring on in the same row: what a robot at the mirrored pose sees there (BackgroundWall). */
   const LearnedTile& mirrorTile(int row, int column) const { return tile(row, (column + columns / 2) % columns); }
-  int depthOf(int column) const { return columnDepth.empty() ? 0 : columnDepth[static_cast<std::size_t>(column)]; }
+  /** The depth column `column` stands at; 0 (the wall as set up) for a model that keeps none. */
+  int depthOf(int column) const
+  {
+    return static_cast<std::size_t>(column) < columnDepth.size() ? columnDepth[static_cast<std::size_t>(column)] : 0;
+  }
   DepthTile& depthTile(int depth, int index) { return depthTiles[static_cast<std::size_t>(depth * size() + index)]; }
   const DepthTile& depthTile(int depth, int index) const
   {

@@ -60,8 +60,8 @@ bool isEmpty(const ColourHistogram& histogram)
 {
   return !(histogram.pixelCount > 0.f);
 }
-} // namespace
 
+/** The mean error of each depth of `column` over its rows (infinite where none was measured) and their weights. */
 void columnDepthErrors(const BackgroundModel& model, int column, std::vector<float>& errors,
                        std::vector<float>& weights)
 {
@@ -80,15 +80,16 @@ void columnDepthErrors(const BackgroundModel& model, int column, std::vector<flo
     errors[i] = weights[i] > 0.f ? errors[i] / weights[i] : std::numeric_limits<float>::infinity();
   }
 }
+} // namespace
 
-DepthMoves learnWallDepths(BackgroundModel& model, const BackgroundTiles& tiles, const TileHistograms& histograms,
-                           const Eigen::Vector2f& position, double time, const WallDepthLearningParameters& parameters,
-                           const DepthLearningRules& rules)
+int learnWallDepths(BackgroundModel& model, const BackgroundTiles& tiles, const TileHistograms& histograms,
+                    const Eigen::Vector2f& position, double time, const WallDepthLearningParameters& parameters,
+                    const DepthLearningRules& rules)
 {
-  DepthMoves moves;
+  int moved = 0;
   const int depths = static_cast<int>(model.depthScales.size());
   if(tiles.probeDepths.empty() || model.depthTiles.size() != static_cast<std::size_t>(depths * model.size()))
-    return moves;
+    return moved;
   std::vector<char> probed(static_cast<std::size_t>(depths), 0);
   for(const int depth : tiles.probeDepths)
     if(depth >= 0 && depth < depths)
@@ -141,8 +142,8 @@ DepthMoves learnWallDepths(BackgroundModel& model, const BackgroundTiles& tiles,
       tile.learned = learned.timesSeen >= rules.learnedAfter;
     }
     model.columnDepth[static_cast<std::size_t>(column)] = best;
-    ++moves.moved;
+    ++moved;
   }
-  return moves;
+  return moved;
 }
 } // namespace tessera

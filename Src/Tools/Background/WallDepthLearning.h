@@ -36,24 +36,14 @@ struct DepthLearningRules
   int learnedAfter = 5;       // BackgroundMatcher's: a ring tile taken from a depth tile is learned after as many views
 };
 
-/** Columns that moved to another depth in one call. */
-struct DepthMoves
-{
-  int moved = 0;
-};
-
 /**
  * On a probe frame (tiles.probeDepths not empty): teaches the depth tiles at each probed depth
  * what the probes and the tiles of columns already at that depth show, seen from `position`, then
- * moves each column seen to its best depth (see above). Nothing without depth tiles.
+ * moves each column seen to its best depth (see above); how many moved. Nothing without depth tiles.
  */
-DepthMoves learnWallDepths(BackgroundModel& model, const BackgroundTiles& tiles, const TileHistograms& histograms,
-                           const Eigen::Vector2f& position, double time, const WallDepthLearningParameters& parameters,
-                           const DepthLearningRules& rules);
-
-/** The mean error of each depth of `column` over its rows (infinite where none was measured) and their weights. */
-void columnDepthErrors(const BackgroundModel& model, int column, std::vector<float>& errors,
-                       std::vector<float>& weights);
+int learnWallDepths(BackgroundModel& model, const BackgroundTiles& tiles, const TileHistograms& histograms,
+                    const Eigen::Vector2f& position, double time, const WallDepthLearningParameters& parameters,
+                    const DepthLearningRules& rules);
 
 /** Blends `seen` into `learned` by `rate` (bins renormalized); the pixel count likewise. */
 void blendHistogram(ColourHistogram& learned, const ColourHistogram& seen, float rate);

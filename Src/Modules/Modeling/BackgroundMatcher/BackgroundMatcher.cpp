@@ -267,12 +267,11 @@ void addHierarchicalCosts(const Ring& fine, const std::vector<RowObservation>& r
 std::vector<Eigen::Vector2f> tileDirections(const BackgroundWall& wall, const BackgroundModel& model,
                                             const Eigen::Vector2f& position)
 {
-  const bool depths = model.columnDepth.size() == static_cast<std::size_t>(wall.columns);
   std::vector<Eigen::Vector2f> directions;
   directions.reserve(wall.tiles.size());
   for(const WallTile& tile : wall.tiles)
   {
-    const Eigen::Vector3f centre = depths ? wall.atDepth(tile.centre, model.depthOf(tile.column)) : tile.centre;
+    const Eigen::Vector3f centre = wall.atDepth(tile.centre, model.depthOf(tile.column));
     const Eigen::Vector2f towards = centre.head<2>() - position;
     directions.push_back(towards.squaredNorm() > 0.f ? towards.normalized() : Eigen::Vector2f::UnitX());
   }

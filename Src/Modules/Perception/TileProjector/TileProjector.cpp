@@ -90,13 +90,11 @@ void TileProjector::update()
     visible.distance = centre.head<2>().norm();
     return visible;
   };
-  // The depth the knowledge base keeps for each column; the wall as set up while it has none.
+  // The depth the knowledge base keeps for each column; the wall as set up while it has none
+  // (or is not yet the model of this wall's depths).
   const BackgroundModel& model = *backgroundModel;
-  const bool modelDepths = model.columns == wall.columns &&
-                           model.columnDepth.size() == static_cast<std::size_t>(wall.columns) &&
-                           model.depthScales.size() == wall.depthScales.size();
-  const auto depthOf = [&](int column)
-  { return modelDepths ? std::clamp(model.columnDepth[static_cast<std::size_t>(column)], 0, wall.depths() - 1) : 0; };
+  const bool modelDepths = model.depthScales == wall.depthScales;
+  const auto depthOf = [&](int column) { return modelDepths ? model.depthOf(column) : 0; };
   for(const WallTile& tile : wall.tiles)
     if(const std::optional<VisibleTile> visible = project(tile, depthOf(tile.column)))
       out.tiles.push_back(*visible);
